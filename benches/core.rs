@@ -3,6 +3,7 @@
 //! to change the run length (mesh periods).
 
 use beveloid_gear::params::Params;
+use beveloid_gear::params::{SolverMethod, StiffnessModel};
 use beveloid_gear::stepper::Simulation;
 use std::time::Instant;
 
@@ -40,12 +41,12 @@ fn main() {
         .unwrap_or(2000.0);
     println!("{periods} mesh periods at the default operating point (2500 rpm), outputs every 1/16 mesh period");
     let mut harmonic = Params::default();
-    harmonic.mesh.stiffness_model = 2;
+    harmonic.mesh.stiffness_model = StiffnessModel::Harmonic;
     harmonic.model.roughness = false;
     harmonic.model.friction = false;
     bench("harmonic stiffness (core)", harmonic.clone(), periods);
     let mut rk4 = harmonic.clone();
-    rk4.solver.method = 2;
+    rk4.solver.method = SolverMethod::Rk4;
     bench("harmonic stiffness, RK4", rk4, periods);
     let mut pe = Params::default();
     pe.model.roughness = false;

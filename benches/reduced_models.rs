@@ -21,6 +21,7 @@ mod common;
 mod cpu_time;
 
 use beveloid_gear::params::Params;
+use beveloid_gear::params::StiffnessModel;
 use beveloid_gear::stepper::Simulation;
 use cpu_time::cpu_seconds;
 use std::f64::consts::{PI, TAU};
@@ -48,7 +49,7 @@ fn ks_params() -> (Params, f64) {
     p.model.friction = false;
     p.model.roughness = false;
     p.model.translational_dofs = false;
-    p.mesh.stiffness_model = 2;
+    p.mesh.stiffness_model = StiffnessModel::Harmonic;
     p.operating.torque_fluctuation = 0.0;
     p.mesh.backlash0 = HALF_BACKLASH;
     p.mesh.k_amp = [K1, 0.0, 0.0];

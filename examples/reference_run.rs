@@ -10,9 +10,10 @@
 //! start of each step as fmpy does, and held outside the table.
 
 use beveloid_gear::dynamics::Inputs;
+use beveloid_gear::fmi::variables::{Access, Causality};
 use beveloid_gear::params::Params;
+use beveloid_gear::stepper::variables::{set_by_name, variables};
 use beveloid_gear::stepper::Simulation;
-use beveloid_gear::variables::{set_by_name, variables, Access, Causality};
 
 /// fmpy's interpolation of a continuous input (no repeated times).
 fn interpolate(table: &[(f64, f64)], time: f64) -> f64 {

@@ -6,11 +6,15 @@
 //! [`dynamics`] (the equations of motion), [`solver`] (Runge–Kutta integrators) and [`stepper`]
 //! (the simulation API the FMI layer wraps). [`surface`] holds the fractal (Weierstrass–Mandelbrot)
 //! tooth flanks, their backlash and transmission error; [`friction`] the Xu–Kahraman EHL
-//! friction coefficient. [`fmi`] is the FMI 2.0 Co-Simulation layer (C ABI, model description,
-//! packer), generic over [`fmi::FmuModel`] and implemented for the gear pair by [`fmi::gear`].
-//! [`analysis`] (feature `analysis`) holds the nonlinear-dynamics tools: Poincaré maps, spectra,
-//! motion classification and bifurcation sweeps. [`drivetrain`] has the motor and propeller
-//! models that sit around the pair in co-simulation chains.
+//! friction coefficient.
+//!
+//! [`fmi`] is the model-free FMI 2.0 Co-Simulation layer (C ABI, state machine, variable-table
+//! types, model description, packer), generic over [`fmi::FmuModel`]. Each FMU is one folder
+//! with its variable table, its `FmuModel` and its generated model description: the gear pair in
+//! [`stepper`] ([`stepper::fmu`], [`stepper::variables`]), the motor, propeller and shaft that sit
+//! around it in co-simulation chains in [`drivetrain`]. [`analysis`] (feature `analysis`) holds
+//! the nonlinear-dynamics tools: Poincaré maps, spectra, motion classification and bifurcation
+//! sweeps.
 //!
 //! The physics calls the pure-Rust [`libm`] crate for every transcendental function (exp, log,
 //! pow, sin, cos, ...), never the platform's C math library, so that an FMU gives the same bits
@@ -33,4 +37,3 @@ pub mod solver;
 pub mod stepper;
 pub mod stiffness;
 pub mod surface;
-pub mod variables;

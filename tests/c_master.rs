@@ -1,9 +1,9 @@
 //! A plain C master (`tests/c_master/master.c`, compiled here with the system C compiler, `$CC`
 //! or `cc`) loads the shared library of an unpacked `.fmu` with dlopen and runs it.
 
-use beveloid_gear::fmi::gear::GearFmu;
 use beveloid_gear::fmi::{pack, FmuModel};
-use beveloid_gear::variables::by_name;
+use beveloid_gear::stepper::fmu::GearFmu;
+use beveloid_gear::stepper::variables::by_name;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 

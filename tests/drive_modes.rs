@@ -1,6 +1,7 @@
 //! The drivetrain drive mode against analytic rigid-body dynamics and against the nominal-speed
 //! mode.
 
+use beveloid_gear::params::DriveMode;
 use beveloid_gear::params::Params;
 use beveloid_gear::stepper::Simulation;
 use std::f64::consts::TAU;
@@ -18,7 +19,7 @@ fn base() -> Params {
 #[test]
 fn unbalanced_torque_accelerates_the_pair_as_a_rigid_body() {
     let mut p = base();
-    p.model.drive_mode = 2;
+    p.model.drive_mode = DriveMode::Drivetrain;
     p.operating.speed = 1000.0 * TAU / 60.0;
     p.operating.drive_torque = 900.0;
     p.operating.load_torque = 1250.0;
@@ -55,7 +56,7 @@ fn unbalanced_torque_accelerates_the_pair_as_a_rigid_body() {
 /// With balanced torques at constant speed both drive modes give the same mesh response.
 #[test]
 fn drivetrain_mode_matches_the_nominal_speed_mode_at_constant_speed() {
-    let stats = |mode: i32| {
+    let stats = |mode: DriveMode| {
         let mut p = base();
         p.model.drive_mode = mode;
         let t_mesh = TAU / (p.operating.speed * p.pinion.teeth as f64);
@@ -72,8 +73,8 @@ fn drivetrain_mode_matches_the_nominal_speed_mode_at_constant_speed() {
         let rms = (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n as f64).sqrt();
         (mean, rms)
     };
-    let (m1, r1) = stats(1);
-    let (m2, r2) = stats(2);
+    let (m1, r1) = stats(DriveMode::NominalSpeed);
+    let (m2, r2) = stats(DriveMode::Drivetrain);
     assert!((m1 - m2).abs() < 1e-3 * m1, "mean dte {m1} vs {m2}");
     assert!((r1 - r2).abs() < 0.05 * r1, "rms dte {r1} vs {r2}");
 }

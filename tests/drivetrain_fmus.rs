@@ -1,17 +1,17 @@
 //! The drivetrain FMUs built by the same layer as the gear pair (marine propeller, drive motor,
 //! flexible shaft):
-//! their generated model descriptions and variable tables are committed under
-//! `model_description/<modelIdentifier>/` and must stay current; start values and bounds
+//! their generated model descriptions and variable tables are committed beside each model's
+//! code (`src/drivetrain/<model>/`) and must stay current; start values and bounds
 //! round-trip; each FMU has its own identifier and GUID. Their physics is checked against hand
-//! calculations in `src/fmi/{propeller,motor,shaft}.rs` and, packed, in `tests/python/test_chain.py`.
+//! calculations in `src/drivetrain/*/` and, packed, in `tests/python/test_chain.py`.
 
-use beveloid_gear::fmi::gear::GearFmu;
+use beveloid_gear::drivetrain::motor::MotorFmu;
+use beveloid_gear::drivetrain::propeller::PropellerFmu;
+use beveloid_gear::drivetrain::shaft::ShaftFmu;
 use beveloid_gear::fmi::model_description::{guid_of, model_description};
-use beveloid_gear::fmi::motor::MotorFmu;
-use beveloid_gear::fmi::propeller::PropellerFmu;
-use beveloid_gear::fmi::shaft::ShaftFmu;
+use beveloid_gear::fmi::variables::{Access, Causality, VarType};
 use beveloid_gear::fmi::{docs, FmuModel};
-use beveloid_gear::variables::{Access, Causality, VarType};
+use beveloid_gear::stepper::fmu::GearFmu;
 mod generated;
 use generated::{elements, Element};
 
@@ -20,12 +20,12 @@ const REGENERATE: &str = "UPDATE_MODEL_DESCRIPTION=1 cargo test --test drivetrai
 fn check_committed_files<M: FmuModel>() {
     let id = M::info().model_identifier;
     generated::check_committed(
-        &format!("model_description/{id}/modelDescription.xml"),
+        &format!("{}/modelDescription.xml", generated::model_folder(id)),
         &model_description::<M>(),
         REGENERATE,
     );
     generated::check_committed(
-        &format!("model_description/{id}/variables.md"),
+        &format!("{}/variables.md", generated::model_folder(id)),
         &docs::variables_markdown::<M>(),
         REGENERATE,
     );

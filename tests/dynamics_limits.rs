@@ -4,6 +4,7 @@
 
 use beveloid_gear::dynamics::{State, NDOF, THETA_P};
 use beveloid_gear::params::Params;
+use beveloid_gear::params::{DriveMode, StiffnessModel};
 use beveloid_gear::stepper::Simulation;
 use nalgebra::{Complex, DMatrix, DVector};
 use std::f64::consts::{PI, TAU};
@@ -17,7 +18,7 @@ fn spur_harmonic() -> Params {
     }
     p.model.friction = false;
     p.model.roughness = false;
-    p.mesh.stiffness_model = 2;
+    p.mesh.stiffness_model = StiffnessModel::Harmonic;
     p.operating.torque_fluctuation = 0.0;
     p.solver.rel_tol = 1e-10;
     p.solver.abs_tol = 1e-15;
@@ -300,7 +301,7 @@ fn energy_is_conserved_without_damping_and_forcing() {
 #[test]
 fn divergence_is_reported_at_the_last_good_time() {
     let mut p = spur_harmonic();
-    p.model.drive_mode = 2;
+    p.model.drive_mode = DriveMode::Drivetrain;
     p.operating.drive_torque = 1e7;
     p.operating.load_torque = -1e7;
     let mut sim = Simulation::new(p).unwrap();

@@ -3,6 +3,7 @@
 use beveloid_gear::analysis::spectrum::fft_in_place;
 use beveloid_gear::dynamics::{NDOF, THETA_P};
 use beveloid_gear::mesh::{HarmonicMesh, MeshSample, TabulatedMesh};
+use beveloid_gear::params::{ContactModel, StiffnessModel};
 use beveloid_gear::params::{GearParams, Params};
 use beveloid_gear::stepper::Simulation;
 use beveloid_gear::surface::{Phases, SurfaceSpec, ToothSurfaces};
@@ -74,7 +75,7 @@ fn stiff_rough(ra: f64, torque_sign: f64) -> Params {
     p.surface.seed = 7;
     p.model.friction = false;
     p.model.translational_dofs = false;
-    p.mesh.stiffness_model = 2;
+    p.mesh.stiffness_model = StiffnessModel::Harmonic;
     p.mesh.k_mean = 1e12;
     p.mesh.k_amp = [0.0; 3];
     p.mesh.ste_amplitude = 0.0;
@@ -231,7 +232,7 @@ fn pointwise_contact_model_is_the_flank_heights_at_the_contact_points() {
         g.cone_angle = 0.0;
         g.ra = 1.6e-6;
     }
-    p.surface.contact_model = 2;
+    p.surface.contact_model = ContactModel::Pointwise;
     p.surface.seed = 3;
     p.mesh.slices = 5;
     p.mesh.table_resolution = 1024;
@@ -293,15 +294,15 @@ fn pointwise_contact_model_is_the_flank_heights_at_the_contact_points() {
 #[test]
 fn pointwise_ste_is_several_times_the_line_average() {
     let mut p = Params::default();
-    assert_eq!(p.surface.contact_model, 1);
+    assert_eq!(p.surface.contact_model, ContactModel::LineAverage);
     p.pinion.ra = 1.6e-6;
     p.gear.ra = 1.6e-6;
     let line = peak_to_peak(fractal_ste(&p).iter().map(|s| s.ste));
-    p.surface.contact_model = 2;
+    p.surface.contact_model = ContactModel::Pointwise;
     let point = peak_to_peak(fractal_ste(&p).iter().map(|s| s.ste));
     p.surface.seed = 5;
     let point_seeded = peak_to_peak(fractal_ste(&p).iter().map(|s| s.ste));
-    p.surface.contact_model = 1;
+    p.surface.contact_model = ContactModel::LineAverage;
     let line_seeded = peak_to_peak(fractal_ste(&p).iter().map(|s| s.ste));
     println!(
         "Ra 1.6 um, STE peak-to-peak: line average {line:e} m, pointwise {point:e} m (seed 0); seed 5: {line_seeded:e} m, {point_seeded:e} m"

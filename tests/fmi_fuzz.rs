@@ -9,7 +9,7 @@ mod common;
 
 use beveloid_gear::fmi::types::*;
 use beveloid_gear::stepper::fnv1a;
-use beveloid_gear::variables::variables;
+use beveloid_gear::stepper::variables::variables;
 use common::*;
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};

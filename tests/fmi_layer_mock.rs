@@ -5,8 +5,8 @@
 mod common;
 
 use beveloid_gear::fmi::types::*;
+use beveloid_gear::fmi::variables::{Access, Bounds, Causality, Unit, VarType, Variable};
 use beveloid_gear::fmi::{abi, model_description, DefaultExperiment, FmuModel, ModelInfo};
-use beveloid_gear::variables::{Access, Bounds, Causality, Unit, VarType, Variable};
 use common::{logger_callback, Log, ERROR, OK};
 use std::sync::OnceLock;
 
@@ -89,7 +89,7 @@ impl FmuModel for Mock {
                     Causality::Output,
                     Access::Output {
                         get: |o| o.y,
-                        feedthrough: beveloid_gear::variables::Feedthrough::NONE,
+                        feedthrough: beveloid_gear::fmi::variables::Feedthrough::NONE,
                     },
                 ),
             ]

@@ -14,12 +14,12 @@
 
 mod common;
 
-use beveloid_gear::fmi::gear::GearFmu;
-use beveloid_gear::fmi::motor::MotorFmu;
-use beveloid_gear::fmi::propeller::PropellerFmu;
-use beveloid_gear::fmi::shaft::ShaftFmu;
+use beveloid_gear::drivetrain::motor::MotorFmu;
+use beveloid_gear::drivetrain::propeller::PropellerFmu;
+use beveloid_gear::drivetrain::shaft::ShaftFmu;
 use beveloid_gear::fmi::types::*;
 use beveloid_gear::fmi::FmuModel;
+use beveloid_gear::stepper::fmu::GearFmu;
 use common::*;
 use std::path::{Path, PathBuf};
 use std::process::Command;

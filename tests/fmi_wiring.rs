@@ -95,7 +95,8 @@ fn standstill_is_refused_in_the_nominal_speed_mode_and_accepted_in_the_drivetrai
 /// The documentation packed into the FMU states the per-call work budget the stepper enforces.
 #[test]
 fn the_packed_documentation_states_the_step_budget() {
-    use beveloid_gear::fmi::{docs, gear::GearFmu};
+    use beveloid_gear::fmi::docs;
+    use beveloid_gear::stepper::fmu::GearFmu;
     let html = docs::index_html::<GearFmu>();
     let budget = beveloid_gear::stepper::MAX_EVALUATIONS_PER_CALL;
     assert_eq!(

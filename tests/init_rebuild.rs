@@ -8,12 +8,13 @@
 //!   a fresh build (mesh samples over a whole cycle, initial outputs), and reuses the mesh exactly
 //!   when the parameter is not one the mesh reads.
 
-use beveloid_gear::fmi::gear::GearFmu;
 use beveloid_gear::fmi::instance::Instance;
 use beveloid_gear::fmi::logger::Logger;
+use beveloid_gear::fmi::variables::{Access, VarType};
 use beveloid_gear::params::Params;
+use beveloid_gear::stepper::fmu::GearFmu;
+use beveloid_gear::stepper::variables::{self, by_name, set_by_name};
 use beveloid_gear::stepper::Simulation;
-use beveloid_gear::variables::{self, by_name, set_by_name, Access, VarType};
 
 fn vr(name: &str) -> u32 {
     by_name(name).unwrap().0 as u32

@@ -5,6 +5,7 @@
 use beveloid_gear::dynamics::{GearPair, State, NDOF, NSTATE, THETA_G, THETA_P};
 use beveloid_gear::mesh::{self, Evaluation, HarmonicMesh, MeshExcitation, TabulatedMesh};
 use beveloid_gear::params::Params;
+use beveloid_gear::params::StiffnessModel;
 use beveloid_gear::stepper::Simulation;
 use std::f64::consts::TAU;
 
@@ -17,7 +18,7 @@ fn mesh_period(p: &Params) -> f64 {
 #[test]
 fn switched_off_mesh_physics_equals_the_harmonic_model() {
     let mut harmonic = Params::default();
-    harmonic.mesh.stiffness_model = 2;
+    harmonic.mesh.stiffness_model = StiffnessModel::Harmonic;
     harmonic.model.roughness = false;
     harmonic.model.friction = false;
     let mut tabulated = harmonic.clone();

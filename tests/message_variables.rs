@@ -9,14 +9,15 @@
 //! - every gear parameter at each end of its range (and just inside an open end) is given to the
 //!   model builder: every dotted name in each error message must be a variable.
 
-use beveloid_gear::fmi::gear::GearFmu;
-use beveloid_gear::fmi::motor::MotorFmu;
-use beveloid_gear::fmi::propeller::PropellerFmu;
-use beveloid_gear::fmi::shaft::ShaftFmu;
+use beveloid_gear::drivetrain::motor::MotorFmu;
+use beveloid_gear::drivetrain::propeller::PropellerFmu;
+use beveloid_gear::drivetrain::shaft::ShaftFmu;
+use beveloid_gear::fmi::variables::Access;
 use beveloid_gear::fmi::FmuModel;
 use beveloid_gear::params::Params;
+use beveloid_gear::stepper::fmu::GearFmu;
+use beveloid_gear::stepper::variables::{self};
 use beveloid_gear::stepper::{variable_names, Simulation};
-use beveloid_gear::variables::{self, Access};
 use std::collections::BTreeSet;
 use std::path::Path;
 

@@ -1,11 +1,12 @@
 //! The generated model description and variable table: committed copies are current, numbers
 //! round-trip exactly, references and indices are consistent.
 
-use beveloid_gear::fmi::gear::GearFmu;
 use beveloid_gear::fmi::model_description::{format_real, guid_of, model_description};
+use beveloid_gear::fmi::variables::{Access, Causality, VarType};
 use beveloid_gear::fmi::{docs, FmuModel};
 use beveloid_gear::params::Params;
-use beveloid_gear::variables::{variables, Access, Causality, VarType};
+use beveloid_gear::stepper::fmu::GearFmu;
+use beveloid_gear::stepper::variables::variables;
 use std::path::PathBuf;
 
 mod generated;
@@ -16,7 +17,10 @@ const REGENERATE: &str = "UPDATE_MODEL_DESCRIPTION=1 cargo test --test model_des
 #[test]
 fn committed_model_description_is_current() {
     generated::check_committed(
-        "model_description/modelDescription.xml",
+        &format!(
+            "{}/modelDescription.xml",
+            generated::model_folder(GearFmu::info().model_identifier)
+        ),
         &model_description::<GearFmu>(),
         REGENERATE,
     );
@@ -25,7 +29,10 @@ fn committed_model_description_is_current() {
 #[test]
 fn committed_variable_table_is_current() {
     generated::check_committed(
-        "model_description/variables.md",
+        &format!(
+            "{}/variables.md",
+            generated::model_folder(GearFmu::info().model_identifier)
+        ),
         &docs::variables_markdown::<GearFmu>(),
         REGENERATE,
     );

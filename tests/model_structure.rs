@@ -5,13 +5,14 @@
 //! generated XML lists them (1-based indices), every parameter being a known of
 //! `<InitialUnknowns>` too.
 
-use beveloid_gear::fmi::gear::GearFmu;
+use beveloid_gear::drivetrain::motor::MotorFmu;
+use beveloid_gear::drivetrain::propeller::PropellerFmu;
+use beveloid_gear::drivetrain::shaft::ShaftFmu;
 use beveloid_gear::fmi::model_description::model_description;
-use beveloid_gear::fmi::motor::MotorFmu;
-use beveloid_gear::fmi::propeller::PropellerFmu;
-use beveloid_gear::fmi::shaft::ShaftFmu;
+use beveloid_gear::fmi::variables::{Access, Causality, Variable};
 use beveloid_gear::fmi::FmuModel;
-use beveloid_gear::variables::{Access, Causality, Variable};
+use beveloid_gear::params::{DriveMode, StiffnessModel};
+use beveloid_gear::stepper::fmu::GearFmu;
 use std::collections::BTreeSet;
 
 type Var<M> = Variable<<M as FmuModel>::Params, <M as FmuModel>::Outputs>;
@@ -191,18 +192,18 @@ fn gear_outputs_depend_on_what_the_model_description_says() {
     // The cheap model in both drive modes, and the full default model.
     let configs: [fn(&mut Params); 4] = [
         |p| {
-            p.mesh.stiffness_model = 2;
+            p.mesh.stiffness_model = StiffnessModel::Harmonic;
             p.model.roughness = false;
             p.model.friction = false;
         },
         |p| {
-            p.mesh.stiffness_model = 2;
-            p.model.drive_mode = 2;
+            p.mesh.stiffness_model = StiffnessModel::Harmonic;
+            p.model.drive_mode = DriveMode::Drivetrain;
         },
         |_| {},
         // Unloaded: the teeth separate, so the contact state follows the input torques.
         |p| {
-            p.mesh.stiffness_model = 2;
+            p.mesh.stiffness_model = StiffnessModel::Harmonic;
             p.operating.drive_torque = 0.0;
             p.operating.load_torque = 0.0;
         },

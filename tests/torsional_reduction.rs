@@ -5,6 +5,7 @@
 
 use beveloid_gear::dynamics::{TorsionalPair, NDOF, NSTATE, THETA_G, THETA_P};
 use beveloid_gear::params::Params;
+use beveloid_gear::params::{DriveMode, StiffnessModel};
 use beveloid_gear::solver::OdeSystem;
 use beveloid_gear::stepper::Simulation;
 
@@ -20,9 +21,9 @@ fn torsional(configure: impl Fn(&mut Params)) -> Params {
 #[test]
 fn the_reduced_right_hand_side_is_the_full_one_on_the_torsional_states() {
     let cases: [fn(&mut Params); 3] = [
-        |p| p.mesh.stiffness_model = 2,
+        |p| p.mesh.stiffness_model = StiffnessModel::Harmonic,
         |_| {},
-        |p| p.model.drive_mode = 2,
+        |p| p.model.drive_mode = DriveMode::Drivetrain,
     ];
     for configure in cases {
         let sim = Simulation::new(torsional(configure)).unwrap();
@@ -84,7 +85,7 @@ fn a_snapshot_of_the_reduced_integrator_continues_bit_for_bit() {
 #[test]
 fn the_reduced_integration_converges_to_the_tight_solution() {
     let run = |rtol: f64| {
-        let mut p = torsional(|p| p.mesh.stiffness_model = 2);
+        let mut p = torsional(|p| p.mesh.stiffness_model = StiffnessModel::Harmonic);
         p.solver.rel_tol = rtol;
         p.solver.abs_tol = 1e-11 * rtol / 1e-7;
         let mut sim = Simulation::new(p).unwrap();

@@ -3,7 +3,7 @@
 
 #![no_main]
 
-use beveloid_gear::fmi::gear::GearFmu;
+use beveloid_gear::stepper::fmu::GearFmu;
 use beveloid_gear::fmi::instance::Instance;
 use beveloid_gear::fmi::logger::Logger;
 use beveloid_gear::fmi::state::FmuState;

@@ -2,8 +2,9 @@
 //! unit (`pinion.Ra=0.8um`, `operating.speed=2500rpm`), and linked names (`pinion.Ra,gear.Ra`)
 //! that a sweep sets together; unknown names get the nearest settable name as a suggestion.
 
+use crate::fmi::variables::{Access, VarType};
 use crate::params::Params;
-use crate::variables::{by_name, set_by_name, variables, Access, VarType, Variable};
+use crate::stepper::variables::{by_name, set_by_name, variables, Variable};
 
 /// Looks up a settable parameter or input by name; an unknown name is answered with the nearest
 /// settable names ("did you mean").

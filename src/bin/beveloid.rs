@@ -14,7 +14,7 @@ use beveloid_gear::analysis::{
     amplitude_spectrum, classify, export, linspace, simulate_gear, Axis, ClassifyOptions, Motion,
     SampleSpec, SweepOptions,
 };
-use beveloid_gear::params::Params;
+use beveloid_gear::params::{Params, StiffnessModel};
 use clap::{Args, Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::{IsTerminal, Write};
@@ -216,7 +216,7 @@ impl Common {
         for a in &self.set {
             apply_assignment(&mut p, a)?;
         }
-        beveloid_gear::variables::validate(&p).map_err(|e| e.to_string())?;
+        beveloid_gear::stepper::variables::validate(&p).map_err(|e| e.to_string())?;
         std::fs::create_dir_all(&self.out).map_err(|e| format!("{}: {e}", self.out.display()))?;
         Ok(p)
     }
@@ -272,8 +272,8 @@ fn operating_point(p: &Params, omit: &[String]) -> String {
         parts.push(format!("b₀ = {:.1} µm", p.mesh.backlash0 * 1e6));
     }
     let model = match p.mesh.stiffness_model {
-        1 => "potential-energy",
-        _ => "harmonic",
+        StiffnessModel::PotentialEnergy => "potential-energy",
+        StiffnessModel::Harmonic => "harmonic",
     };
     let on = |b: bool| if b { "on" } else { "off" };
     format!(

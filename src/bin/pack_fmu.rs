@@ -12,12 +12,12 @@
 //! The packed model description carries `generationDateAndTime` from `SOURCE_DATE_EPOCH`.
 //! Prints the path of each `.fmu` written.
 
-use beveloid_gear::fmi::gear::GearFmu;
-use beveloid_gear::fmi::motor::MotorFmu;
+use beveloid_gear::drivetrain::motor::MotorFmu;
+use beveloid_gear::drivetrain::propeller::PropellerFmu;
+use beveloid_gear::drivetrain::shaft::ShaftFmu;
 use beveloid_gear::fmi::pack::{self, Platform};
-use beveloid_gear::fmi::propeller::PropellerFmu;
-use beveloid_gear::fmi::shaft::ShaftFmu;
 use beveloid_gear::fmi::FmuModel;
+use beveloid_gear::stepper::fmu::GearFmu;
 use std::io;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;

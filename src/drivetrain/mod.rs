@@ -1,9 +1,9 @@
-//! Models that sit around the gear pair in a marine drivetrain co-simulation chain: an electric
-//! drive motor with a speed controller and a propeller load. Pure physics; the FMI layer wraps
-//! them as FMUs of their own.
+//! The FMUs that sit around the gear pair in a marine drivetrain co-simulation chain, one
+//! folder each: an electric drive motor with a speed controller ([`motor`], `drive_motor`), a
+//! propeller load ([`propeller`], `marine_propeller`) and a flexible shaft ([`shaft`],
+//! `flexible_shaft`). Each cdylib under `fmus/` exports one of them with
+//! [`export_fmi2!`](crate::export_fmi2).
 
-mod motor;
-mod propeller;
-
-pub use motor::{Motor, MotorParams};
-pub use propeller::{Propeller, PropellerParams};
+pub mod motor;
+pub mod propeller;
+pub mod shaft;

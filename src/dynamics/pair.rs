@@ -8,7 +8,7 @@ use super::{
 use crate::friction::ContactKinematics;
 use crate::geometry::DirectionCosines;
 use crate::mesh::{MeshExcitation, MeshSample, MAX_PAIRS};
-use crate::params::{GearParams, Params};
+use crate::params::{DriveMode, GearParams, Params};
 use crate::solver::OdeSystem;
 use std::f64::consts::TAU;
 
@@ -166,7 +166,7 @@ impl GearPair {
             mesh_damping,
             damping_in_contact_only: params.mesh.damping_in_contact_only,
             translational: params.model.translational_dofs,
-            drivetrain: params.model.drive_mode == 2,
+            drivetrain: params.model.drive_mode == DriveMode::Drivetrain,
             pinion_teeth: p.teeth as f64,
             speed_ratio: p.teeth as f64 / g.teeth as f64,
             nominal_speed: params.operating.speed,

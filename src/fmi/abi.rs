@@ -20,7 +20,7 @@ use super::mode::{self, Mode};
 use super::status::{Failure, FmiResult, Status};
 use super::types::*;
 use super::FmuModel;
-use crate::variables::{Causality, VarType};
+use crate::fmi::variables::{Causality, VarType};
 use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 

@@ -1,9 +1,9 @@
-//! The variable table as Markdown (README, `model_description/variables.md`) and HTML (the
+//! The variable table as Markdown (README, committed as `variables.md` beside each model) and HTML (the
 //! FMU's `documentation/index.html`), from the same table as the model description.
 
 use super::model_description::{causality, format_value, start_value, variability};
 use super::FmuModel;
-use crate::variables::Access;
+use crate::fmi::variables::Access;
 
 /// Header and rows: vr, name, type, causality, variability, unit (display unit), start,
 /// allowed range, description.
@@ -29,7 +29,7 @@ pub fn rows<M: FmuModel>() -> (Vec<&'static str>, Vec<Vec<String>>) {
                 (u, None) => u.to_string(),
             };
             let range = match v.access {
-                Access::Param { bounds, .. } if v.ty != crate::variables::VarType::Boolean => {
+                Access::Param { bounds, .. } if v.ty != crate::fmi::variables::VarType::Boolean => {
                     let (lo, hi) = (format_value(v, bounds.min), format_value(v, bounds.max));
                     let open = |o: bool, a: char, b: char| if o { a } else { b };
                     format!(
@@ -56,7 +56,7 @@ pub fn rows<M: FmuModel>() -> (Vec<&'static str>, Vec<Vec<String>>) {
     (header, rows)
 }
 
-/// The Markdown table (committed as `model_description/variables.md`).
+/// The Markdown table (committed as `variables.md` beside the model, e.g. `src/stepper/`).
 pub fn variables_markdown<M: FmuModel>() -> String {
     let (header, rows) = rows::<M>();
     let esc = |s: &str| s.replace('|', "\\|");

@@ -21,7 +21,7 @@ macro_rules! export_fmi2 {
             use $crate::fmi::abi;
             use $crate::fmi::signatures::*;
             use $crate::fmi::types::*;
-            use $crate::variables::VarType;
+            use $crate::fmi::variables::VarType;
             type M = $model;
 
             /// `fmi2GetTypesPlatform`.

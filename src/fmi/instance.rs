@@ -8,8 +8,8 @@ use super::state::FmuState;
 use super::status::{Failure, FmiResult, Status};
 use super::types::fmi2FMUstate;
 use super::FmuModel;
+use crate::fmi::variables::{Access, Causality, VarType, Variable};
 use crate::framing::fnv1a;
-use crate::variables::{Access, Causality, VarType, Variable};
 use std::sync::atomic::{AtomicU64, Ordering};
 
 const MAGIC: u64 = 0x464d_4932_494e_5354; // "FMI2INST"

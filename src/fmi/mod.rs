@@ -1,5 +1,6 @@
-//! The FMI 2.0 Co-Simulation layer: a thin, model-independent wrapper that turns any
-//! [`FmuModel`] into an FMU. It owns no physics.
+//! The FMI 2.0 Co-Simulation layer: a thin, model-free wrapper that turns any [`FmuModel`] into
+//! an FMU. It owns no physics and imports no model; the models implement [`FmuModel`] beside
+//! their physics (the gear pair in `stepper::fmu`, the drivetrain FMUs in `drivetrain::*`).
 //!
 //! - [`types`], [`signatures`]: the C types and the exported functions' types (checked against
 //!   `fmi_headers/` by `build.rs`);
@@ -9,36 +10,30 @@
 //!   table of allowed calls, what an instance and a saved state share, and FMU states with their
 //!   byte form;
 //! - [`logger`], [`status`]: the logger callback with its categories, status codes;
+//! - [`variables`]: the types of a model's variable table (the single source of its value
+//!   references, XML, get/set and validation);
 //! - [`model_description`], [`docs`], [`pack`]: `modelDescription.xml`, the variable table as
 //!   Markdown/HTML, and the `.fmu` packer;
-//! - [`gear`]: the gear pair as an [`FmuModel`] wrapping [`crate::stepper::Simulation`];
-//! - [`propeller`], [`motor`], [`shaft`]: the drivetrain FMUs around it (marine propeller load,
-//!   electric drive motor, flexible shaft), each exported by its own cdylib under `fmus/`;
-//!   [`plain_state`] is their FMU-state byte form.
+//! - [`plain_state`]: the FMU-state byte form of models whose state is plain serde data.
 
 pub mod abi;
 mod abi_state;
 pub mod docs;
 mod export_macro;
-#[cfg(feature = "export")]
-mod exports;
-pub mod gear;
 pub mod instance;
 pub mod logger;
 pub mod mode;
 pub mod model_description;
-pub mod motor;
 pub mod pack;
 pub mod plain_state;
-pub mod propeller;
 pub mod session;
-pub mod shaft;
 pub mod signatures;
 pub mod state;
 pub mod status;
 pub mod types;
+pub mod variables;
 
-use crate::variables::Variable;
+use variables::Variable;
 
 /// The experiment an importer runs by default (`<DefaultExperiment>`).
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -6,7 +6,7 @@
 
 use super::logger::CATEGORIES;
 use super::FmuModel;
-use crate::variables::{Access, Causality, Unit, VarType, Variable};
+use crate::fmi::variables::{Access, Causality, Unit, VarType, Variable};
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 use std::io;
@@ -335,7 +335,7 @@ fn write_variable<M: FmuModel>(
 }
 
 /// Outputs and InitialUnknowns: every output (index = 1-based position = vr + 1). Its
-/// dependencies are the inputs of its [`Feedthrough`](crate::variables::Feedthrough) (at communication points), and in
+/// dependencies are the inputs of its [`Feedthrough`](crate::fmi::variables::Feedthrough) (at communication points), and in
 /// initialization mode also every parameter (all are `initial="exact"` knowns there).
 fn write_structure<P, O>(w: &mut Writer<Vec<u8>>, vars: &[Variable<P, O>]) -> io::Result<()> {
     let index_of = |name: &str| {

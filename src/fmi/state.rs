@@ -11,8 +11,8 @@
 use super::mode::{self, Mode};
 use super::session::{Experiment, Session};
 use super::FmuModel;
+use crate::fmi::variables::Access;
 use crate::framing::{fnv1a, frame, unframe, FrameError};
-use crate::variables::Access;
 use std::cell::OnceCell;
 
 const MAGIC: &[u8; 8] = b"FMI2STAT";

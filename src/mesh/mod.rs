@@ -146,7 +146,9 @@ impl MeshExcitation {
 pub fn build(params: &crate::params::Params) -> Result<MeshExcitation, String> {
     let m = &params.mesh;
     let harmonic = HarmonicMesh::from_params(params);
-    let needs_geometry = m.stiffness_model == 1 || params.model.roughness || params.model.friction;
+    let needs_geometry = m.stiffness_model == crate::params::StiffnessModel::PotentialEnergy
+        || params.model.roughness
+        || params.model.friction;
     if needs_geometry {
         Ok(MeshExcitation::Tabulated(Box::new(TabulatedMesh::build(
             params, harmonic,

@@ -16,8 +16,8 @@
 //! backlash and the pair data are interpolated linearly.
 
 use super::{HarmonicMesh, MeshSample, PairSample, MAX_PAIRS};
-use crate::geometry::{GearSpec, PairSpec, RootFillet};
-use crate::params::{GearParams, Params};
+use crate::geometry::{GearSpec, PairSpec};
+use crate::params::{ContactModel, GearParams, Params, StiffnessModel};
 use crate::stiffness::{MeshCycleTable, StiffnessEvaluation};
 use crate::surface::{Phases, SurfaceSpec, SurfaceTables, ToothSurfaces};
 
@@ -91,11 +91,7 @@ fn gear_spec(params: &Params, g: &GearParams) -> GearSpec {
         bore_radius: g.bore_radius,
         young_modulus: g.young_modulus,
         poisson_ratio: g.poisson_ratio,
-        root_fillet: if m.root_fillet == 2 {
-            RootFillet::Trochoid
-        } else {
-            RootFillet::Straight
-        },
+        root_fillet: m.root_fillet,
     }
 }
 
@@ -178,7 +174,7 @@ impl TabulatedMesh {
                 Flanks::Tables(SurfaceTables::new(&surf, lo, hi, PROFILE_TOLERANCE, count))
             }
         };
-        let pointwise = params.surface.contact_model == 2;
+        let pointwise = params.surface.contact_model == ContactModel::Pointwise;
         // The slices at mid-face (z = 0): the middle one, or the two either side of it.
         let n_slices = geometry.slices.len();
         let mid_face: Vec<usize> = if n_slices % 2 == 1 {
@@ -250,7 +246,7 @@ impl TabulatedMesh {
         let ste_slopes = (0..resolution)
             .map(|i| 0.5 * (ste_at(i + 1) - ste_at(i + resolution - 1)) * resolution as f64)
             .collect();
-        let harmonic_stiffness = params.mesh.stiffness_model == 2;
+        let harmonic_stiffness = params.mesh.stiffness_model == StiffnessModel::Harmonic;
         let mean_stiffness = if harmonic_stiffness {
             harmonic.k_mean
         } else {

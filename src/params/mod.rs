@@ -3,6 +3,11 @@
 //! Field names follow the FMU's structured variable names (`pinion.teeth`, `mesh.normal_module`,
 //! ...). Every default and the reason for it is listed in the README.
 
+mod options;
+
+pub use options::{
+    code_serde, ContactModel, DriveMode, ModelOption, RootFillet, SolverMethod, StiffnessModel,
+};
 use serde::{Deserialize, Serialize};
 
 /// Parameters of one gear (pinion or gear) of the pair.
@@ -60,11 +65,13 @@ pub struct MeshParams {
     /// Mesh damping acts only while the teeth are in contact (true) or always (false).
     pub damping_in_contact_only: bool,
     /// Stiffness model: 1 potential energy (slice method), 2 harmonic series.
-    pub stiffness_model: i32,
+    #[serde(with = "code_serde")]
+    pub stiffness_model: StiffnessModel,
     /// Tooth root in the potential-energy stiffness (-): 1 straight cantilever of the base-circle
     /// width below the base circle (default), 2 the rack-generated trochoid fillet below the
     /// form circle.
-    pub root_fillet: i32,
+    #[serde(with = "code_serde")]
+    pub root_fillet: RootFillet,
     /// Mean mesh stiffness k_m of the harmonic model (N/m).
     pub k_mean: f64,
     /// Relative harmonic amplitudes [k₁, k₂, k₃] of k(t) = k_m(1 − Σ k_j cos(jω_m t)) (-).
@@ -119,7 +126,8 @@ pub struct SurfaceParams {
     /// stiffness-weighted mean over every contact line, default), 2 pointwise (the paper's
     /// e_n = Z_p(x) + Z_g(x): one W–M value per flank at the mid-face contact point of each tooth
     /// pair, pairs combined by pair stiffness).
-    pub contact_model: i32,
+    #[serde(with = "code_serde")]
+    pub contact_model: ContactModel,
 }
 
 /// Model switches.
@@ -134,7 +142,8 @@ pub struct ModelSwitches {
     pub translational_dofs: bool,
     /// Drive mode: 1 nominal speed (mesh phase from the nominal speed), 2 drivetrain (mesh phase
     /// from the pinion angle, speeds from the torques).
-    pub drive_mode: i32,
+    #[serde(with = "code_serde")]
+    pub drive_mode: DriveMode,
 }
 
 /// Integrator settings.
@@ -142,7 +151,8 @@ pub struct ModelSwitches {
 #[serde(default, deny_unknown_fields)]
 pub struct SolverParams {
     /// Method: 1 adaptive Dormand–Prince 5(4) with dense output, 2 fixed-step classical RK4.
-    pub method: i32,
+    #[serde(with = "code_serde")]
+    pub method: SolverMethod,
     /// Relative tolerance of the adaptive method (-).
     pub rel_tol: f64,
     /// Absolute tolerance on displacements (m); angles and rates are scaled from it.
@@ -226,8 +236,8 @@ impl Default for MeshParams {
             backlash0: 50e-6,
             damping_ratio: 0.07,
             damping_in_contact_only: false,
-            stiffness_model: 1,
-            root_fillet: 1,
+            stiffness_model: StiffnessModel::PotentialEnergy,
+            root_fillet: RootFillet::Straight,
             k_mean: 6e8,
             k_amp: [0.2, 0.05, 0.02],
             k_phase: [0.0; 3],
@@ -265,7 +275,7 @@ impl Default for SurfaceParams {
             calibrate_from_ra: true,
             cutoff_wavelength: 100e-6,
             seed: 0,
-            contact_model: 1,
+            contact_model: ContactModel::LineAverage,
         }
     }
 }
@@ -276,7 +286,7 @@ impl Default for ModelSwitches {
             friction: true,
             roughness: true,
             translational_dofs: true,
-            drive_mode: 1,
+            drive_mode: DriveMode::NominalSpeed,
         }
     }
 }
@@ -284,7 +294,7 @@ impl Default for ModelSwitches {
 impl Default for SolverParams {
     fn default() -> Self {
         Self {
-            method: 1,
+            method: SolverMethod::Dopri5,
             rel_tol: 1e-7,
             abs_tol: 1e-11,
             max_step: 5e-5,

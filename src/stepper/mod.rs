@@ -5,7 +5,11 @@
 //! its dense output, so communication points cost no extra steps; when an input changes, the
 //! integrator restarts from the interpolated state at the current time.
 
+#[cfg(feature = "export")]
+mod exports;
+pub mod fmu;
 mod snapshot;
+pub mod variables;
 
 pub use crate::framing::{fnv1a, frame, unframe};
 pub use snapshot::{Snapshot, SnapshotError};
@@ -16,17 +20,16 @@ use crate::dynamics::{
 };
 use crate::friction::{composite_roughness, XuKahraman, XuKahramanSpec};
 use crate::mesh::{self, HarmonicMesh, MeshExcitation};
-use crate::params::Params;
+use crate::params::{Params, SolverMethod};
 use crate::solver::{
     Active, Dopri5, Dopri5Options, Integrator, Restricted, Rk4, SolverError, Tolerances,
 };
-use crate::variables;
 
 /// Why a simulation could not be created or advanced.
 #[derive(Debug, Clone, PartialEq)]
 pub enum SimError {
     /// A parameter or input value was rejected.
-    Invalid(variables::ValueError),
+    Invalid(crate::fmi::variables::ValueError),
     /// The parameter set describes a gear pair that cannot be built (e.g. cannot mesh).
     Model(String),
     /// The integrator failed; the simulation stays at the last good time.
@@ -325,7 +328,7 @@ impl Simulation {
     /// with `model.translational_dofs` off, of the four torsional ones only.
     fn build_method(params: &Params, system: &GearPair, t0: f64, y0: State) -> Method {
         let torsional = !params.model.translational_dofs;
-        if params.solver.method == 2 {
+        if params.solver.method == SolverMethod::Rk4 {
             let h = params.solver.fixed_step;
             if torsional {
                 let view = Restricted::<Rk4<TORSIONAL_STATES>, NSTATE, TORSIONAL_STATES>::restrict;

@@ -603,7 +603,7 @@ fn trochoid_root_stiffens_the_pair() {
         p.mesh.root_fillet = root_fillet;
         crate::mesh::build(&p).unwrap().mean_stiffness()
     };
-    let (s, t) = (mean(1), mean(2));
+    let (s, t) = (mean(RootFillet::Straight), mean(RootFillet::Trochoid));
     println!(
         "default beveloid pair: mean mesh stiffness {:+.2} % (trochoid vs straight)",
         100.0 * (t / s - 1.0)

@@ -6,7 +6,7 @@
 
 use beveloid_gear::fmi::signatures::*;
 use beveloid_gear::fmi::types::*;
-use beveloid_gear::variables::by_name;
+use beveloid_gear::stepper::variables::by_name;
 use libloading::Library;
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::path::PathBuf;
@@ -151,7 +151,7 @@ impl Fmu {
 
 pub fn guid() -> String {
     use beveloid_gear::fmi::FmuModel;
-    beveloid_gear::fmi::gear::GearFmu::guid().to_string()
+    beveloid_gear::stepper::fmu::GearFmu::guid().to_string()
 }
 
 /// One logged message.
@@ -335,7 +335,8 @@ impl Inst<'_> {
 /// Every output value (vr order) read through the ABI: Reals with one fmi2GetReal, Integers with
 /// one fmi2GetInteger.
 pub fn abi_outputs(inst: &Inst) -> Vec<f64> {
-    use beveloid_gear::variables::{variables, Causality, VarType};
+    use beveloid_gear::fmi::variables::{Causality, VarType};
+    use beveloid_gear::stepper::variables::variables;
     let outs: Vec<(usize, VarType)> = variables()
         .iter()
         .enumerate()
@@ -366,7 +367,8 @@ pub fn abi_outputs(inst: &Inst) -> Vec<f64> {
 
 /// Every output value (vr order) of a simulation called directly.
 pub fn direct_outputs(sim: &beveloid_gear::stepper::Simulation) -> Vec<f64> {
-    use beveloid_gear::variables::{variables, Access};
+    use beveloid_gear::fmi::variables::Access;
+    use beveloid_gear::stepper::variables::variables;
     let o = sim.outputs();
     variables()
         .iter()

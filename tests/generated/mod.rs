@@ -9,6 +9,18 @@ use std::path::PathBuf;
 /// An element's name and attributes.
 pub type Element = (String, HashMap<String, String>);
 
+/// The folder of an FMU's code, where its generated `modelDescription.xml` and `variables.md`
+/// are committed beside it.
+pub fn model_folder(model_identifier: &str) -> &'static str {
+    match model_identifier {
+        "beveloid_gear" => "src/stepper",
+        "drive_motor" => "src/drivetrain/motor",
+        "marine_propeller" => "src/drivetrain/propeller",
+        "flexible_shaft" => "src/drivetrain/shaft",
+        other => panic!("no folder known for the FMU {other}"),
+    }
+}
+
 /// Compares a committed generated file with the generator's output, or rewrites it when
 /// `UPDATE_MODEL_DESCRIPTION=1`; `regenerate` is the command named in the failure message.
 pub fn check_committed(relative: &str, generated: &str, regenerate: &str) {
@@ -60,10 +72,10 @@ pub fn elements(xml: &str) -> Vec<Element> {
 /// bounds (an open bound of the table as the nearest admissible value: the XML's are inclusive),
 /// and the variable accepts both.
 pub fn assert_advertised_bounds<P, O>(
-    var: &beveloid_gear::variables::Variable<P, O>,
+    var: &beveloid_gear::fmi::variables::Variable<P, O>,
     advertised: (f64, f64),
 ) {
-    use beveloid_gear::variables::{Access, VarType};
+    use beveloid_gear::fmi::variables::{Access, VarType};
     let Access::Param { bounds, .. } = var.access else {
         panic!("{} has no bounds", var.name)
     };

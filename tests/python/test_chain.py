@@ -49,7 +49,8 @@ def test_validate_fmu_reports_nothing(stem):
     assert validate_fmu(fmu(stem)) == []
     md = read_model_description(fmu(stem))
     assert md.coSimulation.modelIdentifier == stem
-    committed = (ROOT / "model_description" / stem / "modelDescription.xml").read_text()
+    folder = {"marine_propeller": "propeller", "drive_motor": "motor", "flexible_shaft": "shaft"}
+    committed = (ROOT / "src" / "drivetrain" / folder[stem] / "modelDescription.xml").read_text()
     with zipfile.ZipFile(fmu(stem)) as z:
         packed = z.read("modelDescription.xml").decode()
         # The packed copy adds only generationDateAndTime (from SOURCE_DATE_EPOCH).

@@ -1,4 +1,4 @@
 //! The electric drive motor FMU (`modelIdentifier` `drive_motor`): the FMI 2.0 Co-Simulation functions of
-//! [`beveloid_gear::fmi::motor::MotorFmu`], exported by [`beveloid_gear::export_fmi2!`].
+//! [`beveloid_gear::drivetrain::motor::MotorFmu`], exported by [`beveloid_gear::export_fmi2!`].
 
-beveloid_gear::export_fmi2!(beveloid_gear::fmi::motor::MotorFmu);
+beveloid_gear::export_fmi2!(beveloid_gear::drivetrain::motor::MotorFmu);

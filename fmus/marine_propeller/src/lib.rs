@@ -1,4 +1,4 @@
 //! The marine propeller load FMU (`modelIdentifier` `marine_propeller`): the FMI 2.0 Co-Simulation functions of
-//! [`beveloid_gear::fmi::propeller::PropellerFmu`], exported by [`beveloid_gear::export_fmi2!`].
+//! [`beveloid_gear::drivetrain::propeller::PropellerFmu`], exported by [`beveloid_gear::export_fmi2!`].
 
-beveloid_gear::export_fmi2!(beveloid_gear::fmi::propeller::PropellerFmu);
+beveloid_gear::export_fmi2!(beveloid_gear::drivetrain::propeller::PropellerFmu);

@@ -6,14 +6,14 @@
 /// bounds, "description", field.path)`.
 macro_rules! real_param {
     ($p:ty, $o:ty, $cau:ident, $name:expr, $unit:ident, $disp:expr, $bounds:expr, $desc:expr, $($f:tt)+) => {
-        $crate::variables::Variable::<$p, $o> {
+        $crate::fmi::variables::Variable::<$p, $o> {
             name: $name,
             description: $desc,
-            ty: $crate::variables::VarType::Real,
-            causality: $crate::variables::Causality::$cau,
-            unit: $crate::variables::Unit::$unit,
+            ty: $crate::fmi::variables::VarType::Real,
+            causality: $crate::fmi::variables::Causality::$cau,
+            unit: $crate::fmi::variables::Unit::$unit,
             display_unit: $disp,
-            access: $crate::variables::Access::Param {
+            access: $crate::fmi::variables::Access::Param {
                 get: |p: &$p| p.$($f)+,
                 set: |p: &mut $p, v: f64| p.$($f)+ = v,
                 bounds: $bounds,
@@ -24,19 +24,19 @@ macro_rules! real_param {
 
 /// A Real output: `real_output!(P, O, "name", Unit, display, "description", field.path)` for
 /// a function of the state alone, `real_output!(P, O, feeds [inputs...], "name", ...)` for one
-/// computed with those inputs ([`Feedthrough::on`](crate::variables::Feedthrough::on)).
+/// computed with those inputs ([`Feedthrough::on`](crate::fmi::variables::Feedthrough::on)).
 macro_rules! real_output {
     ($p:ty, $o:ty, feeds [$($input:literal),*], $name:expr, $unit:ident, $disp:expr, $desc:expr, $($f:tt)+) => {
-        $crate::variables::Variable::<$p, $o> {
+        $crate::fmi::variables::Variable::<$p, $o> {
             name: $name,
             description: $desc,
-            ty: $crate::variables::VarType::Real,
-            causality: $crate::variables::Causality::Output,
-            unit: $crate::variables::Unit::$unit,
+            ty: $crate::fmi::variables::VarType::Real,
+            causality: $crate::fmi::variables::Causality::Output,
+            unit: $crate::fmi::variables::Unit::$unit,
             display_unit: $disp,
-            access: $crate::variables::Access::Output {
+            access: $crate::fmi::variables::Access::Output {
                 get: |o: &$o| o.$($f)+,
-                feedthrough: $crate::variables::Feedthrough::on(&[$($input),*]),
+                feedthrough: $crate::fmi::variables::Feedthrough::on(&[$($input),*]),
             },
         }
     };

@@ -35,84 +35,31 @@ impl Default for PropellerParams {
 }
 
 /// The propeller as a static map from shaft speed and ship speed to torque.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Propeller {
-    /// Parameters.
-    pub params: PropellerParams,
-}
-
-impl Propeller {
-    /// Checks the parameters (positive diameter and density, K_Q(0) > 0, 0 ≤ w < 1).
-    pub fn new(params: PropellerParams) -> Result<Self, String> {
-        let p = &params;
-        let checks = [
-            (
-                "propeller.diameter",
-                p.diameter,
-                p.diameter > 0.0 && p.diameter < 50.0,
-                "(0, 50)",
-            ),
-            (
-                "propeller.water_density",
-                p.water_density,
-                p.water_density > 0.0 && p.water_density < 2000.0,
-                "(0, 2000)",
-            ),
-            (
-                "propeller.kq0",
-                p.kq[0],
-                p.kq[0] > 0.0 && p.kq[0] < 1.0,
-                "(0, 1)",
-            ),
-            (
-                "propeller.wake_fraction",
-                p.wake_fraction,
-                (0.0..1.0).contains(&p.wake_fraction),
-                "[0, 1)",
-            ),
-            (
-                "ship.speed",
-                p.ship_speed,
-                p.ship_speed >= 0.0 && p.ship_speed < 100.0,
-                "[0, 100)",
-            ),
-        ];
-        for (name, v, ok, range) in checks {
-            if !(ok && v.is_finite()) {
-                return Err(format!("{name} = {v}: out of range, allowed {range}"));
-            }
-        }
-        if p.kq.iter().any(|k| !k.is_finite()) {
-            return Err("propeller.kq1/kq2 must be finite".into());
-        }
-        Ok(Self { params })
-    }
-
+impl PropellerParams {
     /// Torque coefficient K_Q(J), floored at 0 (no turbining in ahead running).
     pub fn kq(&self, j: f64) -> f64 {
-        let k = &self.params.kq;
+        let k = &self.kq;
         (k[0] + j * (k[1] + j * k[2])).max(0.0)
     }
 
     /// Advance ratio J = V_a/(|n| D) for shaft speed ω (rad/s); infinite at standstill.
     pub fn advance_ratio(&self, omega: f64, ship_speed: f64) -> f64 {
         let n = omega.abs() / TAU;
-        let va = ship_speed * (1.0 - self.params.wake_fraction);
+        let va = ship_speed * (1.0 - self.wake_fraction);
         if n == 0.0 {
             f64::INFINITY
         } else {
-            va / (n * self.params.diameter)
+            va / (n * self.diameter)
         }
     }
 
     /// Shaft torque Q = K_Q(J)·ρ·n²·D⁵ (N·m) absorbed at shaft speed ω (rad/s), with the sign of
     /// ω (it opposes the rotation).
     pub fn torque(&self, omega: f64, ship_speed: f64) -> f64 {
-        let p = &self.params;
         let n = omega / TAU;
         let j = self.advance_ratio(omega, ship_speed);
         let kq = if j.is_finite() { self.kq(j) } else { 0.0 };
-        kq * p.water_density * n * n.abs() * p.diameter.powi(5)
+        kq * self.water_density * n * n.abs() * self.diameter.powi(5)
     }
 }
 
@@ -122,7 +69,7 @@ mod tests {
 
     #[test]
     fn torque_follows_the_open_water_formula_by_hand() {
-        let prop = Propeller::new(PropellerParams::default()).unwrap();
+        let prop = PropellerParams::default();
         // 1600 rpm = 26.667 rev/s; V_a = 9 m/s; J = 9/(26.667·0.57) = 0.59211.
         let omega = 1600.0 * TAU / 60.0;
         let j = 9.0 / (1600.0 / 60.0 * 0.57);
@@ -138,15 +85,5 @@ mod tests {
         // Bollard pull (V_s = 0): K_Q(0).
         let bollard = 0.045 * 1025.0 * (1600.0f64 / 60.0).powi(2) * 0.57f64.powi(5);
         assert!((prop.torque(omega, 0.0) - bollard).abs() < 1e-9 * bollard);
-    }
-
-    #[test]
-    fn invalid_parameters_are_named() {
-        let p = PropellerParams {
-            diameter: -1.0,
-            ..PropellerParams::default()
-        };
-        let e = Propeller::new(p).unwrap_err();
-        assert!(e.contains("propeller.diameter = -1"), "{e}");
     }
 }

@@ -1,10 +1,9 @@
-//! The variable table of the flexible-shaft FMU ([`crate::fmi::shaft::ShaftFmu`]): the single
+//! The variable table of the flexible-shaft FMU ([`super::ShaftFmu`]): the single
 //! source of its value references, `modelDescription.xml`, get/set and documentation. The order
 //! of entries is the order of value references.
 
-use super::real_vars::{real_output, real_param};
-use super::{inline_table, Bounds, InlineTable, Variable};
-use crate::fmi::shaft::{ShaftFmuParams as P, ShaftOutputs as O};
+use super::fmu::{ShaftFmuParams as P, ShaftOutputs as O};
+use crate::fmi::variables::{inline_table, real_output, real_param, Bounds, InlineTable, Variable};
 
 /// The table, in value-reference order.
 pub fn variables() -> &'static [Variable<P, O>] {

@@ -1,11 +1,13 @@
-//! The gear pair as an [`FmuModel`]: a thin wrapper of [`Simulation`].
+//! The gear pair as an [`FmuModel`]: a thin wrapper of [`Simulation`], exported by this crate's
+//! cdylib (feature `export`). Its variables are [`super::variables`]; its generated model
+//! description is committed beside this file (`modelDescription.xml`, `variables.md`).
 
-use super::{model_description, DefaultExperiment, FmuModel, ModelInfo, StepError};
+use super::variables::{self, Variable};
+use super::{SimError, Simulation, Snapshot};
 use crate::dynamics::{Inputs, Outputs};
-use crate::params::Params;
+use crate::fmi::{model_description, DefaultExperiment, FmuModel, ModelInfo, StepError};
+use crate::params::{DriveMode, Params};
 use crate::solver::SolverError;
-use crate::stepper::{SimError, Simulation, Snapshot};
-use crate::variables::{self, Variable};
 
 /// The crossed beveloid gear-pair FMU.
 #[derive(Debug, Clone)]
@@ -187,7 +189,10 @@ impl FmuModel for GearFmu {
         let before = &self.sim.params().operating;
         let changed =
             (before.drive_torque, before.load_torque) != (inputs.drive_torque, inputs.load_torque);
-        let (speed, nominal) = (before.speed, self.sim.params().model.drive_mode == 1);
+        let (speed, nominal) = (
+            before.speed,
+            self.sim.params().model.drive_mode == DriveMode::NominalSpeed,
+        );
         self.sim.set_inputs(inputs).map_err(|e| e.to_string())?;
         if changed && nominal && !self.warned_nominal_inputs {
             self.warned_nominal_inputs = true;

@@ -1,28 +1,12 @@
-//! A torsionally flexible shaft as an [`FmuModel`]: a spring–damper (stiffness k, damping c)
-//! from the driving flange `a` to a lumped inertia J at the driven end `b` (propeller, entrained
-//! water, coupling and shaft mass lumped there). Its variables are in
-//! [`crate::variables::shaft`]; the cdylib that exports it is the workspace member
-//! `fmus/flexible_shaft`.
-//!
-//! Causality: **speed in, torque out** at flange `a` (it sits after an inertia-type component
-//! such as the gear pair, whose outputs are speeds), **torque in, speed out** at flange `b`
-//! (before a load such as the propeller). The two inertias of the shaft line are the gear's
-//! (at `a`) and J (at `b`): a shaft with both inertias inside would have the gear's causality
-//! (torques in, speeds out) and could not be connected to it.
-//!
-//! With φ = θ_a − θ_b the twist and ω_b the far-end speed:
-//!
-//! ```text
-//! φ' = ω_a − ω_b,   J ω_b' = T_s − T_b,   T_s = k φ + c (ω_a − ω_b)
-//! ```
-//!
-//! Inputs are held over a communication step, so the system is linear with constant forcing and
-//! each step is integrated exactly (2×2 matrix exponential about the equilibrium
-//! φ = T_b/k, ω_b = ω_a): the result does not depend on how the step is divided. The flange
-//! torque T_s depends directly on the input ω_a (damping term: direct feedthrough).
+//! The flexible shaft ([`super`]) as an [`FmuModel`]. Its variables are [`super::variables`];
+//! the cdylib that exports it is the workspace member `fmus/flexible_shaft`.
 
-use super::{model_description, plain_state, DefaultExperiment, FmuModel, ModelInfo, StepError};
-use crate::variables::{shaft, Variable};
+use super::physics::propagator;
+use super::variables;
+use crate::fmi::variables::{check_all, Variable};
+use crate::fmi::{
+    model_description, plain_state, DefaultExperiment, FmuModel, ModelInfo, StepError,
+};
 use serde::{Deserialize, Serialize};
 
 /// Parameters and inputs of the shaft FMU.
@@ -115,32 +99,6 @@ static INFO: ModelInfo = ModelInfo {
 const MAGIC: &[u8; 8] = b"BVSHAFT\0";
 const FORMAT_VERSION: u32 = 1;
 
-/// e^{At} for A = [[0, −1], [k/J, −c/J]], as rows: e^{st} [C(t) I + S(t) (A − s I)] with
-/// s = −c/2J and the eigenvalues s ± q (Cayley–Hamilton); the overdamped case is written with
-/// the two decaying exponentials so that nothing overflows.
-fn propagator(k: f64, c: f64, j: f64, t: f64) -> [[f64; 2]; 2] {
-    let s = -c / (2.0 * j);
-    let q2 = s * s - k / j;
-    let x = q2 * t * t;
-    // (e^{st} C, e^{st} S)
-    let (ec, es) = if x.abs() < 1e-8 {
-        let e = libm::exp(s * t);
-        (e * (1.0 + x / 2.0), e * t * (1.0 + x / 6.0))
-    } else if q2 > 0.0 {
-        let q = q2.sqrt();
-        let (e1, e2) = (libm::exp((s + q) * t), libm::exp((s - q) * t));
-        ((e1 + e2) / 2.0, (e1 - e2) / (2.0 * q))
-    } else {
-        let (w, e) = ((-q2).sqrt(), libm::exp(s * t));
-        (e * libm::cos(w * t), e * libm::sin(w * t) / w)
-    };
-    let a = [[-s, -1.0], [k / j, -c / j - s]];
-    [
-        [ec + es * a[0][0], es * a[0][1]],
-        [es * a[1][0], ec + es * a[1][1]],
-    ]
-}
-
 impl ShaftFmu {
     /// Twist φ (rad) and driven-end speed ω_b (rad/s).
     pub fn state(&self) -> (f64, f64) {
@@ -158,7 +116,7 @@ impl FmuModel for ShaftFmu {
     }
 
     fn variables() -> &'static [Variable<ShaftFmuParams, ShaftOutputs>] {
-        shaft::variables()
+        variables::variables()
     }
 
     fn guid() -> &'static str {
@@ -171,26 +129,10 @@ impl FmuModel for ShaftFmu {
         start_time: f64,
         _stop_time: Option<f64>,
     ) -> Result<Self, String> {
-        let p = &params;
-        let checks = [
-            ("shaft.stiffness", p.stiffness, p.stiffness > 0.0),
-            ("shaft.damping", p.damping, p.damping >= 0.0),
-            ("shaft.inertia", p.inertia, p.inertia > 0.0),
-            ("shaft.initial_speed", p.initial_speed, true),
-            ("shaft.initial_torque", p.initial_torque, true),
-            ("flange_a.speed", p.speed_a, true),
-            ("flange_b.torque", p.torque_b, true),
-        ];
-        for (name, v, ok) in checks {
-            if !(ok && v.is_finite()) {
-                return Err(format!(
-                    "{name} = {v}: out of range (stiffness, inertia > 0, damping >= 0, finite)"
-                ));
-            }
-        }
+        check_all(Self::variables(), &params).map_err(|e| e.to_string())?;
         Ok(Self {
-            twist: p.initial_torque / p.stiffness,
-            speed_b: p.initial_speed,
+            twist: params.initial_torque / params.stiffness,
+            speed_b: params.initial_speed,
             params,
             time: start_time,
         })

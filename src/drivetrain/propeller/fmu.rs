@@ -1,15 +1,18 @@
 //! The marine propeller load as an [`FmuModel`]: a static open-water map
-//! ([`crate::drivetrain::Propeller`]) from shaft speed and ship speed to shaft torque. Its
-//! variables are in [`crate::variables::propeller`]; the cdylib that exports it is the workspace
-//! member `fmus/marine_propeller`.
+//! ([`PropellerParams::torque`]) from shaft speed and ship speed to shaft torque. Its variables
+//! are [`super::variables`]; the cdylib that exports it is the workspace member
+//! `fmus/marine_propeller`.
 //!
 //! The torque is a direct function of the inputs (direct feedthrough): after `fmi2SetReal` of
 //! `shaft.speed`, `fmi2GetReal` of `shaft.torque` already gives the new value. There is no
 //! state besides the time.
 
-use super::{model_description, plain_state, DefaultExperiment, FmuModel, ModelInfo, StepError};
-use crate::drivetrain::{Propeller, PropellerParams};
-use crate::variables::{propeller, Variable};
+use super::physics::PropellerParams;
+use super::variables;
+use crate::fmi::variables::{check_all, Variable};
+use crate::fmi::{
+    model_description, plain_state, DefaultExperiment, FmuModel, ModelInfo, StepError,
+};
 use serde::{Deserialize, Serialize};
 
 /// Parameters and inputs of the propeller FMU.
@@ -47,7 +50,6 @@ pub struct PropellerOutputs {
 #[derive(Debug, Clone)]
 pub struct PropellerFmu {
     params: PropellerFmuParams,
-    propeller: Propeller,
     time: f64,
 }
 
@@ -87,13 +89,6 @@ static INFO: ModelInfo = ModelInfo {
 const MAGIC: &[u8; 8] = b"BVPROPS\0";
 const FORMAT_VERSION: u32 = 1;
 
-impl PropellerFmu {
-    /// The propeller model in use.
-    pub fn propeller(&self) -> &Propeller {
-        &self.propeller
-    }
-}
-
 impl FmuModel for PropellerFmu {
     type Params = PropellerFmuParams;
     type Outputs = PropellerOutputs;
@@ -104,7 +99,7 @@ impl FmuModel for PropellerFmu {
     }
 
     fn variables() -> &'static [Variable<PropellerFmuParams, PropellerOutputs>] {
-        propeller::variables()
+        variables::variables()
     }
 
     fn guid() -> &'static str {
@@ -117,16 +112,9 @@ impl FmuModel for PropellerFmu {
         start_time: f64,
         _stop_time: Option<f64>,
     ) -> Result<Self, String> {
-        let propeller = Propeller::new(params.propeller.clone())?;
-        if !params.shaft_speed.is_finite() {
-            return Err(format!(
-                "shaft.speed = {} must be finite",
-                params.shaft_speed
-            ));
-        }
+        check_all(Self::variables(), &params).map_err(|e| e.to_string())?;
         Ok(Self {
             params,
-            propeller,
             time: start_time,
         })
     }
@@ -138,21 +126,17 @@ impl FmuModel for PropellerFmu {
     fn set_inputs(&mut self, params: &PropellerFmuParams) -> Result<(), String> {
         self.params.shaft_speed = params.shaft_speed;
         self.params.propeller.ship_speed = params.propeller.ship_speed;
-        self.propeller.params.ship_speed = params.propeller.ship_speed;
         Ok(())
     }
 
     fn outputs(&self) -> PropellerOutputs {
         let (omega, vs) = (self.params.shaft_speed, self.params.propeller.ship_speed);
-        let j = self.propeller.advance_ratio(omega, vs);
-        let torque = self.propeller.torque(omega, vs);
+        let propeller = &self.params.propeller;
+        let j = propeller.advance_ratio(omega, vs);
+        let torque = propeller.torque(omega, vs);
         PropellerOutputs {
             torque,
-            kq: if j.is_finite() {
-                self.propeller.kq(j)
-            } else {
-                0.0
-            },
+            kq: if j.is_finite() { propeller.kq(j) } else { 0.0 },
             power: torque * omega,
         }
     }
@@ -220,5 +204,13 @@ mod tests {
         let restored = PropellerFmu::from_snapshot(&back).unwrap();
         assert_eq!(restored.outputs(), o);
         assert_eq!(restored.time(), 0.1);
+    }
+
+    #[test]
+    fn invalid_parameters_are_named() {
+        let mut p = PropellerFmuParams::default();
+        p.propeller.diameter = -1.0;
+        let e = PropellerFmu::exit_initialization(p, 0.0, None).unwrap_err();
+        assert!(e.contains("propeller.diameter = -1"), "{e}");
     }
 }

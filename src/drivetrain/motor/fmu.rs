@@ -1,16 +1,18 @@
 //! The electric drive motor as an [`FmuModel`]: PI speed controller, torque–speed limit and
-//! first-order torque response ([`crate::drivetrain::Motor`]). Its variables are in
-//! [`crate::variables::motor`]; the cdylib that exports it is the workspace member
-//! `fmus/drive_motor`.
+//! first-order torque response ([`MotorState`]). Its variables are [`super::variables`]; the
+//! cdylib that exports it is the workspace member `fmus/drive_motor`.
 //!
 //! The torque output is a state (no direct feedthrough from the inputs): it changes only in
 //! `fmi2DoStep`. Inputs are held over a communication step; the step is integrated in sub-steps
 //! of at most τ/20 so that the result does not depend on the communication step beyond the
 //! holding of the inputs.
 
-use super::{model_description, plain_state, DefaultExperiment, FmuModel, ModelInfo, StepError};
-use crate::drivetrain::{Motor, MotorParams};
-use crate::variables::{motor, Variable};
+use super::physics::{MotorParams, MotorState};
+use super::variables;
+use crate::fmi::variables::{check_all, Variable};
+use crate::fmi::{
+    model_description, plain_state, DefaultExperiment, FmuModel, ModelInfo, StepError,
+};
 use serde::{Deserialize, Serialize};
 
 /// Parameters and inputs of the motor FMU.
@@ -53,7 +55,7 @@ pub struct MotorOutputs {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct MotorFmu {
     params: MotorFmuParams,
-    motor: Motor,
+    state: MotorState,
     time: f64,
 }
 
@@ -82,12 +84,13 @@ static INFO: ModelInfo = ModelInfo {
 };
 
 const MAGIC: &[u8; 8] = b"BVMOTOR\0";
-const FORMAT_VERSION: u32 = 1;
+/// Version 2: the state no longer carries a second copy of the motor's parameters.
+const FORMAT_VERSION: u32 = 2;
 
 impl MotorFmu {
-    /// The motor model and its controller state.
-    pub fn motor(&self) -> &Motor {
-        &self.motor
+    /// The controller and torque-response state.
+    pub fn state(&self) -> &MotorState {
+        &self.state
     }
 }
 
@@ -105,7 +108,7 @@ impl FmuModel for MotorFmu {
     }
 
     fn variables() -> &'static [Variable<MotorFmuParams, MotorOutputs>] {
-        motor::variables()
+        variables::variables()
     }
 
     fn guid() -> &'static str {
@@ -118,23 +121,10 @@ impl FmuModel for MotorFmu {
         start_time: f64,
         _stop_time: Option<f64>,
     ) -> Result<Self, String> {
-        let mut motor = Motor::new(params.motor.clone())?;
-        for (name, v) in [
-            ("motor.initial_torque", params.initial_torque),
-            ("shaft.speed", params.shaft_speed),
-            ("speed.setpoint", params.motor.speed_setpoint),
-        ] {
-            if !v.is_finite() {
-                return Err(format!("{name} = {v} must be finite"));
-            }
-        }
-        motor.torque = params.initial_torque;
-        if params.motor.ki > 0.0 {
-            motor.integral = params.initial_torque / params.motor.ki;
-        }
+        check_all(Self::variables(), &params).map_err(|e| e.to_string())?;
         Ok(Self {
+            state: MotorState::holding(&params.motor, params.initial_torque),
             params,
-            motor,
             time: start_time,
         })
     }
@@ -146,17 +136,16 @@ impl FmuModel for MotorFmu {
     fn set_inputs(&mut self, params: &MotorFmuParams) -> Result<(), String> {
         self.params.shaft_speed = params.shaft_speed;
         self.params.motor.speed_setpoint = params.motor.speed_setpoint;
-        self.motor.params.speed_setpoint = params.motor.speed_setpoint;
         Ok(())
     }
 
     fn outputs(&self) -> MotorOutputs {
         let omega = self.params.shaft_speed;
         MotorOutputs {
-            torque: self.motor.torque,
-            torque_limit: self.motor.torque_limit(omega),
+            torque: self.state.torque,
+            torque_limit: self.params.motor.torque_limit(omega),
             speed_error: self.params.motor.speed_setpoint - omega,
-            power: self.motor.torque * omega,
+            power: self.state.torque * omega,
         }
     }
 
@@ -180,9 +169,9 @@ impl FmuModel for MotorFmu {
                      ({MAX_SUBSTEPS_PER_CALL} sub-steps); take shorter communication steps"
                 )));
             }
-            let (setpoint, omega) = (self.params.motor.speed_setpoint, self.params.shaft_speed);
+            let (motor, omega) = (&self.params.motor, self.params.shaft_speed);
             for _ in 0..n as u64 {
-                self.motor.step(h / n, setpoint, omega);
+                self.state.step(motor, h / n, motor.speed_setpoint, omega);
             }
         }
         self.time = t_end;
@@ -208,7 +197,7 @@ impl FmuModel for MotorFmu {
 
     fn snapshot_from_bytes(bytes: &[u8]) -> Result<MotorFmu, String> {
         let snap: MotorFmu = plain_state::from_bytes(MAGIC, FORMAT_VERSION, bytes)?;
-        Motor::new(snap.params.motor.clone())?;
+        check_all(Self::variables(), &snap.params).map_err(|e| e.to_string())?;
         Ok(snap)
     }
 }

@@ -1,19 +1,14 @@
-//! The one table of model variables: names, value references, types, causality, units, bounds
-//! and accessors. It is the single source of truth for the FMI value references, the generated
-//! `modelDescription.xml`, get/set dispatch, parameter validation and the README's variable table.
+//! The types of a model's variable table: names, value references, types, causality, units,
+//! bounds and accessors. A model's table (one per FMU, beside the model) is the single source of
+//! truth for its FMI value references, the generated `modelDescription.xml`, get/set dispatch,
+//! parameter validation and its documented variable list. Generic over the model's parameter set
+//! `P` and outputs `O`; nothing here knows a model.
 
-pub mod motor;
-pub mod propeller;
 mod real_vars;
-pub mod shaft;
-mod table;
 mod units;
 
-pub use table::variables;
+pub(crate) use real_vars::{real_output, real_param};
 pub use units::{DisplayUnit, Unit};
-
-use crate::dynamics::Outputs;
-use crate::params::Params;
 
 /// FMI base type of a variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -68,6 +63,15 @@ impl Bounds {
             max,
             min_open: true,
             max_open: false,
+        }
+    }
+    /// min ≤ v < max.
+    pub const fn below(min: f64, max: f64) -> Self {
+        Self {
+            min,
+            max,
+            min_open: false,
+            max_open: true,
         }
     }
     /// min < v < max.
@@ -135,9 +139,8 @@ fn next_up(x: f64) -> f64 {
 }
 
 /// How a variable's value is read and written. `P` is the parameter set and `O` the outputs of
-/// the model the variable belongs to (by default the gear pair's [`Params`] and [`Outputs`]; the
-/// FMI layer is generic over them so that other models can reuse it).
-pub enum Access<P = Params, O = Outputs> {
+/// the model the variable belongs to.
+pub enum Access<P, O> {
     /// A parameter or input stored in the parameter set.
     Param {
         /// Reads the value (integers and booleans as exact f64).
@@ -195,7 +198,7 @@ impl<P, O> Clone for Access<P, O> {
 impl<P, O> Copy for Access<P, O> {}
 
 /// One model variable.
-pub struct Variable<P = Params, O = Outputs> {
+pub struct Variable<P, O> {
     /// Structured FMI name, e.g. `pinion.teeth`.
     pub name: &'static str,
     /// One-line description with the physics symbol.
@@ -282,14 +285,22 @@ impl<P, O> Variable<P, O> {
     }
 }
 
-/// Looks a variable up by its structured name.
-pub fn by_name(name: &str) -> Option<(usize, &'static Variable)> {
-    variables().iter().enumerate().find(|(_, v)| v.name == name)
+/// Looks a variable up by its structured name in `table`: its value reference and entry.
+pub fn by_name<'a, P, O>(
+    table: &'a [Variable<P, O>],
+    name: &str,
+) -> Option<(usize, &'a Variable<P, O>)> {
+    table.iter().enumerate().find(|(_, v)| v.name == name)
 }
 
-/// Sets a parameter or input by name after checking it.
-pub fn set_by_name(params: &mut Params, name: &str, value: f64) -> Result<(), ValueError> {
-    let Some((_, var)) = by_name(name) else {
+/// Sets a parameter or input of `params` by name after checking it against `table`.
+pub fn set_by_name<P, O>(
+    table: &[Variable<P, O>],
+    params: &mut P,
+    name: &str,
+    value: f64,
+) -> Result<(), ValueError> {
+    let Some((_, var)) = by_name(table, name) else {
         return Err(ValueError {
             name: name.to_string(),
             value,
@@ -303,42 +314,27 @@ pub fn set_by_name(params: &mut Params, name: &str, value: f64) -> Result<(), Va
     Ok(())
 }
 
-/// Checks every parameter and input of a parameter set against the table, then the conditions
-/// that involve several parameters.
-pub fn validate(params: &Params) -> Result<(), ValueError> {
-    for var in variables() {
+/// Checks every parameter and input of `params` against its entry in `table` (type and
+/// bounds): the one validation of single values, for whatever way the values arrived (set
+/// through the FMI functions, a parameter file, a restored FMU state).
+pub fn check_all<P, O>(table: &[Variable<P, O>], params: &P) -> Result<(), ValueError> {
+    for var in table {
         if let Access::Param { get, .. } = var.access {
             var.check(get(params))?;
         }
     }
-    let k_sum: f64 = params.mesh.k_amp.iter().map(|k| k.abs()).sum();
-    if params.mesh.stiffness_model == 2 && k_sum >= 1.0 {
-        return Err(ValueError {
-            name: "mesh.k_amp1 + mesh.k_amp2 + mesh.k_amp3".into(),
-            value: k_sum,
-            reason: "the sum of |k_j| must stay below 1 so that k(t) > 0, allowed [0, 1)".into(),
-        });
-    }
-    if params.model.drive_mode == 1 && params.operating.speed == 0.0 {
-        // At standstill the nominal-speed mode has no mesh frequency and the sliding speed
-        // stays at zero, where friction switches sign every step: hours of wall time.
-        return Err(ValueError {
-            name: "operating.speed".into(),
-            value: 0.0,
-            reason: "the nominal-speed mode (model.drive_mode = 1) needs a speed above 0; to \
-                     start from rest use the drivetrain mode (model.drive_mode = 2)"
-                .into(),
-        });
-    }
     Ok(())
 }
+
+/// Most variables a model's table can hold inline ([`InlineTable`]).
+pub const CAPACITY: usize = 128;
 
 /// Keeps a model's variable table inline in static memory instead of on the heap, so that
 /// unloading the FMU library (`dlclose`, as fmpy does after every run) leaves no allocation
 /// behind: `static TABLE: InlineTable<P, O> = OnceLock::new(); inline_table(&TABLE, build)`.
-pub type InlineTable<P, O> = std::sync::OnceLock<([Variable<P, O>; table::CAPACITY], usize)>;
+pub type InlineTable<P, O> = std::sync::OnceLock<([Variable<P, O>; CAPACITY], usize)>;
 
-/// The table in `cell`, built by `build` on first use (at most `table::CAPACITY` variables).
+/// The table in `cell`, built by `build` on first use (at most `CAPACITY` variables).
 pub fn inline_table<P, O>(
     cell: &'static InlineTable<P, O>,
     build: impl FnOnce() -> Vec<Variable<P, O>>,
@@ -346,10 +342,10 @@ pub fn inline_table<P, O>(
     let (table, len) = cell.get_or_init(|| {
         let v = build();
         assert!(
-            !v.is_empty() && v.len() <= table::CAPACITY,
+            !v.is_empty() && v.len() <= CAPACITY,
             "raise variables::CAPACITY"
         );
-        let mut table = [v[0]; table::CAPACITY];
+        let mut table = [v[0]; CAPACITY];
         table[..v.len()].copy_from_slice(&v);
         (table, v.len())
     });

@@ -38,62 +38,42 @@ impl Default for MotorParams {
     }
 }
 
-/// The motor and its controller state.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Motor {
-    /// Parameters.
-    pub params: MotorParams,
+/// The controller and torque-response state of the motor (its parameters are a
+/// [`MotorParams`], passed to each call: stored once, in the FMU's parameter set).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct MotorState {
     /// Integral of the speed error ∫e dt (rad).
     pub integral: f64,
     /// Delivered torque T (N·m).
     pub torque: f64,
 }
 
-impl Motor {
-    /// Checks the parameters.
-    pub fn new(params: MotorParams) -> Result<Self, String> {
-        let p = &params;
-        let checks = [
-            ("motor.rated_torque", p.rated_torque, p.rated_torque > 0.0),
-            ("motor.rated_power", p.rated_power, p.rated_power > 0.0),
-            ("motor.kp", p.kp, p.kp >= 0.0),
-            ("motor.ki", p.ki, p.ki >= 0.0),
-            (
-                "motor.time_constant",
-                p.time_constant,
-                p.time_constant > 0.0,
-            ),
-        ];
-        for (name, v, ok) in checks {
-            if !(ok && v.is_finite()) {
-                return Err(format!(
-                    "{name} = {v}: out of range, allowed a finite value > 0 (gains >= 0)"
-                ));
-            }
-        }
-        Ok(Self {
-            params,
-            integral: 0.0,
-            torque: 0.0,
-        })
-    }
-
+impl MotorParams {
     /// Torque limit min(T_rated, P_rated/|ω|) at shaft speed ω (N·m).
     pub fn torque_limit(&self, omega: f64) -> f64 {
-        let p = &self.params;
-        if omega.abs() * p.rated_torque > p.rated_power {
-            p.rated_power / omega.abs()
+        if omega.abs() * self.rated_torque > self.rated_power {
+            self.rated_power / omega.abs()
         } else {
-            p.rated_torque
+            self.rated_torque
+        }
+    }
+}
+
+impl MotorState {
+    /// The state that delivers `torque` (N·m) at zero speed error: the integral at T/K_i, so
+    /// that the controller starts without a bump.
+    pub fn holding(p: &MotorParams, torque: f64) -> Self {
+        Self {
+            integral: if p.ki > 0.0 { torque / p.ki } else { 0.0 },
+            torque,
         }
     }
 
     /// Advances the controller and torque response by h (s) with set-point ω_ref and measured
     /// shaft speed ω (rad/s) held constant over the step.
-    pub fn step(&mut self, h: f64, setpoint: f64, omega: f64) {
-        let p = &self.params;
+    pub fn step(&mut self, p: &MotorParams, h: f64, setpoint: f64, omega: f64) {
         let e = setpoint - omega;
-        let limit = self.torque_limit(omega);
+        let limit = p.torque_limit(omega);
         let unclamped = p.kp * e + p.ki * (self.integral + e * h);
         // Conditional integration: do not integrate further into saturation.
         if unclamped.abs() <= limit || unclamped.signum() != e.signum() {
@@ -112,12 +92,13 @@ mod tests {
     /// set-point exactly (integral action), with the motor torque equal to c ω_ref.
     #[test]
     fn reaches_the_set_point_with_the_load_torque_by_hand() {
-        let mut m = Motor::new(MotorParams::default()).unwrap();
+        let p = MotorParams::default();
+        let mut m = MotorState::default();
         let (j, c, h) = (0.5, 3.0, 1e-4);
         let setpoint = 200.0;
         let mut omega = 0.0;
         for _ in 0..200_000 {
-            m.step(h, setpoint, omega);
+            m.step(&p, h, setpoint, omega);
             omega += h * (m.torque - c * omega) / j;
         }
         assert!((omega - setpoint).abs() < 1e-6 * setpoint, "speed {omega}");
@@ -130,9 +111,10 @@ mod tests {
 
     #[test]
     fn torque_is_limited_by_the_characteristic() {
-        let mut m = Motor::new(MotorParams::default()).unwrap();
+        let p = MotorParams::default();
+        let mut m = MotorState::default();
         for _ in 0..1000 {
-            m.step(1e-3, 1000.0, 300.0);
+            m.step(&p, 1e-3, 1000.0, 300.0);
         }
         let limit = 250e3 / 300.0;
         assert!(
@@ -140,6 +122,6 @@ mod tests {
             "torque {} vs {limit}",
             m.torque
         );
-        assert_eq!(m.torque_limit(10.0), 1200.0);
+        assert_eq!(p.torque_limit(10.0), 1200.0);
     }
 }

@@ -1,0 +1,13 @@
+//! The marine propeller load FMU (`marine_propeller`): the open-water map
+//! Q = K_Q(J)·ρ·n²·D⁵ from shaft speed and ship speed to shaft torque.
+//!
+//! One FMU, one folder: [`physics`] (parameters and the map), [`fmu`] (the
+//! [`FmuModel`](crate::fmi::FmuModel)), [`variables`] (its table); the generated
+//! `modelDescription.xml` and `variables.md` sit beside them.
+
+pub mod fmu;
+pub mod physics;
+pub mod variables;
+
+pub use fmu::{PropellerFmu, PropellerFmuParams, PropellerOutputs, PropellerSnapshot};
+pub use physics::PropellerParams;

@@ -1,0 +1,454 @@
+//! The variable table itself. The order of entries is the order of value references: appending
+//! keeps existing references; any change of the table changes the GUID.
+
+use super::Variable;
+use crate::dynamics::Outputs;
+use crate::fmi::variables::{inline_table, Access, Bounds, Causality, Feedthrough, InlineTable};
+use crate::fmi::variables::{Unit, VarType};
+use crate::params::StiffnessModel;
+use crate::params::{ContactModel, DriveMode, ModelOption, Params, RootFillet, SolverMethod};
+
+const DEG: f64 = std::f64::consts::PI / 180.0;
+
+/// The gear pair's outputs are functions of its state: no input changes them at a
+/// communication point. The initial state is the static deflection under the driving torque
+/// (`GearPair::initial_state`), so in initialization mode they depend on `drive.torque`.
+const STATE_OUTPUT: Feedthrough = Feedthrough {
+    step: &[],
+    initial: &["drive.torque"],
+};
+
+macro_rules! param {
+    ($ty:ident, $cau:ident, $name:expr, $unit:ident, $disp:expr, $bounds:expr, $desc:expr, $($f:tt)+) => {
+        Variable {
+            name: $name,
+            description: $desc,
+            ty: VarType::$ty,
+            causality: Causality::$cau,
+            unit: Unit::$unit,
+            display_unit: $disp,
+            access: Access::Param {
+                get: |p: &Params| p.$($f)+ as f64,
+                set: |p: &mut Params, v: f64| p.$($f)+ = v as _,
+                bounds: $bounds,
+            },
+        }
+    };
+}
+
+macro_rules! flag {
+    ($name:expr, $desc:expr, $($f:tt)+) => {
+        Variable {
+            name: $name,
+            description: $desc,
+            ty: VarType::Boolean,
+            causality: Causality::Parameter,
+            unit: Unit::One,
+            display_unit: None,
+            access: Access::Param {
+                get: |p: &Params| if p.$($f)+ { 1.0 } else { 0.0 },
+                set: |p: &mut Params, v: f64| p.$($f)+ = v != 0.0,
+                bounds: Bounds::closed(0.0, 1.0),
+            },
+        }
+    };
+}
+
+/// A model option ([`ModelOption`]): an Integer parameter holding the enum's code, bounded by its
+/// first and last code. The setter runs only on checked values, which always name a setting.
+macro_rules! option {
+    ($name:expr, $desc:expr, $option:ty, $($f:tt)+) => {
+        Variable {
+            name: $name,
+            description: $desc,
+            ty: VarType::Integer,
+            causality: Causality::Parameter,
+            unit: Unit::One,
+            display_unit: None,
+            access: Access::Param {
+                get: |p: &Params| f64::from(p.$($f)+.code()),
+                set: |p: &mut Params, v: f64| {
+                    if let Some(o) = <$option>::from_code(v as i32) {
+                        p.$($f)+ = o;
+                    }
+                },
+                bounds: Bounds::closed(1.0, <$option>::ALL.len() as f64),
+            },
+        }
+    };
+}
+
+macro_rules! output {
+    // A rate or speed: the static equilibrium the model starts from has the same rates and
+    // speeds whatever the input torques, so its initial value depends on parameters only.
+    (kinematic $ty:ident, $name:expr, $unit:ident, $disp:expr, $desc:expr, $($f:tt)+) => {
+        Variable {
+            access: Access::Output {
+                get: |o: &Outputs| o.$($f)+ as f64,
+                feedthrough: Feedthrough::NONE,
+            },
+            ..output!($ty, $name, $unit, $disp, $desc, $($f)+)
+        }
+    };
+    ($ty:ident, $name:expr, $unit:ident, $disp:expr, $desc:expr, $($f:tt)+) => {
+        Variable {
+            name: $name,
+            description: $desc,
+            ty: VarType::$ty,
+            causality: Causality::Output,
+            unit: Unit::$unit,
+            display_unit: $disp,
+            access: Access::Output {
+                get: |o: &Outputs| o.$($f)+ as f64,
+                feedthrough: STATE_OUTPUT,
+            },
+        }
+    };
+}
+
+macro_rules! gear_params {
+    ($g:ident, $prefix:literal) => {
+        vec![
+            param!(
+                Integer,
+                Parameter,
+                concat!($prefix, ".teeth"),
+                One,
+                None,
+                Bounds::closed(5.0, 500.0),
+                "Number of teeth N",
+                $g.teeth
+            ),
+            param!(
+                Real,
+                Parameter,
+                concat!($prefix, ".helix_angle"),
+                Radian,
+                Some("deg"),
+                Bounds::open(-45.0 * DEG, 45.0 * DEG),
+                "Helix angle beta at the pitch cylinder (sign = hand)",
+                $g.helix_angle
+            ),
+            param!(
+                Real,
+                Parameter,
+                concat!($prefix, ".cone_angle"),
+                Radian,
+                Some("deg"),
+                Bounds::open(-30.0 * DEG, 30.0 * DEG),
+                "Beveloid cone angle delta (sign = cone orientation)",
+                $g.cone_angle
+            ),
+            param!(
+                Real,
+                Parameter,
+                concat!($prefix, ".profile_shift"),
+                One,
+                None,
+                Bounds::closed(-1.0, 1.5),
+                "Profile shift coefficient x0 at mid face width",
+                $g.profile_shift
+            ),
+            param!(
+                Real,
+                Parameter,
+                concat!($prefix, ".mass"),
+                Kilogram,
+                None,
+                Bounds::above(0.0, 1e6),
+                "Lumped mass m",
+                $g.mass
+            ),
+            param!(
+                Real,
+                Parameter,
+                concat!($prefix, ".inertia"),
+                KilogramSquareMetre,
+                None,
+                Bounds::above(0.0, 1e6),
+                "Polar moment of inertia J",
+                $g.inertia
+            ),
+            param!(
+                Real,
+                Parameter,
+                concat!($prefix, ".bore_radius"),
+                Metre,
+                Some("mm"),
+                Bounds::closed(0.0, 10.0),
+                "Bore radius r_int (fillet-foundation stiffness)",
+                $g.bore_radius
+            ),
+            param!(
+                Real,
+                Parameter,
+                concat!($prefix, ".young_modulus"),
+                Pascal,
+                Some("GPa"),
+                Bounds::above(1e9, 1e13),
+                "Young's modulus E",
+                $g.young_modulus
+            ),
+            param!(
+                Real,
+                Parameter,
+                concat!($prefix, ".poisson_ratio"),
+                One,
+                None,
+                Bounds::open(0.0, 0.5),
+                "Poisson's ratio nu",
+                $g.poisson_ratio
+            ),
+            param!(
+                Real,
+                Parameter,
+                concat!($prefix, ".support_stiffness_x"),
+                NewtonPerMetre,
+                None,
+                Bounds::closed(0.0, 1e13),
+                "Bearing support stiffness k_x (radial, towards the mesh)",
+                $g.support_stiffness[0]
+            ),
+            param!(
+                Real,
+                Parameter,
+                concat!($prefix, ".support_stiffness_y"),
+                NewtonPerMetre,
+                None,
+                Bounds::closed(0.0, 1e13),
+                "Bearing support stiffness k_y (tangential)",
+                $g.support_stiffness[1]
+            ),
+            param!(
+                Real,
+                Parameter,
+                concat!($prefix, ".support_stiffness_z"),
+                NewtonPerMetre,
+                None,
+                Bounds::closed(0.0, 1e13),
+                "Bearing support stiffness k_z (axial)",
+                $g.support_stiffness[2]
+            ),
+            param!(
+                Real,
+                Parameter,
+                concat!($prefix, ".support_damping_x"),
+                NewtonSecondPerMetre,
+                None,
+                Bounds::closed(0.0, 1e9),
+                "Bearing support damping c_x",
+                $g.support_damping[0]
+            ),
+            param!(
+                Real,
+                Parameter,
+                concat!($prefix, ".support_damping_y"),
+                NewtonSecondPerMetre,
+                None,
+                Bounds::closed(0.0, 1e9),
+                "Bearing support damping c_y",
+                $g.support_damping[1]
+            ),
+            param!(
+                Real,
+                Parameter,
+                concat!($prefix, ".support_damping_z"),
+                NewtonSecondPerMetre,
+                None,
+                Bounds::closed(0.0, 1e9),
+                "Bearing support damping c_z",
+                $g.support_damping[2]
+            ),
+            param!(
+                Real,
+                Parameter,
+                concat!($prefix, ".Ra"),
+                Metre,
+                Some("um"),
+                Bounds::above(0.0, 50e-6),
+                "Arithmetic mean roughness Ra of the flanks",
+                $g.ra
+            ),
+            param!(
+                Real,
+                Parameter,
+                concat!($prefix, ".fractal_dimension"),
+                One,
+                None,
+                Bounds::open(1.0, 2.0),
+                "Fractal dimension D (used when surface.calibrate_from_ra is false)",
+                $g.fractal_dimension
+            ),
+            param!(
+                Real,
+                Parameter,
+                concat!($prefix, ".fractal_roughness"),
+                Metre,
+                None,
+                Bounds::above(0.0, 1e-3),
+                "Fractal roughness scale G (used when surface.calibrate_from_ra is false)",
+                $g.fractal_roughness
+            ),
+        ]
+    };
+}
+
+#[rustfmt::skip]
+fn model_params() -> Vec<Variable> {
+    vec![
+        param!(Real, Parameter, "mesh.normal_module", Metre, Some("mm"), Bounds::above(1e-4, 0.1), "Normal module m_n", mesh.normal_module),
+        param!(Real, Parameter, "mesh.normal_pressure_angle", Radian, Some("deg"), Bounds::open(5.0 * DEG, 40.0 * DEG), "Normal pressure angle alpha_n", mesh.normal_pressure_angle),
+        param!(Real, Parameter, "mesh.face_width", Metre, Some("mm"), Bounds::above(0.0, 2.0), "Face width of the contact b", mesh.face_width),
+        param!(Real, Parameter, "mesh.addendum_coefficient", One, None, Bounds::above(0.0, 2.0), "Addendum coefficient h_a*", mesh.addendum_coefficient),
+        param!(Real, Parameter, "mesh.tip_clearance_coefficient", One, None, Bounds::closed(0.0, 1.0), "Tip clearance coefficient c*", mesh.tip_clearance_coefficient),
+        param!(Real, Parameter, "mesh.backlash0", Metre, Some("um"), Bounds::closed(0.0, 1e-2), "Half backlash b0 along the mesh normal between the highest asperities", mesh.backlash0),
+        param!(Real, Parameter, "mesh.damping_ratio", One, None, Bounds::closed(0.0, 1.0), "Mesh damping ratio zeta_m (c_m = 2 zeta_m sqrt(k_mean m_e))", mesh.damping_ratio),
+        flag!("mesh.damping_in_contact_only", "Mesh damping acts only while the teeth are in contact", mesh.damping_in_contact_only),
+        option!("mesh.stiffness_model", "Mesh stiffness model: 1 potential energy (slice method), 2 harmonic series", StiffnessModel, mesh.stiffness_model),
+        param!(Real, Parameter, "mesh.k_mean", NewtonPerMetre, Some("N/um"), Bounds::above(0.0, 1e13), "Mean mesh stiffness k_m of the harmonic model", mesh.k_mean),
+        param!(Real, Parameter, "mesh.k_amp1", One, None, Bounds::open(-1.0, 1.0), "Relative 1st harmonic k_1 of k(t) = k_m(1 - sum k_j cos(j w_m t + phi_j))", mesh.k_amp[0]),
+        param!(Real, Parameter, "mesh.k_amp2", One, None, Bounds::open(-1.0, 1.0), "Relative 2nd harmonic k_2 of the harmonic stiffness", mesh.k_amp[1]),
+        param!(Real, Parameter, "mesh.k_amp3", One, None, Bounds::open(-1.0, 1.0), "Relative 3rd harmonic k_3 of the harmonic stiffness", mesh.k_amp[2]),
+        param!(Real, Parameter, "mesh.k_phase1", Radian, Some("deg"), Bounds::closed(-10.0, 10.0), "Phase phi_1 of the 1st stiffness harmonic", mesh.k_phase[0]),
+        param!(Real, Parameter, "mesh.k_phase2", Radian, Some("deg"), Bounds::closed(-10.0, 10.0), "Phase phi_2 of the 2nd stiffness harmonic", mesh.k_phase[1]),
+        param!(Real, Parameter, "mesh.k_phase3", Radian, Some("deg"), Bounds::closed(-10.0, 10.0), "Phase phi_3 of the 3rd stiffness harmonic", mesh.k_phase[2]),
+        param!(Real, Parameter, "mesh.ste_amplitude", Metre, Some("um"), Bounds::closed(0.0, 1e-3), "Amplitude e_a of the harmonic static transmission error e_a sin(w_m t + phi_e)", mesh.ste_amplitude),
+        param!(Real, Parameter, "mesh.ste_phase", Radian, Some("deg"), Bounds::closed(-10.0, 10.0), "Phase phi_e of the harmonic static transmission error", mesh.ste_phase),
+        param!(Integer, Parameter, "mesh.slices", One, None, Bounds::closed(1.0, 400.0), "Face-width slices of the potential-energy stiffness", mesh.slices),
+        param!(Integer, Parameter, "mesh.table_resolution", One, None, Bounds::closed(16.0, 262144.0), "Points per mesh cycle of the tabulated mesh data", mesh.table_resolution),
+        param!(Real, Parameter, "operating.speed", RadianPerSecond, Some("rpm"), Bounds::closed(0.0, 2e4), "Nominal pinion speed n (nominal-speed mode) or initial pinion speed (drivetrain mode)", operating.speed),
+        param!(Real, Parameter, "drive.torque_fluctuation", NewtonMetre, None, Bounds::closed(0.0, 1e7), "Amplitude T_pv of the once-per-revolution driving-torque fluctuation", operating.torque_fluctuation),
+        param!(Real, Parameter, "lubricant.viscosity", PascalSecond, Some("mPa.s"), Bounds::above(0.0, 10.0), "Absolute inlet viscosity nu_0 of the oil", lubricant.viscosity),
+        param!(Real, Parameter, "lubricant.friction_limit", One, None, Bounds::closed(0.0, 1.0), "Upper bound applied to the EHL friction coefficient mu", lubricant.friction_limit),
+        flag!("surface.calibrate_from_ra", "Derive D from Ra and calibrate G to Ra (else use D and G given)", surface.calibrate_from_ra),
+        param!(Real, Parameter, "surface.cutoff_wavelength", Metre, Some("um"), Bounds::above(0.0, 1e-2), "Shortest wavelength lambda_c of the Weierstrass-Mandelbrot sum", surface.cutoff_wavelength),
+        param!(Integer, Parameter, "surface.seed", One, None, Bounds::closed(0.0, 2147483647.0), "Seed of the random W-M phases (0: deterministic phases, the paper's form)", surface.seed),
+        flag!("model.friction", "Time-varying EHL friction on the flanks", model.friction),
+        flag!("model.roughness", "Fractal roughness in backlash and static transmission error", model.roughness),
+        flag!("model.translational_dofs", "Transverse and axial DOFs active (false: torsional only)", model.translational_dofs),
+        option!("model.drive_mode", "Drive mode: 1 nominal speed, 2 drivetrain (mesh phase from the pinion angle)", DriveMode, model.drive_mode),
+        option!("solver.method", "Integrator: 1 adaptive Dormand-Prince 5(4), 2 fixed-step RK4", SolverMethod, solver.method),
+        param!(Real, Parameter, "solver.rel_tol", One, None, Bounds::open(0.0, 1.0), "Relative tolerance of the adaptive integrator", solver.rel_tol),
+        param!(Real, Parameter, "solver.abs_tol", Metre, None, Bounds::above(0.0, 1.0), "Absolute tolerance on displacements (angles and rates scaled from it)", solver.abs_tol),
+        param!(Real, Parameter, "solver.max_step", Second, None, Bounds::above(0.0, 1.0), "Largest step of the adaptive integrator", solver.max_step),
+        param!(Real, Parameter, "solver.fixed_step", Second, None, Bounds::above(0.0, 1.0), "Step of the fixed-step RK4 integrator", solver.fixed_step),
+    ]
+}
+
+#[rustfmt::skip]
+fn inputs() -> Vec<Variable> {
+    vec![
+        param!(Real, Input, "drive.torque", NewtonMetre, None, Bounds::closed(-1e7, 1e7), "Mean driving torque T_pm on the pinion", operating.drive_torque),
+        param!(Real, Input, "load.torque", NewtonMetre, None, Bounds::closed(-1e7, 1e7), "Load torque T_g on the gear (opposes the driven rotation)", operating.load_torque),
+    ]
+}
+
+/// The outputs of one body; `$theta_initial` is the initial dependency of its torsional angle
+/// (the static equilibrium turns the pinion against the gear held at θ_g = 0).
+macro_rules! body_outputs {
+    ($b:ident, $prefix:literal, $theta_initial:expr) => {
+        vec![
+            output!(Real, concat!($prefix, ".x"), Metre, Some("um"), "Radial displacement x (towards the mesh)", $b.displacement[0]),
+            output!(Real, concat!($prefix, ".y"), Metre, Some("um"), "Tangential displacement y", $b.displacement[1]),
+            output!(Real, concat!($prefix, ".z"), Metre, Some("um"), "Axial displacement z", $b.displacement[2]),
+            Variable {
+                access: Access::Output { get: |o: &Outputs| o.$b.theta, feedthrough: $theta_initial },
+                ..output!(Real, concat!($prefix, ".theta"), Radian, None, "Torsional vibratory displacement theta (nominal-speed mode) or absolute angle (drivetrain mode)", $b.theta)
+            },
+            output!(kinematic Real, concat!($prefix, ".vx"), MetrePerSecond, None, "Radial velocity dx/dt", $b.velocity[0]),
+            output!(kinematic Real, concat!($prefix, ".vy"), MetrePerSecond, None, "Tangential velocity dy/dt", $b.velocity[1]),
+            output!(kinematic Real, concat!($prefix, ".vz"), MetrePerSecond, None, "Axial velocity dz/dt", $b.velocity[2]),
+            output!(kinematic Real, concat!($prefix, ".theta_rate"), RadianPerSecond, None, "Rate of theta", $b.theta_rate),
+            output!(kinematic Real, concat!($prefix, ".speed"), RadianPerSecond, Some("rpm"), "Absolute shaft speed", $b.speed),
+            output!(Real, concat!($prefix, ".bearing_force_x"), Newton, None, "Bearing force k_x x + c_x dx/dt", $b.bearing_force[0]),
+            output!(Real, concat!($prefix, ".bearing_force_y"), Newton, None, "Bearing force k_y y + c_y dy/dt", $b.bearing_force[1]),
+            output!(Real, concat!($prefix, ".bearing_force_z"), Newton, None, "Bearing force k_z z + c_z dz/dt", $b.bearing_force[2]),
+        ]
+    };
+}
+
+#[rustfmt::skip]
+fn outputs() -> Vec<Variable> {
+    let mut v = vec![
+        output!(Real, "mesh.dte", Metre, Some("um"), "Dynamic transmission error delta = V.q - e(t) along the mesh normal", mesh.dte),
+        output!(Real, "mesh.dte_rate", MetrePerSecond, None, "Rate of the dynamic transmission error", mesh.dte_rate),
+        output!(Real, "mesh.force", Newton, None, "Normal mesh force F_m = k f(delta) + c_m d(delta)/dt", mesh.force),
+        output!(Real, "mesh.stiffness", NewtonPerMetre, Some("N/um"), "Time-varying mesh stiffness k(t)", mesh.stiffness),
+        output!(Real, "mesh.ste", Metre, Some("um"), "Static transmission error e(t)", mesh.ste),
+        output!(Real, "mesh.backlash", Metre, Some("um"), "Coast-side clearance b_c(t): b0 plus the coast flanks' roughness gaps (half backlash of smooth flanks)", mesh.backlash),
+        output!(Integer, "mesh.contact", One, None, "Contact state: 1 drive flank, 0 separated, -1 coast flank", mesh.contact),
+        output!(Real, "mesh.friction_coefficient", One, None, "Load-weighted mean friction coefficient mu", mesh.friction_coefficient),
+        output!(Real, "mesh.friction_force", Newton, None, "Total friction force F_f = sum lambda_i mu_i F_i", mesh.friction_force),
+        output!(Real, "mesh.contact_position", Metre, Some("mm"), "Load-weighted contact position along the line of action from the pitch point", mesh.contact_position),
+        output!(Real, "mesh.phase", One, None, "Mesh phase in mesh cycles (fractional part)", mesh.phase),
+        output!(Real, "mesh.pair1.friction_coefficient", One, None, "Friction coefficient of the 1st tooth-pair slot", mesh.pair_friction[0]),
+        output!(Real, "mesh.pair2.friction_coefficient", One, None, "Friction coefficient of the 2nd tooth-pair slot", mesh.pair_friction[1]),
+        output!(Real, "mesh.pair3.friction_coefficient", One, None, "Friction coefficient of the 3rd tooth-pair slot", mesh.pair_friction[2]),
+    ];
+    v.extend(body_outputs!(pinion, "pinion", STATE_OUTPUT));
+    v.extend(body_outputs!(gear, "gear", Feedthrough::NONE));
+    v.push(Variable {
+        // Computed from the input torques: it follows them at once.
+        access: Access::Output {
+            get: |o: &Outputs| o.holding_torque,
+            feedthrough: Feedthrough::on(&["drive.torque", "load.torque"]),
+        },
+        ..output!(
+            Real,
+            "drive.holding_torque",
+            NewtonMetre,
+            None,
+            "Torque the speed-holding drive adds at the pinion in the nominal-speed mode (net torque imbalance, friction losses included; 0 in drivetrain mode)",
+            holding_torque
+        )
+    });
+    // Appended after the existing outputs so that their value references stay unchanged.
+    v.extend([
+        output!(Real, "mesh.deflection", Metre, Some("um"), "Elastic mesh deflection f(delta) that the stiffness multiplies: delta - delta_d in drive contact, delta - delta_c in coast contact, 0 in the dead zone", mesh.deflection),
+        Variable {
+            // b0 (a parameter): no input moves it, not even through the initial state.
+            access: Access::Output {
+                get: |o: &Outputs| o.mesh.drive_threshold,
+                feedthrough: Feedthrough::NONE,
+            },
+            ..output!(
+                Real,
+                "mesh.drive_threshold",
+                Metre,
+                Some("um"),
+                "Drive threshold delta_d = b0: drive-flank contact for delta > delta_d",
+                mesh.drive_threshold
+            )
+        },
+        output!(Real, "mesh.coast_threshold", Metre, Some("um"), "Coast threshold delta_c = -(b_c + e_r), e_r the drive flanks' roughness in the STE: coast-flank contact for delta < delta_c", mesh.coast_threshold),
+    ]);
+    v
+}
+
+/// Parameters added after the first release of the interface: appended after the outputs so that
+/// every earlier value reference stays unchanged.
+#[rustfmt::skip]
+fn appended_params() -> Vec<Variable> {
+    vec![
+        option!("surface.contact_model", "Flank heights at the contacts: 1 line average over the contact lines (stiffness-weighted), 2 pointwise (the paper's e_n = Z_p(x) + Z_g(x) at the mid-face contact point of each pair, pairs weighted by pair stiffness)", ContactModel, surface.contact_model),
+        option!("mesh.root_fillet", "Tooth root in the potential-energy stiffness: 1 straight cantilever of the base-circle width below the base circle, 2 rack-generated trochoid fillet below the form circle", RootFillet, mesh.root_fillet),
+    ]
+}
+
+/// Every variable, in value-reference order: parameters, inputs, outputs, then the parameters
+/// appended later (`appended_params`).
+///
+/// The table is kept inline in static memory, not on the heap: unloading the FMU library
+/// (`dlclose`, as fmpy does after every run) then leaves no allocation behind.
+pub fn variables() -> &'static [Variable] {
+    static TABLE: InlineTable<Params, Outputs> = InlineTable::new();
+    inline_table(&TABLE, || {
+        let mut v = gear_params!(pinion, "pinion");
+        v.extend(gear_params!(gear, "gear"));
+        v.extend(model_params());
+        v.extend(inputs());
+        v.extend(outputs());
+        v.extend(appended_params());
+        v
+    })
+}
