@@ -35,7 +35,9 @@ fn crate_paths(dir: &Path) -> Vec<(PathBuf, usize, String)> {
 }
 
 fn src(module: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("src").join(module)
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("src")
+        .join(module)
 }
 
 #[test]
@@ -52,13 +54,23 @@ fn the_fmi_layer_imports_no_model() {
 fn no_physics_module_imports_the_fmi_layer_or_a_model() {
     let above = ["fmi", "stepper", "drivetrain", "analysis", "export_fmi2"];
     for physics in [
-        "geometry", "stiffness", "surface", "friction", "mesh", "dynamics", "solver", "params",
+        "geometry",
+        "stiffness",
+        "surface",
+        "friction",
+        "mesh",
+        "dynamics",
+        "solver",
+        "params",
     ] {
         let bad: Vec<_> = crate_paths(&src(physics))
             .into_iter()
             .filter(|(_, _, m)| above.contains(&m.as_str()))
             .collect();
-        assert!(bad.is_empty(), "src/{physics} names a layer above it: {bad:?}");
+        assert!(
+            bad.is_empty(),
+            "src/{physics} names a layer above it: {bad:?}"
+        );
     }
 }
 
