@@ -101,7 +101,7 @@ fn the_packed_documentation_states_the_step_budget() {
     let budget = beveloid_gear::stepper::MAX_EVALUATIONS_PER_CALL;
     assert_eq!(
         budget, 20_000_000,
-        "update the user guide in src/fmi/gear.rs"
+        "update the user guide in src/stepper/fmu.rs"
     );
     assert!(
         html.contains("per-call budget of 2e7 evaluations"),

@@ -127,31 +127,31 @@ fn guid_is_a_hash_of_the_interface() {
     assert!(model_description::<GearFmu>().contains(&format!("guid=\"{guid}\"")));
 }
 
-const README_BEGIN: &str = "<!-- variables:begin (generated: do not edit) -->\n";
-const README_END: &str = "<!-- variables:end -->\n";
+const GUIDE_BEGIN: &str = "<!-- variables:begin (generated: do not edit) -->\n";
+const GUIDE_END: &str = "<!-- variables:end -->\n";
 
-/// The README carries the same variable table, between markers, generated from the same table.
+/// docs/fmu.md carries the same variable table, between markers, generated from the same table.
 #[test]
-fn readme_variable_table_is_current() {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("README.md");
-    let readme = std::fs::read_to_string(&path).unwrap();
+fn fmu_guide_variable_table_is_current() {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("docs/fmu.md");
+    let guide = std::fs::read_to_string(&path).unwrap();
     let markdown = docs::variables_markdown::<GearFmu>();
     // The generated page without its title: the table and its legend.
     let body = markdown
         .split_once('\n')
         .map(|(_, rest)| rest.trim_start())
         .unwrap_or("");
-    let block = format!("{README_BEGIN}{body}{README_END}");
-    let (Some(a), Some(b)) = (readme.find(README_BEGIN), readme.find(README_END)) else {
-        panic!("README.md lacks the variable-table markers");
+    let block = format!("{GUIDE_BEGIN}{body}{GUIDE_END}");
+    let (Some(a), Some(b)) = (guide.find(GUIDE_BEGIN), guide.find(GUIDE_END)) else {
+        panic!("docs/fmu.md lacks the variable-table markers");
     };
-    let current = &readme[a..b + README_END.len()];
+    let current = &guide[a..b + GUIDE_END.len()];
     if std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some() {
-        std::fs::write(&path, readme.replace(current, &block)).unwrap();
+        std::fs::write(&path, guide.replace(current, &block)).unwrap();
         return;
     }
     assert!(
         current == block,
-        "the README's variable table differs from the generator; regenerate it with `{REGENERATE}`"
+        "docs/fmu.md's variable table differs from the generator; regenerate it with `{REGENERATE}`"
     );
 }

@@ -26,7 +26,7 @@ const FMU_CODE: [&str; 12] = [
     "src/drivetrain",
     "src/params",
     "src/fmi",
-    "src/variables",
+    "src/framing.rs",
 ];
 
 fn platform_math_calls(code: &str) -> Vec<String> {
@@ -50,6 +50,10 @@ fn platform_math_calls(code: &str) -> Vec<String> {
 }
 
 fn rust_files(dir: &Path, out: &mut Vec<std::path::PathBuf>) {
+    if dir.is_file() {
+        out.push(dir.to_path_buf());
+        return;
+    }
     for entry in std::fs::read_dir(dir).unwrap() {
         let path = entry.unwrap().path();
         if path.is_dir() {

@@ -1,4 +1,4 @@
-//! The variable table as Markdown (README, committed as `variables.md` beside each model) and HTML (the
+//! The variable table as Markdown (committed as `variables.md` beside each model, and in docs/fmu.md) and HTML (the
 //! FMU's `documentation/index.html`), from the same table as the model description.
 
 use super::model_description::{causality, format_value, start_value, variability};
@@ -61,8 +61,8 @@ pub fn variables_markdown<M: FmuModel>() -> String {
     let (header, rows) = rows::<M>();
     let esc = |s: &str| s.replace('|', "\\|");
     let mut md = format!(
-        "# Variables of the {} FMU\n\nGenerated from the variable table (`src/variables/`); \
-         value reference = vr. Values in SI units; start values are the defaults.\n\n",
+        "# Variables of the {} FMU\n\nGenerated from the FMU's variable table (the file `variables.rs` or the \
+         folder `variables/` in the model's folder); value reference = vr. Values in SI units; start values are the defaults.\n\n",
         M::info().model_identifier
     );
     md += &format!("| {} |\n", header.join(" | "));

@@ -1,7 +1,7 @@
 //! The parameter set of the gear pair, in SI units, with its documented default and validation.
 //!
 //! Field names follow the FMU's structured variable names (`pinion.teeth`, `mesh.normal_module`,
-//! ...). Every default and the reason for it is listed in the README.
+//! ...). Every default and the reason for it is listed in docs/physics.md (Default parameter set).
 
 mod options;
 

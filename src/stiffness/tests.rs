@@ -567,7 +567,7 @@ fn trochoid_root_matches_a_numerically_cut_tooth() {
     }
 }
 
-/// How much the trochoid root moves the pair stiffness (printed for the README): single-pair
+/// How much the trochoid root moves the pair stiffness (printed for docs/physics.md): single-pair
 /// stiffness at the pitch point and mean mesh stiffness of spur pairs, trochoid vs straight.
 #[test]
 fn trochoid_root_stiffens_the_pair() {
