@@ -2,9 +2,10 @@
 //! the drivetrain FMUs' states): an 8-byte magic naming the kind of state, a format version, the
 //! payload length, the payload, and a checksum. Neither physics nor FMI: both use it.
 //!
-//! The checksum is FNV-1a-64, kept hand-written on purpose: it is also the GUID's and the
-//! instance tags' hash, a few lines, and not a cryptographic guarantee (corruption detection
-//! only).
+//! The checksum is CRC-64/XZ ([`checksum`], from the `crc` crate): a standard code that detects
+//! every burst error up to 64 bits, for corruption detection only (not a cryptographic
+//! guarantee). [`fnv1a`] stays as the identity hash of a GUID (bound into FMU states and
+//! instance tags), where no error-detection property is asked for.
 
 const HEADER: usize = 8 + 4 + 8;
 
@@ -43,7 +44,7 @@ impl std::fmt::Display for FrameError {
 impl std::error::Error for FrameError {}
 
 /// Frames a payload as plain bytes: an 8-byte magic naming the model, the format version (u32),
-/// the payload length (u64), the payload, and an FNV-1a-64 checksum of all preceding bytes
+/// the payload length (u64), the payload, and the [`checksum`] of all preceding bytes
 /// (little-endian). Shared by the gear's snapshots and the drivetrain FMUs' states.
 pub fn frame(magic: &[u8; 8], version: u32, payload: &[u8]) -> Vec<u8> {
     let mut out = Vec::with_capacity(HEADER + payload.len() + 8);
@@ -51,7 +52,7 @@ pub fn frame(magic: &[u8; 8], version: u32, payload: &[u8]) -> Vec<u8> {
     out.extend_from_slice(&version.to_le_bytes());
     out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
     out.extend_from_slice(payload);
-    let sum = fnv1a(&out);
+    let sum = checksum(&out);
     out.extend_from_slice(&sum.to_le_bytes());
     out
 }
@@ -85,13 +86,19 @@ pub fn unframe<'a>(magic: &[u8; 8], version: u32, bytes: &'a [u8]) -> Result<&'a
         return Err(FrameError::Truncated);
     }
     let end = end as usize;
-    if fnv1a(&bytes[..end]) != word(end..end + 8)? {
+    if checksum(&bytes[..end]) != word(end..end + 8)? {
         return Err(FrameError::Checksum);
     }
     Ok(&bytes[HEADER..end])
 }
 
-/// FNV-1a 64-bit hash.
+/// The frame checksum: CRC-64/XZ of `bytes`.
+pub fn checksum(bytes: &[u8]) -> u64 {
+    const CRC64: crc::Crc<u64> = crc::Crc::<u64>::new(&crc::CRC_64_XZ);
+    CRC64.checksum(bytes)
+}
+
+/// FNV-1a 64-bit hash (the identity hash of a GUID).
 pub fn fnv1a(bytes: &[u8]) -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
     for &b in bytes {
@@ -99,4 +106,26 @@ pub fn fnv1a(bytes: &[u8]) -> u64 {
         h = h.wrapping_mul(0x0000_0100_0000_01b3);
     }
     h
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The published check value of CRC-64/XZ (the CRC of "123456789").
+    #[test]
+    fn checksum_is_crc64_xz() {
+        assert_eq!(checksum(b"123456789"), 0x995d_c9bb_df19_39fa);
+    }
+
+    #[test]
+    fn a_flipped_bit_anywhere_is_caught() {
+        let framed = frame(b"TESTTEST", 7, b"payload bytes");
+        assert_eq!(unframe(b"TESTTEST", 7, &framed), Ok(&b"payload bytes"[..]));
+        for i in 0..framed.len() * 8 {
+            let mut bad = framed.clone();
+            bad[i / 8] ^= 1 << (i % 8);
+            assert!(unframe(b"TESTTEST", 7, &bad).is_err(), "bit {i}");
+        }
+    }
 }

@@ -8,7 +8,7 @@
 mod common;
 
 use beveloid_gear::fmi::types::*;
-use beveloid_gear::stepper::fnv1a;
+use beveloid_gear::framing::checksum;
 use beveloid_gear::stepper::variables::variables;
 use common::*;
 use proptest::prelude::*;
@@ -82,7 +82,7 @@ fn reframe(bytes: &mut Vec<u8>) {
             let mut inner = bytes[p..p + 12].to_vec();
             inner.extend_from_slice(&(json.len() as u64).to_le_bytes());
             inner.extend_from_slice(&json);
-            inner.extend_from_slice(&fnv1a(&inner).to_le_bytes());
+            inner.extend_from_slice(&checksum(&inner).to_le_bytes());
             bytes[p - 8..p].copy_from_slice(&(inner.len() as u64).to_le_bytes());
             let tail = (json_end + 8).min(bytes.len() - 8);
             bytes.splice(p..tail, inner);
@@ -94,7 +94,7 @@ fn reframe(bytes: &mut Vec<u8>) {
         let payload = (bytes.len() - 28) as u64;
         bytes[12..20].copy_from_slice(&payload.to_le_bytes());
         let end = bytes.len() - 8;
-        let sum = fnv1a(&bytes[..end]);
+        let sum = checksum(&bytes[..end]);
         bytes[end..].copy_from_slice(&sum.to_le_bytes());
     }
 }

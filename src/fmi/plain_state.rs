@@ -1,6 +1,6 @@
 //! The byte form of a small model's FMU state, shared by the drivetrain FMUs (propeller,
 //! motor): an 8-byte magic naming the model, a format version, the payload length, the payload
-//! (JSON with exactly round-tripping floats) and an FNV-1a-64 checksum of all preceding bytes —
+//! (JSON with exactly round-tripping floats) and a CRC-64 checksum of all preceding bytes —
 //! the layout of [`crate::framing::frame`], which the gear's snapshots use too.
 
 use crate::framing::{frame, unframe};

@@ -16,8 +16,8 @@ use crate::framing::{fnv1a, frame, unframe, FrameError};
 use std::cell::OnceCell;
 
 const MAGIC: &[u8; 8] = b"FMI2STAT";
-/// Version of the byte form (2: the shared [`frame`]).
-pub const FORMAT_VERSION: u32 = 2;
+/// Version of the byte form (2: the shared [`frame`]; 3: its CRC-64 checksum).
+pub const FORMAT_VERSION: u32 = 3;
 
 /// A saved instance state.
 pub struct FmuState<M: FmuModel> {

@@ -9,8 +9,8 @@ use crate::solver::{Dopri5, Rk4};
 use serde::{Deserialize, Serialize};
 
 const MAGIC: &[u8; 8] = b"BVGEARS\0";
-/// Version of the byte format; bumped whenever the layout changes.
-pub const FORMAT_VERSION: u32 = 1;
+/// Version of the byte format; bumped whenever the layout changes (2: the CRC-64 frame checksum).
+pub const FORMAT_VERSION: u32 = 2;
 
 /// Why bytes could not be turned back into a snapshot.
 #[derive(Debug, Clone, PartialEq)]

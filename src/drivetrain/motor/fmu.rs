@@ -84,8 +84,9 @@ static INFO: ModelInfo = ModelInfo {
 };
 
 const MAGIC: &[u8; 8] = b"BVMOTOR\0";
-/// Version 2: the state no longer carries a second copy of the motor's parameters.
-const FORMAT_VERSION: u32 = 2;
+/// Version 2: the state no longer carries a second copy of the motor's parameters; 3: the
+/// CRC-64 frame checksum.
+const FORMAT_VERSION: u32 = 3;
 
 impl MotorFmu {
     /// The controller and torque-response state.

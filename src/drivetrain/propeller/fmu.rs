@@ -87,7 +87,8 @@ static INFO: ModelInfo = ModelInfo {
 };
 
 const MAGIC: &[u8; 8] = b"BVPROPS\0";
-const FORMAT_VERSION: u32 = 1;
+/// Version 2: the CRC-64 frame checksum.
+const FORMAT_VERSION: u32 = 2;
 
 impl FmuModel for PropellerFmu {
     type Params = PropellerFmuParams;

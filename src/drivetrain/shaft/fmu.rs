@@ -97,7 +97,8 @@ static INFO: ModelInfo = ModelInfo {
 };
 
 const MAGIC: &[u8; 8] = b"BVSHAFT\0";
-const FORMAT_VERSION: u32 = 1;
+/// Version 2: the CRC-64 frame checksum.
+const FORMAT_VERSION: u32 = 2;
 
 impl ShaftFmu {
     /// Twist φ (rad) and driven-end speed ω_b (rad/s).
