@@ -42,7 +42,14 @@ fn src(module: &str) -> PathBuf {
 
 #[test]
 fn the_fmi_layer_imports_no_model() {
-    let allowed = ["fmi", "framing", "export_fmi2"];
+    // Besides itself: the byte framing, and its own macros (exported at the crate root).
+    let allowed = [
+        "fmi",
+        "framing",
+        "export_fmi2",
+        "fmu_guid",
+        "plain_state_snapshots",
+    ];
     let bad: Vec<_> = crate_paths(&src("fmi"))
         .into_iter()
         .filter(|(_, _, m)| !allowed.contains(&m.as_str()))
@@ -52,7 +59,15 @@ fn the_fmi_layer_imports_no_model() {
 
 #[test]
 fn no_physics_module_imports_the_fmi_layer_or_a_model() {
-    let above = ["fmi", "stepper", "drivetrain", "analysis", "export_fmi2"];
+    let above = [
+        "fmi",
+        "stepper",
+        "drivetrain",
+        "analysis",
+        "export_fmi2",
+        "fmu_guid",
+        "plain_state_snapshots",
+    ];
     for physics in [
         "geometry",
         "stiffness",

@@ -125,7 +125,8 @@ pub trait FmuModel: Sized + 'static {
     /// The variable table, in value-reference order.
     fn variables() -> &'static [Variable<Self::Params, Self::Outputs>];
     /// The model description's GUID: cache [`model_description::guid_of`] in a
-    /// [`model_description::GuidCell`] (a `OnceLock<String>` would be lost at `dlclose`).
+    /// [`model_description::GuidCell`] (a `OnceLock<String>` would be lost at `dlclose`);
+    /// [`fmu_guid!`](crate::fmu_guid) writes this method.
     fn guid() -> &'static str;
     /// Applies the tolerance of `fmi2SetupExperiment` to the parameters (default: ignored).
     fn apply_tolerance(_params: &mut Self::Params, _tolerance: f64) -> Result<(), String> {

@@ -135,6 +135,18 @@ impl GuidCell {
     }
 }
 
+/// [`FmuModel::guid`] for a model, cached in a [`GuidCell`]: `fmu_guid!();` inside the impl.
+#[macro_export]
+macro_rules! fmu_guid {
+    () => {
+        fn guid() -> &'static str {
+            static GUID: $crate::fmi::model_description::GuidCell =
+                $crate::fmi::model_description::GuidCell::new();
+            GUID.get($crate::fmi::model_description::guid_of::<Self>)
+        }
+    };
+}
+
 impl Default for GuidCell {
     fn default() -> Self {
         Self::new()

@@ -1,5 +1,5 @@
 //! The byte form of a small model's FMU state, shared by the drivetrain FMUs (propeller,
-//! motor): an 8-byte magic naming the model, a format version, the payload length, the payload
+//! motor, shaft): an 8-byte magic naming the model, a format version, the payload length, the payload
 //! (JSON with exactly round-tripping floats) and a CRC-64 checksum of all preceding bytes —
 //! the layout of [`crate::framing::frame`], which the gear's snapshots use too.
 
@@ -24,6 +24,43 @@ pub fn from_bytes<T: DeserializeOwned>(
 ) -> Result<T, String> {
     let payload = unframe(magic, version, bytes).map_err(|e| e.to_string())?;
     serde_json::from_slice(payload).map_err(|e| format!("serialized state is inconsistent: {e}"))
+}
+
+/// The snapshot half of an [`FmuModel`](crate::fmi::FmuModel) impl for a model whose whole
+/// state is itself as plain serde data (`type Snapshot = Self`): `plain_state_snapshots!(MAGIC,
+/// FORMAT_VERSION);` inside the impl writes `snapshot`, `restore`, `from_snapshot` and the
+/// byte form, and checks a parsed state's parameters against the model's table, as for values
+/// set through the FMI functions.
+#[macro_export]
+macro_rules! plain_state_snapshots {
+    ($magic:expr, $version:expr) => {
+        fn snapshot(&self) -> Self {
+            self.clone()
+        }
+
+        fn restore(&mut self, snapshot: &Self) -> Result<(), String> {
+            *self = snapshot.clone();
+            Ok(())
+        }
+
+        fn from_snapshot(snapshot: &Self) -> Result<Self, String> {
+            Ok(snapshot.clone())
+        }
+
+        fn snapshot_to_bytes(snapshot: &Self) -> Vec<u8> {
+            $crate::fmi::plain_state::to_bytes($magic, $version, snapshot)
+        }
+
+        fn snapshot_from_bytes(bytes: &[u8]) -> Result<Self, String> {
+            let snap: Self = $crate::fmi::plain_state::from_bytes($magic, $version, bytes)?;
+            $crate::fmi::variables::check_all(
+                <Self as $crate::fmi::FmuModel>::variables(),
+                <Self as $crate::fmi::FmuModel>::params(&snap),
+            )
+            .map_err(|e| e.to_string())?;
+            Ok(snap)
+        }
+    };
 }
 
 #[cfg(test)]

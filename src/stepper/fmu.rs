@@ -5,7 +5,7 @@
 use super::variables::{self, Variable};
 use super::{SimError, Simulation, Snapshot};
 use crate::dynamics::{Inputs, Outputs};
-use crate::fmi::{model_description, DefaultExperiment, FmuModel, ModelInfo, StepError};
+use crate::fmi::{DefaultExperiment, FmuModel, ModelInfo, StepError};
 use crate::params::{DriveMode, Params};
 use crate::solver::SolverError;
 
@@ -132,10 +132,7 @@ impl FmuModel for GearFmu {
         variables::variables()
     }
 
-    fn guid() -> &'static str {
-        static GUID: model_description::GuidCell = model_description::GuidCell::new();
-        GUID.get(model_description::guid_of::<Self>)
-    }
+    crate::fmu_guid!();
 
     /// The tolerance of `fmi2SetupExperiment` becomes `solver.rel_tol` (a later `fmi2SetReal`
     /// of `solver.rel_tol` overrides it).

@@ -10,9 +10,7 @@
 use super::physics::{MotorParams, MotorState};
 use super::variables;
 use crate::fmi::variables::{check_all, Variable};
-use crate::fmi::{
-    model_description, plain_state, DefaultExperiment, FmuModel, ModelInfo, StepError,
-};
+use crate::fmi::{DefaultExperiment, FmuModel, ModelInfo, StepError};
 use serde::{Deserialize, Serialize};
 
 /// Parameters and inputs of the motor FMU.
@@ -112,10 +110,7 @@ impl FmuModel for MotorFmu {
         variables::variables()
     }
 
-    fn guid() -> &'static str {
-        static GUID: model_description::GuidCell = model_description::GuidCell::new();
-        GUID.get(model_description::guid_of::<Self>)
-    }
+    crate::fmu_guid!();
 
     fn exit_initialization(
         params: MotorFmuParams,
@@ -179,28 +174,7 @@ impl FmuModel for MotorFmu {
         Ok(())
     }
 
-    fn snapshot(&self) -> MotorFmu {
-        self.clone()
-    }
-
-    fn restore(&mut self, snapshot: &MotorFmu) -> Result<(), String> {
-        *self = snapshot.clone();
-        Ok(())
-    }
-
-    fn from_snapshot(snapshot: &MotorFmu) -> Result<Self, String> {
-        Ok(snapshot.clone())
-    }
-
-    fn snapshot_to_bytes(snapshot: &MotorFmu) -> Vec<u8> {
-        plain_state::to_bytes(MAGIC, FORMAT_VERSION, snapshot)
-    }
-
-    fn snapshot_from_bytes(bytes: &[u8]) -> Result<MotorFmu, String> {
-        let snap: MotorFmu = plain_state::from_bytes(MAGIC, FORMAT_VERSION, bytes)?;
-        check_all(Self::variables(), &snap.params).map_err(|e| e.to_string())?;
-        Ok(snap)
-    }
+    crate::plain_state_snapshots!(MAGIC, FORMAT_VERSION);
 }
 
 #[cfg(test)]

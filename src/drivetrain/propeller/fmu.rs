@@ -10,9 +10,7 @@
 use super::physics::PropellerParams;
 use super::variables;
 use crate::fmi::variables::{check_all, Variable};
-use crate::fmi::{
-    model_description, plain_state, DefaultExperiment, FmuModel, ModelInfo, StepError,
-};
+use crate::fmi::{DefaultExperiment, FmuModel, ModelInfo, StepError};
 use serde::{Deserialize, Serialize};
 
 /// Parameters and inputs of the propeller FMU.
@@ -46,20 +44,12 @@ pub struct PropellerOutputs {
     pub power: f64,
 }
 
-/// The marine propeller FMU.
-#[derive(Debug, Clone)]
+/// The marine propeller FMU; its state (parameters with the current inputs, and the time) is
+/// itself.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PropellerFmu {
     params: PropellerFmuParams,
     time: f64,
-}
-
-/// The FMU state: parameters with the current inputs, and the time.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct PropellerSnapshot {
-    /// Parameters and inputs.
-    pub params: PropellerFmuParams,
-    /// Time (s).
-    pub time: f64,
 }
 
 static INFO: ModelInfo = ModelInfo {
@@ -93,7 +83,7 @@ const FORMAT_VERSION: u32 = 2;
 impl FmuModel for PropellerFmu {
     type Params = PropellerFmuParams;
     type Outputs = PropellerOutputs;
-    type Snapshot = PropellerSnapshot;
+    type Snapshot = PropellerFmu;
 
     fn info() -> &'static ModelInfo {
         &INFO
@@ -103,10 +93,7 @@ impl FmuModel for PropellerFmu {
         variables::variables()
     }
 
-    fn guid() -> &'static str {
-        static GUID: model_description::GuidCell = model_description::GuidCell::new();
-        GUID.get(model_description::guid_of::<Self>)
-    }
+    crate::fmu_guid!();
 
     fn exit_initialization(
         params: PropellerFmuParams,
@@ -151,29 +138,7 @@ impl FmuModel for PropellerFmu {
         Ok(())
     }
 
-    fn snapshot(&self) -> PropellerSnapshot {
-        PropellerSnapshot {
-            params: self.params.clone(),
-            time: self.time,
-        }
-    }
-
-    fn restore(&mut self, snapshot: &PropellerSnapshot) -> Result<(), String> {
-        *self = Self::from_snapshot(snapshot)?;
-        Ok(())
-    }
-
-    fn from_snapshot(snapshot: &PropellerSnapshot) -> Result<Self, String> {
-        Self::exit_initialization(snapshot.params.clone(), snapshot.time, None)
-    }
-
-    fn snapshot_to_bytes(snapshot: &PropellerSnapshot) -> Vec<u8> {
-        plain_state::to_bytes(MAGIC, FORMAT_VERSION, snapshot)
-    }
-
-    fn snapshot_from_bytes(bytes: &[u8]) -> Result<PropellerSnapshot, String> {
-        plain_state::from_bytes(MAGIC, FORMAT_VERSION, bytes)
-    }
+    crate::plain_state_snapshots!(MAGIC, FORMAT_VERSION);
 }
 
 #[cfg(test)]

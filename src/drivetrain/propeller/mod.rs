@@ -9,5 +9,5 @@ pub mod fmu;
 pub mod physics;
 pub mod variables;
 
-pub use fmu::{PropellerFmu, PropellerFmuParams, PropellerOutputs, PropellerSnapshot};
+pub use fmu::{PropellerFmu, PropellerFmuParams, PropellerOutputs};
 pub use physics::PropellerParams;

@@ -4,9 +4,7 @@
 use super::physics::propagator;
 use super::variables;
 use crate::fmi::variables::{check_all, Variable};
-use crate::fmi::{
-    model_description, plain_state, DefaultExperiment, FmuModel, ModelInfo, StepError,
-};
+use crate::fmi::{DefaultExperiment, FmuModel, ModelInfo, StepError};
 use serde::{Deserialize, Serialize};
 
 /// Parameters and inputs of the shaft FMU.
@@ -120,10 +118,7 @@ impl FmuModel for ShaftFmu {
         variables::variables()
     }
 
-    fn guid() -> &'static str {
-        static GUID: model_description::GuidCell = model_description::GuidCell::new();
-        GUID.get(model_description::guid_of::<Self>)
-    }
+    crate::fmu_guid!();
 
     fn exit_initialization(
         params: ShaftFmuParams,
@@ -181,28 +176,7 @@ impl FmuModel for ShaftFmu {
         Ok(())
     }
 
-    fn snapshot(&self) -> ShaftFmu {
-        self.clone()
-    }
-
-    fn restore(&mut self, snapshot: &ShaftFmu) -> Result<(), String> {
-        *self = snapshot.clone();
-        Ok(())
-    }
-
-    fn from_snapshot(snapshot: &ShaftFmu) -> Result<Self, String> {
-        Ok(snapshot.clone())
-    }
-
-    fn snapshot_to_bytes(snapshot: &ShaftFmu) -> Vec<u8> {
-        plain_state::to_bytes(MAGIC, FORMAT_VERSION, snapshot)
-    }
-
-    fn snapshot_from_bytes(bytes: &[u8]) -> Result<ShaftFmu, String> {
-        let snap: ShaftFmu = plain_state::from_bytes(MAGIC, FORMAT_VERSION, bytes)?;
-        Self::exit_initialization(snap.params.clone(), snap.time, None)?;
-        Ok(snap)
-    }
+    crate::plain_state_snapshots!(MAGIC, FORMAT_VERSION);
 }
 
 #[cfg(test)]
