@@ -1,65 +1,217 @@
-//! The generated model description and variable table: committed copies are current, numbers
-//! round-trip exactly, references and indices are consistent.
+//! The generated model descriptions and variable tables of every FMU of the crate (the gear
+//! pair, the marine propeller, the drive motor, the flexible shaft), by one generic round trip:
+//! the XML parses, every variable of the Rust table appears with its value reference, type,
+//! causality, variability, start, min, max and unit, bit for bit; Outputs and InitialUnknowns
+//! list exactly the outputs; every committed `modelDescription.xml` of the source folders (and
+//! the `variables.md` beside it) is the generator's output for one of the FMUs, in the folder of
+//! that FMU's code, and each FMU has one; the GUID is the hash of the interface, stable, and
+//! each FMU's own. Also: the gear pair's variable table in docs/fmu.md, and the connectors of
+//! the co-simulation chain.
 
+use beveloid_gear::drivetrain::motor::MotorFmu;
+use beveloid_gear::drivetrain::propeller::PropellerFmu;
+use beveloid_gear::drivetrain::shaft::ShaftFmu;
 use beveloid_gear::fmi::model_description::{format_real, guid_of, model_description};
-use beveloid_gear::fmi::variables::{Access, Causality, VarType};
+use beveloid_gear::fmi::variables::{Access, Causality, Unit, VarType};
 use beveloid_gear::fmi::{docs, FmuModel};
-use beveloid_gear::params::Params;
 use beveloid_gear::stepper::fmu::GearFmu;
-use beveloid_gear::stepper::variables::variables;
-use std::path::PathBuf;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
 
 mod generated;
-use generated::elements;
+use generated::{elements, Element};
 
 const REGENERATE: &str = "UPDATE_MODEL_DESCRIPTION=1 cargo test --test model_description";
 
-#[test]
-fn committed_model_description_is_current() {
+/// Runs a generic check for every FMU of the crate.
+macro_rules! every_fmu {
+    ($check:ident $(, $arg:expr)*) => {
+        $check::<GearFmu>($($arg),*);
+        $check::<PropellerFmu>($($arg),*);
+        $check::<MotorFmu>($($arg),*);
+        $check::<ShaftFmu>($($arg),*);
+    };
+}
+
+fn id<M: FmuModel>() -> &'static str {
+    M::info().model_identifier
+}
+
+/// The first element named `name` and its attributes.
+fn element<'a>(els: &'a [Element], name: &str) -> &'a std::collections::HashMap<String, String> {
+    &els.iter()
+        .find(|(n, _)| n == name)
+        .unwrap_or_else(|| panic!("no <{name}>"))
+        .1
+}
+
+/// Every committed `modelDescription.xml` in the source folders (`src/`, `fmus/`): its
+/// modelIdentifier -> its folder, relative to the repository root.
+fn committed_model_descriptions() -> BTreeMap<String, String> {
+    fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
+        for entry in std::fs::read_dir(dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                walk(&path, out);
+            } else if path
+                .file_name()
+                .is_some_and(|n| n == "modelDescription.xml")
+            {
+                out.push(path);
+            }
+        }
+    }
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let mut files = Vec::new();
+    for dir in ["src", "fmus"] {
+        walk(&root.join(dir), &mut files);
+    }
+    let mut found = BTreeMap::new();
+    for file in files {
+        let rel = file.parent().unwrap().strip_prefix(&root).unwrap();
+        let rel = rel
+            .components()
+            .map(|c| c.as_os_str().to_str().unwrap())
+            .collect::<Vec<_>>()
+            .join("/");
+        let xml = std::fs::read_to_string(&file).unwrap();
+        let id = element(&elements(&xml), "CoSimulation")["modelIdentifier"].clone();
+        if let Some(other) = found.insert(id.clone(), rel.clone()) {
+            panic!("{rel} and {other} both hold a model description of {id}");
+        }
+    }
+    found
+}
+
+/// The FMU's committed model description and variable table are the generator's, in the folder
+/// of its code, and no other folder holds one of it.
+fn check_committed_files<M: FmuModel>(found: &mut BTreeMap<String, String>) {
+    let dir = generated::model_folder(id::<M>());
+    let at = found.remove(id::<M>());
     generated::check_committed(
-        &format!(
-            "{}/modelDescription.xml",
-            generated::model_folder(GearFmu::info().model_identifier)
-        ),
-        &model_description::<GearFmu>(),
+        &format!("{dir}/modelDescription.xml"),
+        &model_description::<M>(),
         REGENERATE,
     );
+    generated::check_committed(
+        &format!("{dir}/variables.md"),
+        &docs::variables_markdown::<M>(),
+        REGENERATE,
+    );
+    if std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_none() {
+        assert_eq!(at.as_deref(), Some(dir), "{}", id::<M>());
+        // Stable: the GUID in the committed file is the one computed now.
+        let committed = std::fs::read_to_string(
+            PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("{dir}/modelDescription.xml")),
+        )
+        .unwrap();
+        assert_eq!(
+            element(&elements(&committed), "fmiModelDescription")["guid"],
+            M::guid(),
+            "{dir}"
+        );
+    }
 }
 
 #[test]
-fn committed_variable_table_is_current() {
-    generated::check_committed(
-        &format!(
-            "{}/variables.md",
-            generated::model_folder(GearFmu::info().model_identifier)
-        ),
-        &docs::variables_markdown::<GearFmu>(),
-        REGENERATE,
+fn every_committed_model_description_and_variable_table_is_current() {
+    let mut found = committed_model_descriptions();
+    every_fmu!(check_committed_files, &mut found);
+    assert!(
+        found.is_empty(),
+        "model descriptions of no FMU of the crate: {found:?}"
     );
 }
 
-#[test]
-fn variables_start_values_and_bounds_round_trip_exactly() {
-    let xml = model_description::<GearFmu>();
+/// Names, value references, types, causalities, variabilities, start values, bounds and units
+/// in the XML are those of the table, numbers bit for bit; Outputs and InitialUnknowns list
+/// exactly the outputs; every unit used is defined, with its display units' factors exact; the
+/// default parameter set builds a model.
+fn check_round_trip<M: FmuModel>() {
+    let fmu = id::<M>();
+    let xml = model_description::<M>();
     let els = elements(&xml);
-    let defaults = Params::default();
-    let scalars: Vec<_> = els.iter().filter(|(n, _)| n == "ScalarVariable").collect();
-    assert_eq!(scalars.len(), variables().len());
-    let typed: Vec<_> = els
+    let vars = M::variables();
+    let defaults = M::Params::default();
+    assert_eq!(element(&els, "CoSimulation")["modelIdentifier"], fmu);
+    assert_eq!(
+        element(&els, "fmiModelDescription")["modelName"],
+        M::info().model_name
+    );
+    let pairs: Vec<(&Element, &Element)> = els
         .windows(2)
         .filter(|w| w[0].0 == "ScalarVariable")
-        .map(|w| &w[1])
+        .map(|w| (&w[0], &w[1]))
         .collect();
-    for (vr, ((_, sv), (ty, attrs))) in scalars.iter().zip(typed).enumerate() {
-        let var = &variables()[vr];
-        assert_eq!(sv["name"], var.name);
-        assert_eq!(sv["valueReference"], vr.to_string());
+    assert_eq!(pairs.len(), vars.len(), "{fmu}");
+    assert_eq!(
+        els.iter().filter(|(n, _)| n == "ScalarVariable").count(),
+        vars.len(),
+        "{fmu}"
+    );
+    // Unit name -> its display units (name -> factor, offset).
+    let mut units: BTreeMap<&str, BTreeMap<&str, (f64, f64)>> = BTreeMap::new();
+    let mut unit = "";
+    for (name, a) in &els {
+        match name.as_str() {
+            "Unit" => {
+                unit = a["name"].as_str();
+                units.insert(unit, BTreeMap::new());
+            }
+            "DisplayUnit" => {
+                // FMI's defaults: factor 1, offset 0.
+                let number = |k: &str, default| a.get(k).map_or(default, |v| v.parse().unwrap());
+                let d = (number("factor", 1.0), number("offset", 0.0));
+                units.get_mut(unit).unwrap().insert(a["name"].as_str(), d);
+            }
+            _ => {}
+        }
+    }
+    for (vr, (((_, sv), (ty, attrs)), var)) in pairs.iter().zip(vars).enumerate() {
+        let what = format!("{fmu} {}", var.name);
+        assert_eq!(sv["name"], var.name, "{fmu} vr {vr}");
+        assert_eq!(sv["valueReference"], vr.to_string(), "{what}");
+        assert_eq!(sv["description"], var.description, "{what}");
         let expected_ty = match var.ty {
             VarType::Real => "Real",
             VarType::Integer => "Integer",
             VarType::Boolean => "Boolean",
         };
-        assert_eq!(ty, expected_ty, "{}", var.name);
+        assert_eq!(ty, expected_ty, "{what}");
+        let (causality, variability) = match (var.causality, var.ty) {
+            (Causality::Parameter, _) => ("parameter", "fixed"),
+            (Causality::Input, VarType::Real) => ("input", "continuous"),
+            (Causality::Input, _) => ("input", "discrete"),
+            (Causality::Output, VarType::Real) => ("output", "continuous"),
+            (Causality::Output, _) => ("output", "discrete"),
+        };
+        assert_eq!(sv["causality"], causality, "{what}");
+        assert_eq!(sv["variability"], variability, "{what}");
+        assert_eq!(
+            sv.get("initial").map(String::as_str),
+            (var.causality == Causality::Parameter).then_some("exact"),
+            "{what}"
+        );
+        // The unit: SI, defined in UnitDefinitions, with the display unit one of its own.
+        if var.ty == VarType::Real && var.unit != Unit::One {
+            assert_eq!(attrs["unit"], var.unit.name(), "{what}");
+            let defined = units
+                .get(var.unit.name())
+                .unwrap_or_else(|| panic!("{what}: unit {} undefined", var.unit.name()));
+            for d in var.unit.display_units() {
+                let (factor, offset) = defined[d.name];
+                assert_eq!(factor.to_bits(), d.factor.to_bits(), "{what}: {}", d.name);
+                assert_eq!(offset.to_bits(), d.offset.to_bits(), "{what}: {}", d.name);
+            }
+            assert_eq!(
+                attrs.get("displayUnit").map(String::as_str),
+                var.display_unit,
+                "{what}"
+            );
+        } else {
+            assert!(!attrs.contains_key("unit"), "{what}");
+            assert!(!attrs.contains_key("displayUnit"), "{what}");
+        }
         let parse = |key: &str| -> f64 {
             match attrs[key].as_str() {
                 "true" => 1.0,
@@ -68,26 +220,38 @@ fn variables_start_values_and_bounds_round_trip_exactly() {
             }
         };
         match var.access {
-            Access::Param { get, .. } => {
+            Access::Param { get, bounds, .. } => {
                 assert_eq!(
                     parse("start").to_bits(),
                     get(&defaults).to_bits(),
-                    "{}",
-                    var.name
+                    "{what} start"
                 );
-                if var.ty != VarType::Boolean {
+                assert!(bounds.contains(get(&defaults)), "{what} start");
+                if var.ty == VarType::Boolean {
+                    assert!(!attrs.contains_key("min") && !attrs.contains_key("max"));
+                } else {
                     generated::assert_advertised_bounds(var, (parse("min"), parse("max")));
                 }
             }
             Access::Output { .. } => {
-                assert!(!attrs.contains_key("start"), "{}", var.name);
-                assert_eq!(sv["causality"], "output");
+                assert_eq!(var.causality, Causality::Output, "{what}");
+                for key in ["start", "min", "max"] {
+                    assert!(!attrs.contains_key(key), "{what} {key}");
+                }
             }
         }
     }
+    // Every unit defined is used.
+    for name in units.keys() {
+        assert!(
+            vars.iter()
+                .any(|v| v.ty == VarType::Real && v.unit.name() == *name),
+            "{fmu}: unit {name} defined but unused"
+        );
+    }
     // Unknown indices are 1-based positions of outputs, listed in Outputs and InitialUnknowns.
-    let outputs: Vec<String> = (0..variables().len())
-        .filter(|&i| variables()[i].causality == Causality::Output)
+    let outputs: Vec<String> = (0..vars.len())
+        .filter(|&i| vars[i].causality == Causality::Output)
         .map(|i| (i + 1).to_string())
         .collect();
     let unknowns: Vec<String> = els
@@ -95,7 +259,15 @@ fn variables_start_values_and_bounds_round_trip_exactly() {
         .filter(|(n, _)| n == "Unknown")
         .map(|(_, a)| a["index"].clone())
         .collect();
-    assert_eq!(unknowns, [outputs.clone(), outputs].concat());
+    assert_eq!(unknowns, [outputs.clone(), outputs].concat(), "{fmu}");
+    // The default parameter set builds a model.
+    M::exit_initialization(defaults, 0.0, None)
+        .unwrap_or_else(|e| panic!("{fmu}: the default parameters: {e}"));
+}
+
+#[test]
+fn every_variable_round_trips_exactly() {
+    every_fmu!(check_round_trip);
 }
 
 #[test]
@@ -118,19 +290,46 @@ fn real_formatting_is_shortest_round_trip() {
     assert_eq!(format_real(1e-11), "1e-11");
 }
 
+/// The GUID is the hash of the interface, given in the XML, the same on every call.
+fn check_guid<M: FmuModel>() {
+    let guid = M::guid();
+    assert_eq!(guid, guid_of::<M>(), "{}", id::<M>());
+    assert_eq!(guid, M::guid());
+    assert_eq!(guid.len(), 38, "{guid}");
+    assert!(guid.starts_with('{') && guid.ends_with('}'), "{guid}");
+    assert!(model_description::<M>().contains(&format!("guid=\"{guid}\"")));
+}
+
 #[test]
-fn guid_is_a_hash_of_the_interface() {
-    let guid = GearFmu::guid();
-    assert_eq!(guid, guid_of::<GearFmu>());
-    assert_eq!(guid.len(), 38);
-    assert!(guid.starts_with('{') && guid.ends_with('}'));
-    assert!(model_description::<GearFmu>().contains(&format!("guid=\"{guid}\"")));
+fn guids_are_hashes_of_the_interface_and_each_fmu_has_its_own_identifier_and_guid() {
+    every_fmu!(check_guid);
+    let ids = [
+        (id::<GearFmu>(), GearFmu::guid()),
+        (id::<PropellerFmu>(), PropellerFmu::guid()),
+        (id::<MotorFmu>(), MotorFmu::guid()),
+        (id::<ShaftFmu>(), ShaftFmu::guid()),
+    ];
+    assert_eq!(
+        ids.map(|(id, _)| id),
+        [
+            "beveloid_gear",
+            "marine_propeller",
+            "drive_motor",
+            "flexible_shaft"
+        ]
+    );
+    for (i, a) in ids.iter().enumerate() {
+        for b in &ids[i + 1..] {
+            assert_ne!(a.1, b.1, "{} and {} share a GUID", a.0, b.0);
+        }
+    }
 }
 
 const GUIDE_BEGIN: &str = "<!-- variables:begin (generated: do not edit) -->\n";
 const GUIDE_END: &str = "<!-- variables:end -->\n";
 
-/// docs/fmu.md carries the same variable table, between markers, generated from the same table.
+/// docs/fmu.md carries the gear pair's variable table, between markers, generated from the same
+/// table.
 #[test]
 fn fmu_guide_variable_table_is_current() {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("docs/fmu.md");
@@ -154,4 +353,30 @@ fn fmu_guide_variable_table_is_current() {
         current == block,
         "docs/fmu.md's variable table differs from the generator; regenerate it with `{REGENERATE}`"
     );
+}
+
+/// The chain's connectors exist with the causalities and units the chain needs.
+#[test]
+fn chain_connectors_match() {
+    fn find<M: FmuModel>(name: &str) -> (Causality, &'static str) {
+        let v = M::variables()
+            .iter()
+            .find(|v| v.name == name)
+            .unwrap_or_else(|| panic!("{} has no {name}", id::<M>()));
+        (v.causality, v.unit.name())
+    }
+    use Causality::{Input, Output};
+    assert_eq!(find::<MotorFmu>("motor.torque"), (Output, "N.m"));
+    assert_eq!(find::<GearFmu>("drive.torque"), (Input, "N.m"));
+    assert_eq!(find::<GearFmu>("pinion.speed"), (Output, "rad/s"));
+    assert_eq!(find::<MotorFmu>("shaft.speed"), (Input, "rad/s"));
+    assert_eq!(find::<GearFmu>("gear.speed"), (Output, "rad/s"));
+    assert_eq!(find::<PropellerFmu>("shaft.speed"), (Input, "rad/s"));
+    assert_eq!(find::<PropellerFmu>("shaft.torque"), (Output, "N.m"));
+    assert_eq!(find::<GearFmu>("load.torque"), (Input, "N.m"));
+    // With the flexible shaft between the gear and the propeller.
+    assert_eq!(find::<ShaftFmu>("flange_a.speed"), (Input, "rad/s"));
+    assert_eq!(find::<ShaftFmu>("flange_a.torque"), (Output, "N.m"));
+    assert_eq!(find::<ShaftFmu>("flange_b.speed"), (Output, "rad/s"));
+    assert_eq!(find::<ShaftFmu>("flange_b.torque"), (Input, "N.m"));
 }
