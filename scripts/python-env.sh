@@ -2,7 +2,8 @@
 # Creates (or brings up to date) the project's Python test environment in
 # .venv at the repository root, with the exact versions pinned in
 # scripts/requirements-test.txt (fmpy, numpy, scipy, pytest, lxml, libcosimpy,
-# matplotlib, ...).
+# matplotlib, ...), with python/ (the beveloid_chain package of the co-simulation chain)
+# on its path through a .pth file.
 #
 #   scripts/python-env.sh            # prints the venv's python on stdout
 #   PY="$(scripts/python-env.sh)"    # progress goes to stderr
@@ -45,12 +46,22 @@ PY
 
 check_imports() { # $1 = python; quiet unless it fails
     "$1" -c 'import fmpy, fmpy.validation, numpy, scipy, pytest, lxml.etree, matplotlib, pyssp_standard
-from libcosimpy._internal import libcosimc; libcosimc()' 2>/dev/null
+from libcosimpy._internal import libcosimc; libcosimc()
+import beveloid_chain' 2>/dev/null
+}
+
+# The project's own Python package, python/beveloid_chain: importable from the source tree
+# through a .pth file in the venv's site-packages (nothing to build or download; rewritten on
+# every run, so a moved checkout is followed).
+link_package() { # $1 = the venv's python
+    local site
+    site="$("$1" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')" || return 1
+    printf '%s\n' "$root/python" >"$site/beveloid_chain.pth"
 }
 
 # --- fast path: nothing to do ------------------------------------------------
 if [ -x "$vpy" ] && [ -f "$stamp" ] && want="$(stamp_of "$vpy" 2>/dev/null)" \
-        && [ "$want" = "$(cat "$stamp")" ] && check_imports "$vpy"; then
+        && [ "$want" = "$(cat "$stamp")" ] && link_package "$vpy" && check_imports "$vpy"; then
     log "up to date ($venv)"
     printf '%s\n' "$vpy"
     exit 0
@@ -131,6 +142,7 @@ log "installing scripts/requirements-test.txt"
 "$vpy" -m pip install --disable-pip-version-check --no-input --prefer-binary -q -r "$req" >&2 \
     || die "pip could not install scripts/requirements-test.txt (see above)"
 "$vpy" -m pip check >&2 || die "inconsistent packages in $venv (pip check)"
+link_package "$vpy" || die "could not put $root/python on the venv's path"
 
 # libcosimpy's bundled libcosimc.so links the system's libstdc++ and libatomic: install them
 # (Debian/Ubuntu, as root or with password-less sudo) when the library does not load.
@@ -150,7 +162,7 @@ if ! load_libcosimc; then
     fi
     load_libcosimc || die "libcosimpy's libcosimc.so does not load (needs libstdc++6 and libatomic1)"
 fi
-check_imports "$vpy" || { "$vpy" -c 'import fmpy, fmpy.validation, numpy, scipy, pytest, lxml.etree, matplotlib, pyssp_standard, libcosimpy' >&2 || true; die "the venv cannot import the test packages"; }
+check_imports "$vpy" || { "$vpy" -c 'import fmpy, fmpy.validation, numpy, scipy, pytest, lxml.etree, matplotlib, pyssp_standard, libcosimpy, beveloid_chain' >&2 || true; die "the venv cannot import the test packages"; }
 log "$("$vpy" -c 'import fmpy, numpy, scipy, pytest, lxml.etree as e, matplotlib, importlib.metadata as m; print("fmpy", fmpy.__version__, "numpy", numpy.__version__, "scipy", scipy.__version__, "pytest", pytest.__version__, "lxml", ".".join(map(str, e.LXML_VERSION[:3])), "libcosimpy", m.version("libcosimpy"), "matplotlib", matplotlib.__version__)')"
 stamp_of "$vpy" >"$stamp"
 printf '%s\n' "$vpy"

@@ -27,8 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import chain as ch  # noqa: E402
+import beveloid_chain as ch
 
 J_DESIGN = 0.6
 

@@ -6,7 +6,7 @@
   shaft's twist and free vibration, through fmpy, against hand calculations;
 - the chain as an SSP 1.0 archive (SystemStructure.ssd, valid against the SSP 1.0 schema, with
   resources/*.fmu), run on libcosim (in a child process) and with the fmpy master loop of
-  scripts/chain.py: both reach the operating point computed by hand (pinion at the set-point,
+  beveloid_chain (python/): both reach the operating point computed by hand (pinion at the set-point,
   T_motor = Q(omega_g) N_p/N_g) within 1 %; the fmpy Jacobi loop reproduces libcosim's
   fixed-step run; Gauss-Seidel differs only in the transient; halving the communication step
   changes the steady state by < 0.05 %; the same with the flexible shaft in the chain;
@@ -27,9 +27,9 @@ import pytest
 from fmpy import read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 
+import beveloid_chain as ch
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "scripts"))
-import chain as ch  # noqa: E402
 
 FMU_DIR = Path(os.environ.get("BEVELOID_FMU_DIR", ROOT / "out"))
 TAU = 2 * math.pi

@@ -18,9 +18,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+import beveloid_chain as ch
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "scripts"))
-import chain as ch  # noqa: E402
 
 SCRIPT = ROOT / "scripts" / "chain.py"
 STOP = 0.01  # s: 100 communication steps of 0.1 ms

@@ -1,0 +1,166 @@
+"""The chain on libcosim's fixed-step master (libcosimpy): in this process (``run_libcosim``) or in
+a child process (``run_libcosim_subprocess``, ``python -m beveloid_chain libcosim-child``)."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .chain import GEAR_CHEAP, Chain
+from .fmus import model_variables
+from .results import load_result
+
+# The folder holding this package.
+PACKAGE_PARENT = Path(__file__).resolve().parents[1]
+
+
+def run_libcosim(ssp: Path, chain: Chain, record=None, runup=None, initial=None) -> dict:
+    """Runs the .ssp on libcosim's fixed-step (Jacobi) master with step ``chain.step`` until
+    ``chain.stop``. ``initial`` ({(component, variable): value}) are start values set over the
+    SSP's parameter bindings. ``runup(t) -> (setpoint rad/s, ship speed m/s)``, if given, is
+    applied with an override manipulator every ``runup.every`` seconds. Returns the recorded
+    series (key "component.variable", plus "time") and timing: wall seconds, libcosim's real-time
+    factor."""
+    from libcosimpy.CosimEnums import CosimVariableType
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimManipulator import CosimManipulator
+    from libcosimpy.CosimObserver import CosimObserver
+
+    record = chain.record() if record is None else record
+    log_output_level(CosimLogLevel.WARNING)
+    t0 = time.perf_counter()
+    execution = CosimExecution.from_ssp_file(str(ssp), step_size=chain.step_ns)
+    index = {comp: execution.slave_index_from_instance_name(comp) for comp in chain.components()}
+    if any(i is None for i in index.values()):
+        raise RuntimeError(f"libcosim did not load every component: {index}")
+    refs = {}
+    types = {}
+    for comp, i in index.items():
+        for v in execution.slave_variables(i):
+            refs[(comp, v.name.decode())] = v.reference
+            types[(comp, v.name.decode())] = v.type
+    for (comp, name), value in (initial or {}).items():
+        if (comp, name) not in refs:
+            raise RuntimeError(f"the SSP has no variable {comp}.{name}")
+        ty, ref = types[(comp, name)], refs[(comp, name)]
+        if ty == CosimVariableType.BOOLEAN.value:
+            ok = execution.boolean_initial_value(index[comp], ref, bool(value))
+        elif ty == CosimVariableType.INTEGER.value:
+            ok = execution.integer_initial_value(index[comp], ref, int(value))
+        else:
+            ok = execution.real_initial_value(index[comp], ref, float(value))
+        if not ok:
+            raise RuntimeError(f"libcosim refused the start value {comp}.{name} = {value}")
+    n = chain.steps
+    observer = CosimObserver.create_time_series(buffer_size=n + 16)
+    execution.add_observer(observer)
+    for comp, name in record:
+        observer.start_time_series(index[comp], refs[(comp, name)], CosimVariableType.REAL)
+    manipulator = None
+    if runup is not None:
+        manipulator = CosimManipulator.create_override()
+        execution.add_manipulator(manipulator)
+    t_setup = time.perf_counter() - t0
+    t1 = time.perf_counter()
+    if runup is None:
+        ok = execution.step(n)
+        if not ok:
+            raise RuntimeError(f"libcosim step failed: {execution.status().error_code}")
+    else:
+        every = max(1, int(round(runup.every / chain.step)))
+        done = 0
+        while done < n:
+            t = done * chain.step
+            setpoint, ship = runup(t)
+            manipulator.slave_real_values(index["motor"], [refs[("motor", "speed.setpoint")]],
+                                          [setpoint])
+            manipulator.slave_real_values(index["propeller"], [refs[("propeller", "ship.speed")]],
+                                          [ship])
+            k = min(every, n - done)
+            if not execution.step(k):
+                raise RuntimeError(f"libcosim step failed at t = {t}")
+            done += k
+    wall = time.perf_counter() - t1
+    status = execution.status()
+    result = {}
+    times = None
+    for comp, name in record:
+        # From step 1: libcosimpy trims the sample arrays by counting step numbers equal to 0,
+        # which would also drop the last sample of a series that starts at step 0.
+        tp, steps, values = observer.time_series_real_samples(
+            index[comp], refs[(comp, name)], from_step=1, sample_count=n)
+        if len(values) != n:
+            raise RuntimeError(f"{comp}.{name}: {len(values)} samples, expected {n}")
+        result[f"{comp}.{name}"] = np.asarray(values, dtype=float)
+        if times is None:
+            times = np.asarray(tp, dtype=np.int64) * 1e-9
+    result["time"] = times
+    result["timing"] = {
+        "engine": "libcosim",
+        "wall_s": wall,
+        "setup_s": t_setup,
+        "simulated_s": status.current_time * 1e-9,
+        "real_time_factor": status.real_time_factor,
+        "rolling_real_time_factor": status.rolling_average_real_time_factor,
+        "steps": n,
+    }
+    return result
+
+
+def initial_values(chain: Chain, setpoint: bool, full_gear: bool) -> dict:
+    """The start values that put ``chain``'s set-point (``setpoint``) and its gear model
+    (``full_gear``: the FMU's own defaults for what ``GEAR_CHEAP`` changes) over those of an SSP:
+    {(component, variable): value}."""
+    values = {}
+    if setpoint:
+        keys = {"gear": ["operating.speed"], "motor": ["speed.setpoint", "shaft.speed"],
+                "shaft": ["shaft.initial_speed", "flange_a.speed"]}
+        for comp in chain.components():
+            for name in keys.get(comp, []):
+                values[(comp, name)] = chain.values(comp)[name]
+    if full_gear:
+        for name in GEAR_CHEAP:
+            var = model_variables("gear")[name]
+            start = var.start
+            if var.type == "Boolean":
+                start = str(start).lower() in ("true", "1")
+            values[("gear", name)] = start
+    return values
+
+
+class LibcosimError(RuntimeError):
+    """libcosim failed or crashed (in its child process)."""
+
+
+def run_libcosim_subprocess(ssp: Path, chain: Chain, out: Path, timeout=600, setpoint=False,
+                            full_gear=False) -> dict:
+    """``run_libcosim`` in a child Python process (a crash in the native library, e.g. on a bad
+    SSP, cannot take the caller down: it is raised as ``LibcosimError``); returns its result.
+    The SSP's values are used as written, except that with ``setpoint`` the child sets
+    ``chain.setpoint_rpm`` over them and with ``full_gear`` the gear's full model."""
+    cmd = [sys.executable, "-m", __package__, "libcosim-child", str(ssp),
+           "--step", repr(chain.step), "--stop", repr(chain.stop), "--out", str(out)]
+    if setpoint:
+        cmd += ["--setpoint-rpm", repr(chain.setpoint_rpm)]
+    if full_gear:
+        cmd.append("--full-gear")
+    if chain.shaft:
+        cmd.append("--shaft")
+    # The child imports this very package, wherever the parent found it.
+    path = os.pathsep.join(p for p in (str(PACKAGE_PARENT), os.environ.get("PYTHONPATH")) if p)
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout,
+                          env={**os.environ, "PYTHONPATH": path})
+    if proc.returncode != 0:
+        how = (f"was killed by signal {-proc.returncode}" if proc.returncode < 0
+               else f"exited with status {proc.returncode}")
+        lines = [line.removeprefix("error: ") for line in proc.stderr.strip().splitlines()
+                 if line.strip()]
+        detail = "\n".join(lines[-5:])
+        raise LibcosimError(f"libcosim on {ssp} {how}" + (f":\n{detail}" if detail else ""))
+    return load_result(out)

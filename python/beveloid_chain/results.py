@@ -1,0 +1,28 @@
+"""Recorded runs: saved and loaded as .npz, steady-state means."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+
+def save_result(result: dict, path: Path) -> None:
+    arrays = {k: v for k, v in result.items() if k != "timing"}
+    np.savez(path, timing=json.dumps(result.get("timing", {})), **arrays)
+
+
+def load_result(path: Path) -> dict:
+    with np.load(path) as z:
+        result = {k: z[k] for k in z.files if k != "timing"}
+        result["timing"] = json.loads(str(z["timing"]))
+    return result
+
+
+def steady_means(result: dict, window: float) -> dict:
+    """Means over the last ``window`` seconds."""
+    t = result["time"]
+    sel = t >= t[-1] - window - 1e-12
+    return {k: float(np.mean(v[sel])) for k, v in result.items()
+            if k not in ("time", "timing") and len(v) == len(t)}
