@@ -28,12 +28,6 @@ fn runner(default_cases: u32) -> TestRunner {
     TestRunner::new_with_rng(config, TestRng::deterministic_rng(RngAlgorithm::ChaCha))
 }
 
-fn cheap(inst: &Inst) {
-    assert_eq!(inst.set_integer("mesh.stiffness_model", 2), OK);
-    assert_eq!(inst.set_boolean("model.roughness", false), OK);
-    assert_eq!(inst.set_boolean("model.friction", false), OK);
-}
-
 /// Valid statuses this FMU may return (it never returns fmi2Fatal or fmi2Pending), and no
 /// panic was caught on the way.
 fn check(inst: &Inst, s: fmi2Status, what: &str) -> Result<(), TestCaseError> {

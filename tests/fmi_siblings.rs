@@ -98,9 +98,7 @@ impl Library {
     /// The gear with the cheap harmonic model (the other FMUs use their defaults).
     fn cheap(&self, inst: &Inst) {
         if self.id == "beveloid_gear" {
-            assert_eq!(inst.set_integer("mesh.stiffness_model", 2), OK);
-            assert_eq!(inst.set_boolean("model.roughness", false), OK);
-            assert_eq!(inst.set_boolean("model.friction", false), OK);
+            common::cheap(inst);
         }
     }
 }

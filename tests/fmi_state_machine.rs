@@ -43,12 +43,6 @@ enum After {
 const T: f64 = 2e-5;
 const H: f64 = 1e-5;
 
-fn cheap(inst: &Inst) {
-    assert_eq!(inst.set_integer("mesh.stiffness_model", 2), OK);
-    assert_eq!(inst.set_boolean("model.roughness", false), OK);
-    assert_eq!(inst.set_boolean("model.friction", false), OK);
-}
-
 /// Brings a cheap instance into `from` and saves an FMU state there (stepComplete's at T; the
 /// stepFailed row's is that of stepComplete).
 fn reach(inst: &Inst, from: Start) -> fmi2FMUstate {

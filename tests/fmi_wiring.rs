@@ -7,12 +7,6 @@ mod common;
 
 use common::*;
 
-fn cheap(inst: &Inst) {
-    assert_eq!(inst.set_integer("mesh.stiffness_model", 2), OK);
-    assert_eq!(inst.set_boolean("model.roughness", false), OK);
-    assert_eq!(inst.set_boolean("model.friction", false), OK);
-}
-
 fn warnings(inst: &Inst) -> Vec<Message> {
     inst.log
         .messages()

@@ -332,6 +332,13 @@ impl Inst<'_> {
     }
 }
 
+/// The gear pair's cheap model: harmonic mesh stiffness, no roughness, no friction.
+pub fn cheap(inst: &Inst) {
+    assert_eq!(inst.set_integer("mesh.stiffness_model", 2), OK);
+    assert_eq!(inst.set_boolean("model.roughness", false), OK);
+    assert_eq!(inst.set_boolean("model.friction", false), OK);
+}
+
 /// Every output value (vr order) read through the ABI: Reals with one fmi2GetReal, Integers with
 /// one fmi2GetInteger.
 pub fn abi_outputs(inst: &Inst) -> Vec<f64> {
