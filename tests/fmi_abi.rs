@@ -15,12 +15,18 @@ use std::ffi::CStr;
 fn exports_every_common_and_co_simulation_function() {
     let fmu = Fmu::load();
     for name in FUNCTIONS {
+        // SAFETY: symbols of the library loaded for this test, with the FMI 2.0 signatures (checked
+        // against fmi_headers/ at build time); instances and pointer arguments are live, or invalid
+        // on purpose where the FMU must refuse them.
         unsafe { fmu.lib.get::<*const ()>(name.as_bytes()).expect(name) };
     }
     assert_eq!(FUNCTIONS.len(), 34);
     // Model Exchange functions are not exported by this Co-Simulation-only FMU.
     assert!(unsafe { fmu.lib.get::<*const ()>(b"fmi2GetDerivatives") }.is_err());
     let version = unsafe { CStr::from_ptr((fmu.f.version)()) };
+    // SAFETY: symbols of the library loaded for this test, with the FMI 2.0 signatures (checked
+    // against fmi_headers/ at build time); instances and pointer arguments are live, or invalid on
+    // purpose where the FMU must refuse them.
     let platform = unsafe { CStr::from_ptr((fmu.f.types_platform)()) };
     assert_eq!(
         (version.to_str().unwrap(), platform.to_str().unwrap()),
@@ -142,6 +148,9 @@ fn fmu_states_restore_and_continue_identically() {
     let mut again = state;
     assert_eq!(a.get_state(&mut again), OK);
     assert_eq!(again, state);
+    // SAFETY: symbols of the library loaded for this test, with the FMI 2.0 signatures (checked
+    // against fmi_headers/ at build time); instances and pointer arguments are live, or invalid on
+    // purpose where the FMU must refuse them.
     unsafe {
         assert_eq!((fmu.f.free_state)(a.c, &mut state), OK);
         assert!(state.is_null());
@@ -195,6 +204,9 @@ fn corrupted_truncated_and_foreign_states_are_rejected() {
     }
     // A buffer smaller than fmi2SerializedFMUstateSize.
     let mut small = vec![0u8; 10];
+    // SAFETY: symbols of the library loaded for this test, with the FMI 2.0 signatures (checked
+    // against fmi_headers/ at build time); instances and pointer arguments are live, or invalid on
+    // purpose where the FMU must refuse them.
     let s = unsafe { (fmu.f.serialize)(a.c, state, small.as_mut_ptr() as *mut fmi2Byte, 10) };
     assert_eq!(s, ERROR);
     // A state of instance a is not one of instance b.
@@ -271,6 +283,9 @@ fn reset_returns_to_the_instantiated_state_with_defaults() {
     assert_eq!(a.set_real("mesh.backlash0", 80e-6), OK);
     a.initialize(Some(1.0));
     run(&a, 0.0, 5, 1e-5);
+    // SAFETY: symbols of the library loaded for this test, with the FMI 2.0 signatures (checked
+    // against fmi_headers/ at build time); instances and pointer arguments are live, or invalid on
+    // purpose where the FMU must refuse them.
     assert_eq!(unsafe { (fmu.f.reset)(a.c) }, OK);
     assert_eq!(
         a.get_reals(&[vr("mesh.backlash0")]).0,
@@ -306,6 +321,9 @@ fn solver_failure_is_discard_with_last_successful_time_and_rollback() {
         a.log.messages()
     );
     let (mut last, mut terminated) = (f64::NAN, fmi2False);
+    // SAFETY: symbols of the library loaded for this test, with the FMI 2.0 signatures (checked
+    // against fmi_headers/ at build time); instances and pointer arguments are live, or invalid on
+    // purpose where the FMU must refuse them.
     unsafe {
         assert_eq!(
             (fmu.f.get_real_status)(a.c, fmi2LastSuccessfulTime, &mut last),
@@ -347,6 +365,9 @@ fn logger_honours_logging_on_and_categories() {
     );
 
     let cats = [c"logEvents".as_ptr()];
+    // SAFETY: symbols of the library loaded for this test, with the FMI 2.0 signatures (checked
+    // against fmi_headers/ at build time); instances and pointer arguments are live, or invalid on
+    // purpose where the FMU must refuse them.
     let s = unsafe { (fmu.f.set_debug_logging)(quiet.c, fmi2True, 1, cats.as_ptr()) };
     assert_eq!(s, OK);
     assert_eq!(unsafe { (fmu.f.terminate)(quiet.c) }, OK);
@@ -358,6 +379,9 @@ fn logger_honours_logging_on_and_categories() {
 
     let bad = [c"logNothing".as_ptr()];
     assert_eq!(
+        // SAFETY: symbols of the library loaded for this test, with the FMI 2.0 signatures (checked
+        // against fmi_headers/ at build time); instances and pointer arguments are live, or invalid
+        // on purpose where the FMU must refuse them.
         unsafe { (fmu.f.set_debug_logging)(quiet.c, fmi2True, 1, bad.as_ptr()) },
         ERROR
     );
@@ -380,6 +404,9 @@ fn start_time_and_tolerance_of_setup_experiment_are_used() {
     let a = fmu.instance("a", false);
     let (t0, stop) = (0.5, 0.5 + 1e-3);
     assert_eq!(
+        // SAFETY: symbols of the library loaded for this test, with the FMI 2.0 signatures (checked
+        // against fmi_headers/ at build time); instances and pointer arguments are live, or invalid
+        // on purpose where the FMU must refuse them.
         unsafe { (fmu.f.setup_experiment)(a.c, fmi2True, 1e-9, t0, fmi2True, stop) },
         OK
     );
@@ -405,6 +432,9 @@ fn start_time_and_tolerance_of_setup_experiment_are_used() {
 
     let b = fmu.instance("b", false);
     assert_eq!(
+        // SAFETY: symbols of the library loaded for this test, with the FMI 2.0 signatures (checked
+        // against fmi_headers/ at build time); instances and pointer arguments are live, or invalid
+        // on purpose where the FMU must refuse them.
         unsafe { (fmu.f.setup_experiment)(b.c, fmi2True, 2.0, 0.0, 0, 0.0) },
         ERROR
     );
@@ -413,6 +443,9 @@ fn start_time_and_tolerance_of_setup_experiment_are_used() {
         "solver.rel_tol = 2"
     ]));
     assert_eq!(
+        // SAFETY: symbols of the library loaded for this test, with the FMI 2.0 signatures (checked
+        // against fmi_headers/ at build time); instances and pointer arguments are live, or invalid
+        // on purpose where the FMU must refuse them.
         unsafe { (fmu.f.setup_experiment)(b.c, 0, 0.0, 1.0, fmi2True, 0.5) },
         ERROR
     );

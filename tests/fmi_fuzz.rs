@@ -212,6 +212,8 @@ fn deserialize_never_crashes_on_random_mutated_or_truncated_bytes() {
             let s = inst.set_state(state);
             check(&inst, s, "fmi2SetFMUstate")?;
             let mut t = 0.0;
+            // SAFETY: the FMI 2.0 functions of the loaded FMU with a live instance; pointer
+            // arguments are live locals (fuzzed bytes go in as a slice with its length).
             unsafe { (fmu.f.get_real_status)(inst.c, fmi2LastSuccessfulTime, &mut t) };
             check(&inst, inst.do_step(t, 1e-5), "fmi2DoStep")?;
             check(
@@ -298,6 +300,8 @@ fn op() -> impl Strategy<Value = Op> {
 fn apply(inst: &Inst, op: &Op, states: &mut [fmi2FMUstate; 3]) -> fmi2Status {
     let f = &inst.fmu.f;
     let c = inst.c;
+    // SAFETY: the FMI 2.0 functions of the loaded FMU with a live instance; pointer arguments are
+    // live locals (fuzzed bytes go in as a slice with its length).
     unsafe {
         match *op {
             Op::SetReal(r, v) => (f.set_real)(c, &r, 1, &v),

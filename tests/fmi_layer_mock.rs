@@ -162,6 +162,8 @@ fn instantiate(log: &Log) -> fmi2Component {
         componentEnvironment: log as *const Log as *mut _,
     };
     let guid = std::ffi::CString::new(Mock::guid()).unwrap();
+    // SAFETY: the mock model's own exported functions, called with a live instance and live local
+    // pointers.
     let c = unsafe {
         abi::instantiate::<Mock>(
             c"m".as_ptr(),
@@ -181,6 +183,8 @@ fn instantiate(log: &Log) -> fmi2Component {
 fn another_model_runs_through_the_same_layer() {
     let log = Log::default();
     let c = instantiate(&log);
+    // SAFETY: the mock model's own exported functions, called with a live instance and live local
+    // pointers.
     unsafe {
         assert_eq!(
             abi::set::<Mock, f64>(c, "fmi2SetReal", VarType::Real, &0, 1, &3.0, |v| v),
@@ -209,6 +213,8 @@ fn another_model_runs_through_the_same_layer() {
 fn a_panic_inside_a_call_is_an_error_and_enters_state_error() {
     let log = Log::default();
     let c = instantiate(&log);
+    // SAFETY: the mock model's own exported functions, called with a live instance and live local
+    // pointers.
     unsafe {
         assert_eq!(abi::setup_experiment::<Mock>(c, 0, 0.0, 0.0, 0, 0.0), OK);
         assert_eq!(abi::enter_initialization_mode::<Mock>(c), OK);

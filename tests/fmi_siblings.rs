@@ -106,6 +106,8 @@ impl Library {
 /// Setup at `start` (no stop time), enter and exit initialization.
 fn initialize_at(inst: &Inst, start: f64) {
     let f = &inst.fmu.f;
+    // SAFETY: the FMI 2.0 functions of a loaded FMU library; the instance is live (or another
+    // FMU's, on purpose: the layer must refuse it) and pointer arguments are live locals.
     unsafe {
         assert_eq!(
             (f.setup_experiment)(inst.c, fmi2False, 0.0, start, fmi2False, 0.0),
@@ -118,6 +120,8 @@ fn initialize_at(inst: &Inst, start: f64) {
 
 fn last_successful_time(inst: &Inst) -> f64 {
     let mut t = f64::NAN;
+    // SAFETY: the FMI 2.0 functions of a loaded FMU library; the instance is live (or another
+    // FMU's, on purpose: the layer must refuse it) and pointer arguments are live locals.
     let s = unsafe { (inst.fmu.f.get_real_status)(inst.c, fmi2LastSuccessfulTime, &mut t) };
     assert_eq!(s, OK);
     t
@@ -125,6 +129,8 @@ fn last_successful_time(inst: &Inst) -> f64 {
 
 fn terminated(inst: &Inst) -> bool {
     let mut b = -1;
+    // SAFETY: the FMI 2.0 functions of a loaded FMU library; the instance is live (or another
+    // FMU's, on purpose: the layer must refuse it) and pointer arguments are live locals.
     let s = unsafe { (inst.fmu.f.get_boolean_status)(inst.c, fmi2Terminated, &mut b) };
     assert_eq!(s, OK);
     b != 0
@@ -135,6 +141,8 @@ fn state_bytes(inst: &Inst) -> Vec<u8> {
     let mut s = null_mut();
     assert_eq!(inst.get_state(&mut s), OK);
     let bytes = inst.serialize(s);
+    // SAFETY: the FMI 2.0 functions of a loaded FMU library; the instance is live (or another
+    // FMU's, on purpose: the layer must refuse it) and pointer arguments are live locals.
     assert_eq!(unsafe { (inst.fmu.f.free_state)(inst.c, &mut s) }, OK);
     bytes
 }
@@ -307,6 +315,9 @@ fn every_function_refuses_a_live_instance_of_each_sibling_fmu() {
         let before = state_bytes(&inst);
         for attacker in libs.iter().filter(|l| l.id != victim.id) {
             inst.log.clear();
+            // SAFETY: the FMI 2.0 functions of a loaded FMU library; the instance is live (or
+            // another FMU's, on purpose: the layer must refuse it) and pointer arguments are live
+            // locals.
             let results = unsafe { call_every_function(&attacker.fmu.f, inst.c) };
             assert_eq!(results.len(), 31);
             for (function, status) in results {
@@ -357,6 +368,8 @@ fn stale_state_handle_does_not_reach_a_new_state() {
         let mut a = null_mut();
         assert_eq!(inst.get_state(&mut a), OK);
         let stale = a;
+        // SAFETY: the FMI 2.0 functions of a loaded FMU library; the instance is live (or another
+        // FMU's, on purpose: the layer must refuse it) and pointer arguments are live locals.
         assert_eq!(unsafe { (inst.fmu.f.free_state)(inst.c, &mut a) }, OK);
         assert!(a.is_null());
         // A new state of the same size: the allocator may well reuse the freed memory.
@@ -365,6 +378,8 @@ fn stale_state_handle_does_not_reach_a_new_state() {
         assert_ne!(b, stale, "{}: a freed handle was handed out again", lib.id);
         let mut copy = stale;
         inst.log.clear();
+        // SAFETY: the FMI 2.0 functions of a loaded FMU library; the instance is live (or another
+        // FMU's, on purpose: the layer must refuse it) and pointer arguments are live locals.
         assert_eq!(unsafe { (inst.fmu.f.free_state)(inst.c, &mut copy) }, ERROR);
         assert_eq!(inst.set_state(stale), ERROR);
         assert!(inst.logged(&["fmi2SetFMUstate", "not an FMU state of this instance"]));
@@ -376,6 +391,8 @@ fn stale_state_handle_does_not_reach_a_new_state() {
         assert_eq!(inst.do_step(0.0, 1e-5), OK);
         assert_eq!(inst.set_state(b), OK, "{}", lib.id);
         assert_eq!(last_successful_time(&inst), 0.0);
+        // SAFETY: the FMI 2.0 functions of a loaded FMU library; the instance is live (or another
+        // FMU's, on purpose: the layer must refuse it) and pointer arguments are live locals.
         assert_eq!(unsafe { (inst.fmu.f.free_state)(inst.c, &mut b) }, OK);
         // A state of another instance of the same library is not this one's.
         let other = lib.instance("other");
@@ -455,6 +472,9 @@ fn time_at_large_start_times_for_every_fmu() {
             assert!(terminated(&inst), "{what}");
             // The instance is in stepFailed: no further step; terminate works.
             assert_eq!(inst.do_step(t2, h), ERROR, "{what}");
+            // SAFETY: the FMI 2.0 functions of a loaded FMU library; the instance is live (or
+            // another FMU's, on purpose: the layer must refuse it) and pointer arguments are live
+            // locals.
             assert_eq!(unsafe { (inst.fmu.f.terminate)(inst.c) }, OK, "{what}");
         }
     }

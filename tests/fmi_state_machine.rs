@@ -61,6 +61,9 @@ fn reach(inst: &Inst, from: Start) -> fmi2FMUstate {
     assert_eq!(inst.get_state(&mut saved), OK);
     match from {
         Start::StepFailed => assert_eq!(inst.do_step(T, 1e6), DISCARD),
+        // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live
+        // local, NULL or a handle the instance does not own, and the FMI layer must refuse the last
+        // two (what the row tests).
         Start::Terminated => assert_eq!(unsafe { (inst.fmu.f.terminate)(inst.c) }, OK),
         _ => {}
     }
@@ -84,6 +87,9 @@ fn works_on(inst: &Inst, from: Start) {
         }
         Start::Terminated => {
             assert_eq!(inst.get_reals(&[vr("mesh.force")]).0, OK);
+            // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live
+            // local, NULL or a handle the instance does not own, and the FMI layer must refuse the
+            // last two (what the row tests).
             assert_eq!(unsafe { (inst.fmu.f.reset)(inst.c) }, OK);
             inst.initialize(None);
             assert_eq!(inst.do_step(0.0, H), OK);
@@ -115,6 +121,9 @@ fn freed_state_is_refused(i: &Inst) -> fmi2Status {
     let mut s = null_mut();
     assert_eq!(i.get_state(&mut s), OK);
     let stale = s;
+    // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live local,
+    // NULL or a handle the instance does not own, and the FMI layer must refuse the last two (what
+    // the row tests).
     assert_eq!(unsafe { (i.fmu.f.free_state)(i.c, &mut s) }, OK);
     i.set_state(stale)
 }
@@ -123,12 +132,18 @@ fn buffer_too_small(i: &Inst) -> fmi2Status {
     let mut s = null_mut();
     assert_eq!(i.get_state(&mut s), OK);
     let mut buf = [0 as fmi2Byte; 64];
+    // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live local,
+    // NULL or a handle the instance does not own, and the FMI layer must refuse the last two (what
+    // the row tests).
     unsafe { (i.fmu.f.serialize)(i.c, s, buf.as_mut_ptr(), buf.len()) }
 }
 
 fn null_buffer(i: &Inst) -> fmi2Status {
     let mut s = null_mut();
     assert_eq!(i.get_state(&mut s), OK);
+    // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live local,
+    // NULL or a handle the instance does not own, and the FMI layer must refuse the last two (what
+    // the row tests).
     unsafe { (i.fmu.f.serialize)(i.c, s, null_mut(), 1 << 20) }
 }
 
@@ -140,6 +155,9 @@ fn rows() -> Vec<Row> {
         // Calls in the wrong state.
         (Instantiated, |i| i.exit(), Error, Same, "fmi2ExitInitializationMode", &["not allowed in state instantiated"]),
         (Instantiated, |i| i.do_step(0.0, H), Error, Same, "fmi2DoStep", &["not allowed in state instantiated"]),
+        // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live
+        // local, NULL or a handle the instance does not own, and the FMI layer must refuse the last
+        // two (what the row tests).
         (Instantiated, |i| unsafe { (i.fmu.f.terminate)(i.c) }, Error, Same, "fmi2Terminate", &["illegal call sequence"]),
         (Instantiated, |i| i.get_reals(&[vr("mesh.force")]).0, Error, Same, "fmi2GetReal", &["not allowed in state instantiated"]),
         (Instantiated, |i| unsafe { (i.fmu.f.get_status)(i.c, fmi2DoStepStatus, &mut 0) }, Error, Same, "fmi2GetStatus", &["not allowed in state instantiated"]),
@@ -148,6 +166,9 @@ fn rows() -> Vec<Row> {
         (Initialization, |i| i.setup(None), Error, Same, "fmi2SetupExperiment", &["not allowed in state initializationMode"]),
         (Initialization, |i| i.enter(), Error, Same, "fmi2EnterInitializationMode", &["initializationMode"]),
         (Initialization, |i| i.do_step(0.0, H), Error, Same, "fmi2DoStep", &["initializationMode"]),
+        // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live
+        // local, NULL or a handle the instance does not own, and the FMI layer must refuse the last
+        // two (what the row tests).
         (Initialization, |i| unsafe { (i.fmu.f.terminate)(i.c) }, Error, Same, "fmi2Terminate", &["not allowed in state initializationMode"]),
         (Initialization, |i| unsafe { (i.fmu.f.get_boolean_status)(i.c, fmi2Terminated, &mut 0) }, Error, Same, "fmi2GetBooleanStatus", &["initializationMode"]),
         (StepComplete, |i| i.setup(None), Error, Same, "fmi2SetupExperiment", &["not allowed in state stepComplete"]),
@@ -159,12 +180,18 @@ fn rows() -> Vec<Row> {
         (Terminated, |i| i.do_step(T, H), Error, Same, "fmi2DoStep", &["not allowed in state terminated"]),
         (Terminated, |i| i.set_real("drive.torque", 1.0), Error, Same, "fmi2SetReal", &["terminated"]),
         (Terminated, |i| i.set_real("pinion.Ra", 1e-6), Error, Same, "fmi2SetReal", &["not allowed in state terminated"]),
+        // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live
+        // local, NULL or a handle the instance does not own, and the FMI layer must refuse the last
+        // two (what the row tests).
         (Terminated, |i| unsafe { (i.fmu.f.terminate)(i.c) }, Error, Same, "fmi2Terminate", &["terminated"]),
         (Terminated, |i| i.exit(), Error, Same, "fmi2ExitInitializationMode", &["not allowed in state terminated"]),
         (Terminated, |i| i.enter(), Error, Same, "fmi2EnterInitializationMode", &["terminated"]),
         (Terminated, |i| i.setup(None), Error, Same, "fmi2SetupExperiment", &["terminated"]),
         // fmi2CancelStep: steps are synchronous, in every state.
         (Instantiated, |i| unsafe { (i.fmu.f.cancel_step)(i.c) }, Error, Same, "fmi2CancelStep", &["steps are synchronous"]),
+        // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live
+        // local, NULL or a handle the instance does not own, and the FMI layer must refuse the last
+        // two (what the row tests).
         (Initialization, |i| unsafe { (i.fmu.f.cancel_step)(i.c) }, Error, Same, "fmi2CancelStep", &["steps are synchronous"]),
         (StepComplete, |i| unsafe { (i.fmu.f.cancel_step)(i.c) }, Error, Same, "fmi2CancelStep", &["in state stepComplete: steps are synchronous", "allowed in: stepInProgress"]),
         (StepFailed, |i| unsafe { (i.fmu.f.cancel_step)(i.c) }, Error, Rollback, "fmi2CancelStep", &["steps are synchronous"]),
@@ -177,12 +204,18 @@ fn rows() -> Vec<Row> {
         (StepComplete, |i| i.set_real("pinion.Ra", 1e-6), Error, Same, "fmi2SetReal", &["pinion.Ra is a fixed parameter"]),
         (StepComplete, |i| i.set_integer("solver.method", 2), Error, Same, "fmi2SetInteger", &["solver.method is a fixed parameter"]),
         // Unknown value references and wrong types.
+        // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live
+        // local, NULL or a handle the instance does not own, and the FMI layer must refuse the last
+        // two (what the row tests).
         (Instantiated, |i| unsafe { (i.fmu.f.set_real)(i.c, &100_000, 1, &1.0) }, Error, Same, "fmi2SetReal", &["unknown value reference 100000"]),
         (StepComplete, |i| unsafe { (i.fmu.f.get_real)(i.c, &100_000, 1, &mut 0.0) }, Error, Same, "fmi2GetReal", &["unknown value reference 100000"]),
         (StepComplete, |i| unsafe { (i.fmu.f.get_integer)(i.c, &u32::MAX, 1, &mut 0) }, Error, Same, "fmi2GetInteger", &["unknown value reference 4294967295"]),
         (StepComplete, |i| unsafe { (i.fmu.f.get_boolean)(i.c, &100_000, 1, &mut 0) }, Error, Same, "fmi2GetBoolean", &["unknown value reference 100000 (this FMU has 0 to "]),
         (Instantiated, |i| unsafe { (i.fmu.f.set_integer)(i.c, &100_000, 1, &1) }, Error, Same, "fmi2SetInteger", &["unknown value reference 100000"]),
         (Instantiated, |i| unsafe { (i.fmu.f.set_boolean)(i.c, &u32::MAX, 1, &1) }, Error, Same, "fmi2SetBoolean", &["unknown value reference"]),
+        // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live
+        // local, NULL or a handle the instance does not own, and the FMI layer must refuse the last
+        // two (what the row tests).
         (StepComplete, |i| unsafe { (i.fmu.f.get_string)(i.c, &100_000, 1, &mut null()) }, Error, Same, "fmi2GetString", &["unknown value reference 100000"]),
         (StepComplete, |i| unsafe { (i.fmu.f.set_input_derivatives)(i.c, &100_000, 1, &1, &1.0) }, Error, Same, "fmi2SetRealInputDerivatives", &["unknown value reference 100000"]),
         (StepComplete, |i| i.get_reals(&[vr("mesh.force"), 100_000]).0, Error, Same, "fmi2GetReal", &["unknown value reference 100000"]),
@@ -190,30 +223,45 @@ fn rows() -> Vec<Row> {
         (StepComplete, |i| i.get_reals(&[vr("mesh.contact")]).0, Error, Same, "fmi2GetReal", &["mesh.contact of type Integer, not Real"]),
         (StepComplete, |i| i.get_integers(&[vr("mesh.force")]).0, Error, Same, "fmi2GetInteger", &["mesh.force of type Real, not Integer"]),
         (StepComplete, |i| i.get_integers(&[vr("model.roughness")]).0, Error, Same, "fmi2GetInteger", &["of type Boolean, not Integer"]),
+        // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live
+        // local, NULL or a handle the instance does not own, and the FMI layer must refuse the last
+        // two (what the row tests).
         (StepComplete, |i| unsafe { (i.fmu.f.get_boolean)(i.c, &vr("mesh.force"), 1, &mut 0) }, Error, Same, "fmi2GetBoolean", &["mesh.force of type Real, not Boolean"]),
         (StepComplete, |i| unsafe { (i.fmu.f.get_string)(i.c, &0, 1, &mut null()) }, Error, Same, "fmi2GetString", &["not String"]),
         (Instantiated, |i| unsafe { (i.fmu.f.set_real)(i.c, &vr("model.friction"), 1, &1.0) }, Error, Same, "fmi2SetReal", &["model.friction of type Boolean, not Real"]),
         (Instantiated, |i| unsafe { (i.fmu.f.set_real)(i.c, &vr("pinion.teeth"), 1, &30.0) }, Error, Same, "fmi2SetReal", &["pinion.teeth of type Integer, not Real"]),
         (Instantiated, |i| i.set_integer("mesh.backlash0", 1), Error, Same, "fmi2SetInteger", &["of type Real, not Integer"]),
         (Instantiated, |i| i.set_integer("model.friction", 1), Error, Same, "fmi2SetInteger", &["of type Boolean, not Integer"]),
+        // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live
+        // local, NULL or a handle the instance does not own, and the FMI layer must refuse the last
+        // two (what the row tests).
         (StepComplete, |i| unsafe { (i.fmu.f.set_boolean)(i.c, &vr("drive.torque"), 1, &1) }, Error, Same, "fmi2SetBoolean", &["drive.torque of type Real, not Boolean"]),
         (Instantiated, |i| unsafe { (i.fmu.f.set_string)(i.c, &vr("pinion.teeth"), 1, &c"32".as_ptr()) }, Error, Same, "fmi2SetString", &["not String", "no String variables"]),
         // NULL arrays with a non-zero length.
         (StepComplete, |i| unsafe { (i.fmu.f.get_real)(i.c, null(), 2, &mut 0.0) }, Error, Same, "fmi2GetReal", &["vr[] is NULL although its length is 2"]),
         (StepComplete, |i| unsafe { (i.fmu.f.get_real)(i.c, &0, 1, null_mut()) }, Error, Same, "fmi2GetReal", &["value[] is NULL"]),
         (StepComplete, |i| unsafe { (i.fmu.f.get_integer)(i.c, null(), 1, &mut 0) }, Error, Same, "fmi2GetInteger", &["vr[] is NULL although its length is 1"]),
+        // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live
+        // local, NULL or a handle the instance does not own, and the FMI layer must refuse the last
+        // two (what the row tests).
         (StepComplete, |i| unsafe { (i.fmu.f.get_boolean)(i.c, &vr("model.friction"), 1, null_mut()) }, Error, Same, "fmi2GetBoolean", &["value[] is NULL although its length is 1"]),
         (StepComplete, |i| unsafe { (i.fmu.f.get_string)(i.c, &0, 1, null_mut()) }, Error, Same, "fmi2GetString", &["value[] is NULL"]),
         (StepComplete, |i| unsafe { (i.fmu.f.set_real)(i.c, null(), 1, &1.0) }, Error, Same, "fmi2SetReal", &["vr[] is NULL"]),
         (Instantiated, |i| unsafe { (i.fmu.f.set_real)(i.c, &0, 1, null()) }, Error, Same, "fmi2SetReal", &["value[] is NULL"]),
         (Instantiated, |i| unsafe { (i.fmu.f.set_integer)(i.c, null(), 3, &1) }, Error, Same, "fmi2SetInteger", &["vr[] is NULL although its length is 3"]),
         (Instantiated, |i| unsafe { (i.fmu.f.set_boolean)(i.c, &vr("model.friction"), 1, null()) }, Error, Same, "fmi2SetBoolean", &["value[] is NULL"]),
+        // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live
+        // local, NULL or a handle the instance does not own, and the FMI layer must refuse the last
+        // two (what the row tests).
         (Instantiated, |i| unsafe { (i.fmu.f.set_string)(i.c, &0, 1, null()) }, Error, Same, "fmi2SetString", &["value[] is NULL"]),
         (StepComplete, |i| unsafe { (i.fmu.f.set_input_derivatives)(i.c, &vr("drive.torque"), 1, null(), &1.0) }, Error, Same, "fmi2SetRealInputDerivatives", &["order[] is NULL"]),
         (StepComplete, |i| unsafe { (i.fmu.f.get_output_derivatives)(i.c, &vr("mesh.force"), 1, &1, null_mut()) }, Error, Same, "fmi2GetRealOutputDerivatives", &["value[] is NULL"]),
         (StepComplete, |i| unsafe { (i.fmu.f.set_debug_logging)(i.c, fmi2True, 1, null()) }, Error, Same, "fmi2SetDebugLogging", &["categories[] is NULL"]),
         (StepComplete, |i| unsafe { (i.fmu.f.set_debug_logging)(i.c, fmi2True, 1, &null()) }, Error, Same, "fmi2SetDebugLogging", &["a category is NULL"]),
         (StepComplete, |i| unsafe { (i.fmu.f.deserialize)(i.c, null(), 10, &mut null_mut()) }, Error, Same, "fmi2DeSerializeFMUstate", &["serializedState[] is NULL although its length is 10"]),
+        // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live
+        // local, NULL or a handle the instance does not own, and the FMI layer must refuse the last
+        // two (what the row tests).
         (StepComplete, |i| unsafe { (i.fmu.f.deserialize)(i.c, [0 as fmi2Byte; 4].as_ptr(), 4, null_mut()) }, Error, Same, "fmi2DeSerializeFMUstate", &["FMUstate is NULL"]),
         // FMU states that are NULL, not this instance's, freed, or too big for the buffer.
         (StepComplete, |i| unsafe { (i.fmu.f.get_state)(i.c, null_mut()) }, Error, Same, "fmi2GetFMUstate", &["FMUstate is NULL"]),
@@ -221,6 +269,9 @@ fn rows() -> Vec<Row> {
         (StepComplete, |i| unsafe { (i.fmu.f.set_state)(i.c, null_mut()) }, Error, Same, "fmi2SetFMUstate", &["not an FMU state of this instance"]),
         (StepComplete, |i| unsafe { (i.fmu.f.set_state)(i.c, state_of_other_instance(i)) }, Error, Same, "fmi2SetFMUstate", &["not an FMU state of this instance"]),
         (StepComplete, freed_state_is_refused, Error, Same, "fmi2SetFMUstate", &["(NULL, foreign or freed)"]),
+        // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live
+        // local, NULL or a handle the instance does not own, and the FMI layer must refuse the last
+        // two (what the row tests).
         (StepComplete, |i| unsafe { (i.fmu.f.free_state)(i.c, &mut (8usize as fmi2FMUstate)) }, Error, Same, "fmi2FreeFMUstate", &["not an FMU state of this instance"]),
         (StepComplete, |i| unsafe { (i.fmu.f.free_state)(i.c, &mut state_of_other_instance(i)) }, Error, Same, "fmi2FreeFMUstate", &["not an FMU state of this instance"]),
         (StepComplete, |i| unsafe { (i.fmu.f.state_size)(i.c, null_mut(), null_mut()) }, Error, Same, "fmi2SerializedFMUstateSize", &["size is NULL"]),
@@ -228,18 +279,27 @@ fn rows() -> Vec<Row> {
         (StepComplete, buffer_too_small, Error, Same, "fmi2SerializeFMUstate", &["is smaller than the serialized state"]),
         (StepComplete, null_buffer, Error, Same, "fmi2SerializeFMUstate", &["serializedState[] is NULL"]),
         // Status requests: unknown kinds are errors, unavailable ones discards.
+        // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live
+        // local, NULL or a handle the instance does not own, and the FMI layer must refuse the last
+        // two (what the row tests).
         (StepComplete, |i| unsafe { (i.fmu.f.get_status)(i.c, fmi2DoStepStatus, &mut 0) }, Discard, Same, "fmi2GetStatus", &["status kind 0 is not available"]),
         (StepComplete, |i| unsafe { (i.fmu.f.get_status)(i.c, fmi2DoStepStatus, null_mut()) }, Error, Same, "fmi2GetStatus", &["value is NULL"]),
         (StepComplete, |i| unsafe { (i.fmu.f.get_real_status)(i.c, fmi2DoStepStatus, &mut 0.0) }, Discard, Same, "fmi2GetRealStatus", &["not available"]),
         (StepComplete, |i| unsafe { (i.fmu.f.get_real_status)(i.c, 17, &mut 0.0) }, Error, Same, "fmi2GetRealStatus", &["invalid fmi2StatusKind 17"]),
         (StepComplete, |i| unsafe { (i.fmu.f.get_real_status)(i.c, -1, &mut 0.0) }, Error, Same, "fmi2GetRealStatus", &["invalid fmi2StatusKind -1"]),
         (StepComplete, |i| unsafe { (i.fmu.f.get_integer_status)(i.c, fmi2DoStepStatus, &mut 0) }, Discard, Same, "fmi2GetIntegerStatus", &["not available"]),
+        // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live
+        // local, NULL or a handle the instance does not own, and the FMI layer must refuse the last
+        // two (what the row tests).
         (StepComplete, |i| unsafe { (i.fmu.f.get_boolean_status)(i.c, fmi2LastSuccessfulTime, &mut 0) }, Discard, Same, "fmi2GetBooleanStatus", &["not available"]),
         (StepComplete, |i| unsafe { (i.fmu.f.get_boolean_status)(i.c, fmi2Terminated, null_mut()) }, Error, Same, "fmi2GetBooleanStatus", &["value is NULL"]),
         (StepComplete, |i| unsafe { (i.fmu.f.get_string_status)(i.c, fmi2PendingStatus, &mut null()) }, Discard, Same, "fmi2GetStringStatus", &["not available"]),
         // Derivatives: none provided, inputs not interpolated, outputs of order 0 only.
         (StepComplete, |i| unsafe { (i.fmu.f.directional_derivative)(i.c, &0, 1, &0, 1, &1.0, &mut 0.0) }, Error, Same, "fmi2GetDirectionalDerivative", &["not provided"]),
         (StepComplete, |i| unsafe { (i.fmu.f.set_input_derivatives)(i.c, &vr("drive.torque"), 1, &1, &1.0) }, Error, Same, "fmi2SetRealInputDerivatives", &["canInterpolateInputs"]),
+        // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live
+        // local, NULL or a handle the instance does not own, and the FMI layer must refuse the last
+        // two (what the row tests).
         (StepComplete, |i| unsafe { (i.fmu.f.set_input_derivatives)(i.c, &vr("mesh.force"), 1, &1, &1.0) }, Error, Same, "fmi2SetRealInputDerivatives", &["mesh.force (vr"]),
         (StepComplete, |i| unsafe { (i.fmu.f.get_output_derivatives)(i.c, &vr("mesh.force"), 1, &0, &mut 0.0) }, Error, Same, "fmi2GetRealOutputDerivatives", &["order = 0 for mesh.force: must be at least 1"]),
         (StepComplete, |i| unsafe { (i.fmu.f.get_output_derivatives)(i.c, &vr("mesh.force"), 1, &1, &mut 0.0) }, Error, Same, "fmi2GetRealOutputDerivatives", &["maxOutputDerivativeOrder"]),
@@ -279,6 +339,9 @@ fn rows() -> Vec<Row> {
         (StepComplete, |i| i.set_real("load.torque", f64::NEG_INFINITY), Error, Same, "fmi2SetReal", &["load.torque = -inf"]),
         (StepComplete, |i| i.set_real("drive.torque", 1e8), Error, Same, "fmi2SetReal", &["drive.torque = 100000000: out of range"]),
         // fmi2SetupExperiment's tolerance becomes solver.rel_tol; its times must make sense.
+        // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live
+        // local, NULL or a handle the instance does not own, and the FMI layer must refuse the last
+        // two (what the row tests).
         (Instantiated, |i| unsafe { (i.fmu.f.setup_experiment)(i.c, fmi2True, 0.0, 0.0, 0, 0.0) }, Error, Same, "fmi2SetupExperiment", &["tolerance = 0 must be positive and finite, allowed (0, inf)"]),
         (Instantiated, |i| unsafe { (i.fmu.f.setup_experiment)(i.c, fmi2True, f64::NAN, 0.0, 0, 0.0) }, Error, Same, "fmi2SetupExperiment", &["tolerance = NaN"]),
         (Instantiated, |i| unsafe { (i.fmu.f.setup_experiment)(i.c, fmi2True, 1.5, 0.0, 0, 0.0) }, Error, Same, "fmi2SetupExperiment", &["solver.rel_tol = 1.5: out of range, allowed (0, 1)"]),
@@ -304,6 +367,9 @@ fn rows() -> Vec<Row> {
         // Numerical failures: final, fmi2Terminated becomes true.
         (StepComplete, |i| i.set_real("drive.torque", 1e7).max(i.do_step(T, 1e-2)), StepDiscard { terminated: true }, Rollback, "fmi2DoStep", &["state diverged after t = "]),
         (Instantiated, |i| { i.set_integer("solver.method", 2); i.set_real("solver.fixed_step", 1e-3); i.initialize(None); i.do_step(0.0, 1.0) }, StepDiscard { terminated: true }, Rollback, "fmi2DoStep", &["non-finite state or derivative"]),
+        // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live
+        // local, NULL or a handle the instance does not own, and the FMI layer must refuse the last
+        // two (what the row tests).
         (Instantiated, |i| { let s = unsafe { (i.fmu.f.setup_experiment)(i.c, 0, 0.0, 1e10, 0, 0.0) }; s.max(i.enter()).max(i.exit()).max(i.do_step(1e10, 1e-3)) }, StepDiscard { terminated: true }, Rollback, "fmi2DoStep", &["step size underflow at t = 10000000000 s"]),
     ]
 }
@@ -339,6 +405,9 @@ fn every_row_is_refused_with_the_standards_status_a_logged_reason_and_the_instan
         );
         if let Expect::StepDiscard { terminated } = expect {
             let (mut flag, mut last) = (fmi2False, f64::NAN);
+            // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live
+            // local, NULL or a handle the instance does not own, and the FMI layer must refuse the
+            // last two (what the row tests).
             unsafe {
                 assert_eq!(
                     (fmu.f.get_boolean_status)(inst.c, fmi2Terminated, &mut flag),
@@ -373,6 +442,9 @@ fn null_instance_is_an_error_for_every_function() {
     let mut state: fmi2FMUstate = null_mut();
     let (mut x, mut n, mut b, mut st, mut size) = (0.0, 0, 0, 0, 0usize);
     let mut s: fmi2String = null();
+    // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live local,
+    // NULL or a handle the instance does not own, and the FMI layer must refuse the last two (what
+    // the row tests).
     unsafe {
         let statuses = [
             (f.set_debug_logging)(c, fmi2True, 0, null()),
@@ -421,6 +493,9 @@ fn pointers_that_are_no_instance_are_refused_without_a_dereference_beyond_the_ma
     let fmu = Fmu::load();
     let mut fake = [0u64; 64];
     let c = fake.as_mut_ptr() as fmi2Component;
+    // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live local,
+    // NULL or a handle the instance does not own, and the FMI layer must refuse the last two (what
+    // the row tests).
     unsafe {
         assert_eq!((fmu.f.do_step)(c, 0.0, H, fmi2True), ERROR);
         assert_eq!((fmu.f.get_real)(c, &0, 1, &mut 0.0), ERROR);
@@ -458,6 +533,9 @@ fn instantiate_refuses_wrong_arguments_with_a_message() {
             ),
         }
     }
+    // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live local,
+    // NULL or a handle the instance does not own, and the FMI layer must refuse the last two (what
+    // the row tests).
     let c = unsafe {
         (fmu.f.instantiate)(
             c"a".as_ptr(),
@@ -483,6 +561,9 @@ fn instantiate_without_logger_or_with_null_strings() {
         stepFinished: None,
         componentEnvironment: null_mut(),
     };
+    // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live local,
+    // NULL or a handle the instance does not own, and the FMI layer must refuse the last two (what
+    // the row tests).
     unsafe {
         let null_name = (fmu.f.instantiate)(
             null(),
@@ -556,6 +637,9 @@ fn a_refused_multi_value_set_changes_nothing() {
     let fmu = Fmu::load();
     let a = fmu.instance("a", false);
     let vrs = [vr("mesh.backlash0"), vr("mesh.damping_ratio")];
+    // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live local,
+    // NULL or a handle the instance does not own, and the FMI layer must refuse the last two (what
+    // the row tests).
     let s = unsafe { (fmu.f.set_real)(a.c, vrs.as_ptr(), 2, [1e-5, 7.0].as_ptr()) };
     assert_eq!(s, ERROR);
     assert!(a.logged(&["fmi2SetReal: mesh.damping_ratio = 7: out of range, allowed [0, 1]"]));

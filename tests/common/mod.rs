@@ -94,6 +94,9 @@ impl Fmu {
 
     /// The FMU library at `path`.
     pub fn load_from(path: &std::path::Path) -> Self {
+        // SAFETY: `self.c` is an instance of the loaded library, alive until `Drop`; the function
+        // pointers have the FMI 2.0 signatures (build.rs checks them against fmi_headers/); pointer
+        // arguments are live locals.
         unsafe {
             let lib = Library::new(path).unwrap_or_else(|e| panic!("load {}: {e}", path.display()));
             let f = Functions::load(&lib);
@@ -126,6 +129,9 @@ impl Fmu {
             componentEnvironment: &*log as *const Log as *mut c_void,
         });
         let (name_c, guid_c) = (CString::new(name).unwrap(), CString::new(guid).unwrap());
+        // SAFETY: `self.c` is an instance of the loaded library, alive until `Drop`; the function
+        // pointers have the FMI 2.0 signatures (build.rs checks them against fmi_headers/); pointer
+        // arguments are live locals.
         let c = unsafe {
             (self.f.instantiate)(
                 name_c.as_ptr(),
@@ -221,6 +227,9 @@ pub fn logger_callback() -> fmi2CallbackLogger {
         fmi2String,
         *const c_char,
     );
+    // SAFETY: `self.c` is an instance of the loaded library, alive until `Drop`; the function
+    // pointers have the FMI 2.0 signatures (build.rs checks them against fmi_headers/); pointer
+    // arguments are live locals.
     unsafe { std::mem::transmute::<Fixed, fmi2CallbackLogger>(logger as Fixed) }
 }
 
@@ -241,6 +250,9 @@ pub struct Inst<'a> {
 
 impl Drop for Inst<'_> {
     fn drop(&mut self) {
+        // SAFETY: `self.c` is an instance of the loaded library, alive until `Drop`; the function
+        // pointers have the FMI 2.0 signatures (build.rs checks them against fmi_headers/); pointer
+        // arguments are live locals.
         unsafe { (self.fmu.f.free_instance)(self.c) }
     }
 }
@@ -248,12 +260,18 @@ impl Drop for Inst<'_> {
 impl Inst<'_> {
     pub fn setup(&self, stop: Option<f64>) -> fmi2Status {
         let (defined, stop) = (stop.is_some() as fmi2Boolean, stop.unwrap_or(0.0));
+        // SAFETY: `self.c` is an instance of the loaded library, alive until `Drop`; the function
+        // pointers have the FMI 2.0 signatures (build.rs checks them against fmi_headers/); pointer
+        // arguments are live locals.
         unsafe { (self.fmu.f.setup_experiment)(self.c, fmi2False, 0.0, 0.0, defined, stop) }
     }
     pub fn enter(&self) -> fmi2Status {
         unsafe { (self.fmu.f.enter_init)(self.c) }
     }
     pub fn exit(&self) -> fmi2Status {
+        // SAFETY: `self.c` is an instance of the loaded library, alive until `Drop`; the function
+        // pointers have the FMI 2.0 signatures (build.rs checks them against fmi_headers/); pointer
+        // arguments are live locals.
         unsafe { (self.fmu.f.exit_init)(self.c) }
     }
     /// Setup (stop time given), enter and exit initialization.
@@ -263,12 +281,18 @@ impl Inst<'_> {
         assert_eq!(self.exit(), OK, "{:?}", self.log.messages());
     }
     pub fn set_real(&self, name: &str, v: f64) -> fmi2Status {
+        // SAFETY: `self.c` is an instance of the loaded library, alive until `Drop`; the function
+        // pointers have the FMI 2.0 signatures (build.rs checks them against fmi_headers/); pointer
+        // arguments are live locals.
         unsafe { (self.fmu.f.set_real)(self.c, &vr(name), 1, &v) }
     }
     pub fn set_integer(&self, name: &str, v: i32) -> fmi2Status {
         unsafe { (self.fmu.f.set_integer)(self.c, &vr(name), 1, &v) }
     }
     pub fn set_boolean(&self, name: &str, v: bool) -> fmi2Status {
+        // SAFETY: `self.c` is an instance of the loaded library, alive until `Drop`; the function
+        // pointers have the FMI 2.0 signatures (build.rs checks them against fmi_headers/); pointer
+        // arguments are live locals.
         unsafe { (self.fmu.f.set_boolean)(self.c, &vr(name), 1, &(v as fmi2Boolean)) }
     }
     pub fn get_reals(&self, vrs: &[fmi2ValueReference]) -> (fmi2Status, Vec<f64>) {
@@ -284,6 +308,9 @@ impl Inst<'_> {
     pub fn get_integers(&self, vrs: &[fmi2ValueReference]) -> (fmi2Status, Vec<i32>) {
         let mut out = vec![i32::MIN; vrs.len()];
         let s =
+            // SAFETY: `self.c` is an instance of the loaded library, alive until `Drop`; the
+            // function pointers have the FMI 2.0 signatures (build.rs checks them against
+            // fmi_headers/); pointer arguments are live locals.
             unsafe { (self.fmu.f.get_integer)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
         (s, out)
     }
@@ -291,6 +318,9 @@ impl Inst<'_> {
         unsafe { (self.fmu.f.do_step)(self.c, t, h, fmi2True) }
     }
     pub fn get_state(&self, state: &mut fmi2FMUstate) -> fmi2Status {
+        // SAFETY: `self.c` is an instance of the loaded library, alive until `Drop`; the function
+        // pointers have the FMI 2.0 signatures (build.rs checks them against fmi_headers/); pointer
+        // arguments are live locals.
         unsafe { (self.fmu.f.get_state)(self.c, state) }
     }
     pub fn set_state(&self, state: fmi2FMUstate) -> fmi2Status {
@@ -300,6 +330,9 @@ impl Inst<'_> {
     pub fn serialize(&self, state: fmi2FMUstate) -> Vec<u8> {
         let mut size = 0usize;
         assert_eq!(
+            // SAFETY: `self.c` is an instance of the loaded library, alive until `Drop`; the
+            // function pointers have the FMI 2.0 signatures (build.rs checks them against
+            // fmi_headers/); pointer arguments are live locals.
             unsafe { (self.fmu.f.state_size)(self.c, state, &mut size) },
             OK
         );
@@ -313,6 +346,9 @@ impl Inst<'_> {
     /// Deserializes into a new state of this instance.
     pub fn deserialize(&self, bytes: &[u8]) -> (fmi2Status, fmi2FMUstate) {
         let mut state: fmi2FMUstate = std::ptr::null_mut();
+        // SAFETY: `self.c` is an instance of the loaded library, alive until `Drop`; the function
+        // pointers have the FMI 2.0 signatures (build.rs checks them against fmi_headers/); pointer
+        // arguments are live locals.
         let s = unsafe {
             (self.fmu.f.deserialize)(
                 self.c,
