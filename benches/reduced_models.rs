@@ -21,7 +21,6 @@ mod common;
 mod cpu_time;
 
 use beveloid_gear::params::Params;
-use beveloid_gear::params::StiffnessModel;
 use beveloid_gear::stepper::Simulation;
 use cpu_time::cpu_seconds;
 use std::f64::consts::{PI, TAU};
@@ -41,16 +40,8 @@ const PER_PERIOD: usize = 20;
 /// The Kahraman–Singh setting of the gear model (as in `tests/dynamics_limits.rs`) and ω_n
 /// (rad/s), the time scale τ = ω_n t.
 fn ks_params() -> (Params, f64) {
-    let mut p = Params::default();
-    for g in [&mut p.pinion, &mut p.gear] {
-        g.helix_angle = 0.0;
-        g.cone_angle = 0.0;
-    }
-    p.model.friction = false;
-    p.model.roughness = false;
+    let mut p = Params::spur_harmonic();
     p.model.translational_dofs = false;
-    p.mesh.stiffness_model = StiffnessModel::Harmonic;
-    p.operating.torque_fluctuation = 0.0;
     p.mesh.backlash0 = HALF_BACKLASH;
     p.mesh.k_amp = [K1, 0.0, 0.0];
     p.mesh.damping_ratio = ZETA;

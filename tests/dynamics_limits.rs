@@ -3,23 +3,15 @@
 //! complex linear system, and energy conservation.
 
 use beveloid_gear::dynamics::{State, NDOF, THETA_P};
+use beveloid_gear::params::DriveMode;
 use beveloid_gear::params::Params;
-use beveloid_gear::params::{DriveMode, StiffnessModel};
 use beveloid_gear::stepper::Simulation;
 use nalgebra::{Complex, DMatrix, DVector};
 use std::f64::consts::{PI, TAU};
 
 /// A spur pair (β = δ = 0) with harmonic stiffness and STE, no friction and no roughness.
 fn spur_harmonic() -> Params {
-    let mut p = Params::default();
-    for g in [&mut p.pinion, &mut p.gear] {
-        g.helix_angle = 0.0;
-        g.cone_angle = 0.0;
-    }
-    p.model.friction = false;
-    p.model.roughness = false;
-    p.mesh.stiffness_model = StiffnessModel::Harmonic;
-    p.operating.torque_fluctuation = 0.0;
+    let mut p = Params::spur_harmonic();
     p.solver.rel_tol = 1e-10;
     p.solver.abs_tol = 1e-15;
     p

@@ -319,3 +319,22 @@ impl Default for Params {
         }
     }
 }
+
+impl Params {
+    /// The default pair made a spur pair (β = δ = 0) with the harmonic stiffness and STE, no
+    /// friction, no roughness and a constant driving torque: the setting of the single-DOF
+    /// (Kahraman–Singh) and linear analytic limits, with the default's masses, inertias and
+    /// bearings.
+    pub fn spur_harmonic() -> Self {
+        let mut p = Params::default();
+        for g in [&mut p.pinion, &mut p.gear] {
+            g.helix_angle = 0.0;
+            g.cone_angle = 0.0;
+        }
+        p.model.friction = false;
+        p.model.roughness = false;
+        p.mesh.stiffness_model = StiffnessModel::Harmonic;
+        p.operating.torque_fluctuation = 0.0;
+        p
+    }
+}
