@@ -308,3 +308,36 @@ fn pointwise_ste_is_several_times_the_line_average() {
     );
     assert!(point > 3.0 * line, "{point:e} vs {line:e}");
 }
+
+/// The fractal STE is continuous across the end of the mesh cycle, where the table wraps
+/// (φ = 1 is φ = 0 with the slot labels shifted by one): for both contact models the jump
+/// from φ = 1 − ε to φ = 1 + ε is no larger than the change over one grid cell elsewhere. The
+/// Poincaré section sits at integer φ, so a step there would split a periodic orbit's
+/// section in two.
+#[test]
+fn fractal_ste_is_continuous_across_the_cycle_wrap() {
+    for (model, helix) in [(1, true), (2, true), (2, false)] {
+        let mut p = Params::default();
+        p.pinion.ra = 1.6e-6;
+        p.gear.ra = 1.6e-6;
+        p.surface.contact_model = model;
+        if !helix {
+            for g in [&mut p.pinion, &mut p.gear] {
+                g.helix_angle = 0.0;
+                g.cone_angle = 0.0;
+            }
+        }
+        let h = HarmonicMesh::from_params(&p).without_ste();
+        let t = TabulatedMesh::build(&p, h).unwrap();
+        let n = p.mesh.table_resolution as usize;
+        let cell = (1..n)
+            .map(|i| {
+                (t.sample(i as f64 / n as f64).ste - t.sample((i - 1) as f64 / n as f64).ste).abs()
+            })
+            .fold(0.0f64, f64::max);
+        let eps = 1e-9;
+        let wrap = (t.sample(1.0 + eps).ste - t.sample(1.0 - eps).ste).abs();
+        println!("contact model {model}, helix {helix}: jump across the wrap {wrap:e} m, largest grid-cell change {cell:e} m");
+        assert!(wrap <= cell, "contact model {model}: {wrap:e} vs {cell:e}");
+    }
+}

@@ -197,10 +197,20 @@ impl TabulatedMesh {
             // Line average: every loaded slice contact, weighted by its slice stiffness.
             // Pointwise: one contact per loaded pair, at mid-face, weighted by the pair stiffness.
             let grid = i % resolution;
+            // The pair stiffnesses at the grid point whose contacts are evaluated: the closing
+            // row i = resolution (φ = 1) takes the contacts of φ = 0, whose slot labels are
+            // shifted by one against those of `smp` there, so it takes the stiffnesses of φ = 0
+            // too (with the closing row's own, the last cell of the cycle interpolated towards a
+            // mismatched value and the STE stepped at every integer phase).
+            let pair_k = if pointwise && i == resolution {
+                table.grid_sample(grid).k_pair
+            } else {
+                smp.k_pair
+            };
             let (mut kw, mut ew, mut bw) = (0.0, 0.0, 0.0);
             for j in 0..slots {
                 if pointwise {
-                    let k = smp.k_pair[j];
+                    let k = pair_k[j];
                     if k > 0.0 {
                         let u = mid_face
                             .iter()
