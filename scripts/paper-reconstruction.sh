@@ -7,11 +7,11 @@
 # chaotic labels are not Lyapunov-checked). docs/paper-comparison.md reports the numbers.
 # TRANSIENT mesh periods of transient (default 600: the bearing modes of the heavy pair, support
 # damping ratio about 0.01, ring for about 70 mesh periods per e-fold), 256 recorded.
-# Run time: see docs/paper-comparison.md.
+# The run reported in docs/paper-comparison.md (46 min on one core of a shared machine):
+#   ROBUST=1 STEPS_RA=30 STEPS_N=21 ROBUST_STEPS=20 THREADS=1 scripts/paper-reconstruction.sh
 #
 #   scripts/paper-reconstruction.sh                 # everything but the robustness sweeps
-#   ROBUST=1 scripts/paper-reconstruction.sh        # and the robustness sweeps
-#   STEPS_RA=30 STEPS_N=21 THREADS=1 scripts/paper-reconstruction.sh   # coarser, one core
+#   ROBUST=1 scripts/paper-reconstruction.sh        # and the robustness sweeps (full grid: not run)
 #
 # Extra arguments go to every command (e.g. `--set surface.seed=3`).
 set -euo pipefail
