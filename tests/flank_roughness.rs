@@ -317,7 +317,11 @@ fn pointwise_ste_is_several_times_the_line_average() {
 /// section in two.
 #[test]
 fn fractal_ste_is_continuous_across_the_cycle_wrap() {
-    for (model, helix) in [(1, true), (2, true), (2, false)] {
+    for (model, helix) in [
+        (ContactModel::LineAverage, true),
+        (ContactModel::Pointwise, true),
+        (ContactModel::Pointwise, false),
+    ] {
         let mut p = Params::default();
         p.pinion.ra = 1.6e-6;
         p.gear.ra = 1.6e-6;
@@ -338,7 +342,10 @@ fn fractal_ste_is_continuous_across_the_cycle_wrap() {
             .fold(0.0f64, f64::max);
         let eps = 1e-9;
         let wrap = (t.sample(1.0 + eps).ste - t.sample(1.0 - eps).ste).abs();
-        println!("contact model {model}, helix {helix}: jump across the wrap {wrap:e} m, largest grid-cell change {cell:e} m");
-        assert!(wrap <= cell, "contact model {model}: {wrap:e} vs {cell:e}");
+        println!("contact model {model:?}, helix {helix}: jump across the wrap {wrap:e} m, largest grid-cell change {cell:e} m");
+        assert!(
+            wrap <= cell,
+            "contact model {model:?}: {wrap:e} vs {cell:e}"
+        );
     }
 }

@@ -6,8 +6,9 @@
 
 use beveloid_gear::analysis::values::apply_file;
 use beveloid_gear::analysis::{simulate_gear, SampleSpec};
+use beveloid_gear::fmi::variables::{Access, Causality};
 use beveloid_gear::params::Params;
-use beveloid_gear::variables::{self, Access, Causality};
+use beveloid_gear::stepper::variables;
 
 const FILE: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
