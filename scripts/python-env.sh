@@ -7,16 +7,24 @@
 #   scripts/python-env.sh            # prints the venv's python on stdout
 #   PY="$(scripts/python-env.sh)"    # progress goes to stderr
 #
+# It also builds the Python package `beveloid` (pybeveloid/: PyO3 + maturin, the
+# pinned maturin from requirements-test.txt) from the Rust crate and installs its
+# wheel into the venv; this needs cargo (offline but for crates.io).
+#
 # Idempotent: a hash of requirements-test.txt and the interpreter version is
 # kept in .venv; when both are unchanged the script only checks that the
-# venv still imports, and prints the path.  Delete .venv to start afresh.
+# venv still imports, and prints the path.  Likewise a hash of the sources of
+# `beveloid` (Cargo.toml, Cargo.lock, build.rs, src/, pybeveloid/): the
+# package is rebuilt only when they changed or it does not import.  Delete
+# .venv to start afresh.
 #
 # Needs python3 (>= 3.11) with pip.  If "python3 -m venv" is unusable
 # because ensurepip is missing (Debian/Ubuntu without python3-venv), the
 # script installs pythonX.Y-venv with apt-get when it runs as root (or has
 # password-less sudo); otherwise it falls back to virtualenv from PyPI.
 #
-# Environment: PYTHON (interpreter to build the venv from, default python3).
+# Environment: PYTHON (interpreter to build the venv from, default python3);
+# CARGO_TARGET_DIR (where cargo builds `beveloid`, default target/).
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -44,13 +52,56 @@ PY
 }
 
 check_imports() { # $1 = python; quiet unless it fails
-    "$1" -c 'import fmpy, fmpy.validation, numpy, scipy, pytest, lxml.etree, matplotlib, pyssp_standard
+    "$1" -c 'import fmpy, fmpy.validation, numpy, scipy, pytest, lxml.etree, matplotlib, pyssp_standard, pandas, dask, distributed
 from libcosimpy._internal import libcosimc; libcosimc()' 2>/dev/null
+}
+
+# --- the Python package `beveloid`, built from the Rust crate ------------------
+pkg_stamp="$venv/.beveloid.stamp"
+pkg_hash() { # hash of every source file of the extension and its package
+    "$vpy" - "$root" <<'PY'
+import hashlib, os, sys
+root = sys.argv[1]
+h = hashlib.sha256()
+paths = ["Cargo.toml", "Cargo.lock", "build.rs"]
+for top in ("src", "pybeveloid"):
+    for d, dirs, files in os.walk(os.path.join(root, top)):
+        dirs[:] = sorted(x for x in dirs if x not in ("target", "__pycache__"))
+        paths += sorted(os.path.relpath(os.path.join(d, f), root) for f in files)
+for p in paths:
+    h.update(p.encode() + b"\0")
+    with open(os.path.join(root, p), "rb") as f:
+        h.update(hashlib.sha256(f.read()).digest())
+print(h.hexdigest())
+PY
+}
+install_beveloid() {
+    local want
+    want="$(pkg_hash)"
+    if [ -f "$pkg_stamp" ] && [ "$want" = "$(cat "$pkg_stamp")" ] \
+            && "$vpy" -c 'import beveloid' 2>/dev/null; then
+        return 0
+    fi
+    command -v cargo >/dev/null 2>&1 || die "cargo not found: the Python package beveloid is built from the Rust crate"
+    rm -f "$pkg_stamp"
+    log "building the Python package beveloid (maturin build --release -m pybeveloid/Cargo.toml)"
+    local wheels
+    wheels="$(mktemp -d)"
+    # maturin builds the extension's own package (never the whole workspace: see Cargo.toml).
+    "$venv/bin/maturin" build --release --quiet --interpreter "$vpy" -m "$root/pybeveloid/Cargo.toml" -o "$wheels" >&2 \
+        || { rm -rf "$wheels"; die "maturin could not build pybeveloid (see above)"; }
+    "$vpy" -m pip install --disable-pip-version-check --no-input -q --no-deps --force-reinstall \
+        "$wheels"/beveloid-*.whl >&2 || { rm -rf "$wheels"; die "pip could not install the beveloid wheel"; }
+    rm -rf "$wheels"
+    "$vpy" -c 'import beveloid, dask, distributed, pandas' >&2 || die "the venv cannot import beveloid"
+    log "beveloid $("$vpy" -c 'import beveloid; print(beveloid.__version__)') installed"
+    printf '%s\n' "$want" >"$pkg_stamp"
 }
 
 # --- fast path: nothing to do ------------------------------------------------
 if [ -x "$vpy" ] && [ -f "$stamp" ] && want="$(stamp_of "$vpy" 2>/dev/null)" \
         && [ "$want" = "$(cat "$stamp")" ] && check_imports "$vpy"; then
+    install_beveloid
     log "up to date ($venv)"
     printf '%s\n' "$vpy"
     exit 0
@@ -153,4 +204,5 @@ fi
 check_imports "$vpy" || { "$vpy" -c 'import fmpy, fmpy.validation, numpy, scipy, pytest, lxml.etree, matplotlib, pyssp_standard, libcosimpy' >&2 || true; die "the venv cannot import the test packages"; }
 log "$("$vpy" -c 'import fmpy, numpy, scipy, pytest, lxml.etree as e, matplotlib, importlib.metadata as m; print("fmpy", fmpy.__version__, "numpy", numpy.__version__, "scipy", scipy.__version__, "pytest", pytest.__version__, "lxml", ".".join(map(str, e.LXML_VERSION[:3])), "libcosimpy", m.version("libcosimpy"), "matplotlib", matplotlib.__version__)')"
 stamp_of "$vpy" >"$stamp"
+install_beveloid
 printf '%s\n' "$vpy"

@@ -12,46 +12,117 @@ fn create(path: &Path) -> io::Result<BufWriter<std::fs::File>> {
     Ok(BufWriter::new(std::fs::File::create(path)?))
 }
 
-/// Time series: t (s), δ (µm), δ̇ (m/s), F_m (N), k (N/m), contact state.
-pub fn time_series(path: &Path, rec: &GearRecord) -> io::Result<()> {
+/// A table of named columns, as written to a CSV file (header names, values in the units they
+/// name) and handed to the Python package: `Float` columns are written with `{:e}` (the shortest
+/// text that reads back as the same f64), `Int` columns as integers.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Table {
+    /// Column names and values, in CSV order.
+    pub columns: Vec<(&'static str, Column)>,
+}
+
+/// One column of a [`Table`].
+#[derive(Debug, Clone, PartialEq)]
+pub enum Column {
+    /// Real values.
+    Float(Vec<f64>),
+    /// Integer values (indices, contact states).
+    Int(Vec<i64>),
+}
+
+impl Column {
+    fn len(&self) -> usize {
+        match self {
+            Column::Float(v) => v.len(),
+            Column::Int(v) => v.len(),
+        }
+    }
+}
+
+/// Writes `table` as CSV: a header line, then one comma-separated line per row.
+pub fn write_table(path: &Path, table: &Table) -> io::Result<()> {
     let mut w = create(path)?;
-    writeln!(
-        w,
-        "t_s,dte_um,dte_rate_m_per_s,force_N,stiffness_N_per_m,contact"
-    )?;
-    for i in 0..rec.time.len() {
-        writeln!(
-            w,
-            "{:e},{:e},{:e},{:e},{:e},{}",
-            rec.time[i],
-            rec.dte[i] * 1e6,
-            rec.dte_rate[i],
-            rec.force[i],
-            rec.stiffness[i],
-            rec.contact[i]
-        )?;
+    let names: Vec<&str> = table.columns.iter().map(|c| c.0).collect();
+    writeln!(w, "{}", names.join(","))?;
+    let rows = table.columns.first().map_or(0, |c| c.1.len());
+    for i in 0..rows {
+        for (j, (_, col)) in table.columns.iter().enumerate() {
+            if j > 0 {
+                w.write_all(b",")?;
+            }
+            match col {
+                Column::Float(v) => write!(w, "{:e}", v[i])?,
+                Column::Int(v) => write!(w, "{}", v[i])?,
+            }
+        }
+        w.write_all(b"\n")?;
     }
     w.flush()
+}
+
+/// Time series: t (s), δ (µm), δ̇ (m/s), F_m (N), k (N/m), contact state.
+pub fn time_series_table(rec: &GearRecord) -> Table {
+    Table {
+        columns: vec![
+            ("t_s", Column::Float(rec.time.clone())),
+            (
+                "dte_um",
+                Column::Float(rec.dte.iter().map(|x| x * 1e6).collect()),
+            ),
+            ("dte_rate_m_per_s", Column::Float(rec.dte_rate.clone())),
+            ("force_N", Column::Float(rec.force.clone())),
+            ("stiffness_N_per_m", Column::Float(rec.stiffness.clone())),
+            (
+                "contact",
+                Column::Int(rec.contact.iter().map(|&c| i64::from(c)).collect()),
+            ),
+        ],
+    }
+}
+
+/// Writes [`time_series_table`].
+pub fn time_series(path: &Path, rec: &GearRecord) -> io::Result<()> {
+    write_table(path, &time_series_table(rec))
 }
 
 /// Poincaré points: k, δ (µm), δ̇ (m/s).
-pub fn poincare(path: &Path, points: &[[f64; 2]]) -> io::Result<()> {
-    let mut w = create(path)?;
-    writeln!(w, "k,dte_um,dte_rate_m_per_s")?;
-    for (k, p) in points.iter().enumerate() {
-        writeln!(w, "{k},{:e},{:e}", p[0] * 1e6, p[1])?;
+pub fn poincare_table(points: &[[f64; 2]]) -> Table {
+    Table {
+        columns: vec![
+            ("k", Column::Int((0..points.len() as i64).collect())),
+            (
+                "dte_um",
+                Column::Float(points.iter().map(|p| p[0] * 1e6).collect()),
+            ),
+            (
+                "dte_rate_m_per_s",
+                Column::Float(points.iter().map(|p| p[1]).collect()),
+            ),
+        ],
     }
-    w.flush()
+}
+
+/// Writes [`poincare_table`].
+pub fn poincare(path: &Path, points: &[[f64; 2]]) -> io::Result<()> {
+    write_table(path, &poincare_table(points))
 }
 
 /// Amplitude spectrum: f (Hz), amplitude (µm, from a spectrum of δ in m).
-pub fn spectrum(path: &Path, s: &Spectrum) -> io::Result<()> {
-    let mut w = create(path)?;
-    writeln!(w, "frequency_Hz,amplitude_um")?;
-    for (f, a) in s.frequency.iter().zip(&s.amplitude) {
-        writeln!(w, "{f:e},{:e}", a * 1e6)?;
+pub fn spectrum_table(s: &Spectrum) -> Table {
+    Table {
+        columns: vec![
+            ("frequency_Hz", Column::Float(s.frequency.clone())),
+            (
+                "amplitude_um",
+                Column::Float(s.amplitude.iter().map(|a| a * 1e6).collect()),
+            ),
+        ],
     }
-    w.flush()
+}
+
+/// Writes [`spectrum_table`].
+pub fn spectrum(path: &Path, s: &Spectrum) -> io::Result<()> {
+    write_table(path, &spectrum_table(s))
 }
 
 fn outcome_fields(o: &Result<Classification, String>) -> String {

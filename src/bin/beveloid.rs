@@ -3,17 +3,12 @@
 //! sweep parameters for bifurcation diagrams and regime maps.
 
 use beveloid_gear::analysis::checkpoint::{run_pending, write_atomic, Checkpoint, RunEnd};
-use beveloid_gear::analysis::classify::confirm;
-use beveloid_gear::analysis::lyapunov::gear_lyapunov;
 use beveloid_gear::analysis::plot::{self, Bifurcation, FourPanel, RegimePlot};
-use beveloid_gear::analysis::sweep::{classify_gear, run_point, tightened};
-use beveloid_gear::analysis::values::{
-    apply_assignment, apply_file, display_unit, linked_names, parameter, parse_value,
+use beveloid_gear::analysis::study::{
+    self, axis, axis_label, csv_unit, load_params, read_params_file, regime_record, sweep_record,
+    RunOptions,
 };
-use beveloid_gear::analysis::{
-    amplitude_spectrum, classify, export, linspace, simulate_gear, Axis, ClassifyOptions, Motion,
-    SampleSpec, SweepOptions,
-};
+use beveloid_gear::analysis::{export, Motion};
 use beveloid_gear::params::{Params, StiffnessModel};
 use clap::{Args, Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -201,39 +196,24 @@ impl Common {
                 self.rel_tol
             ));
         }
-        let mut p = Params::default();
-        if let Some(path) = &self.params {
-            let source = path.display().to_string();
-            let text = std::fs::read_to_string(path).map_err(|e| format!("{source}: {e}"))?;
-            let table: serde_json::Value = if path.extension().is_some_and(|e| e == "json") {
-                serde_json::from_str(&text).map_err(|e| format!("{source}: {e}"))?
-            } else {
-                let t: toml::Value = toml::from_str(&text).map_err(|e| format!("{source}: {e}"))?;
-                serde_json::to_value(t).map_err(|e| format!("{source}: {e}"))?
-            };
-            apply_file(&mut p, &table, &source)?;
-        }
-        for a in &self.set {
-            apply_assignment(&mut p, a)?;
-        }
-        beveloid_gear::stepper::variables::validate(&p).map_err(|e| e.to_string())?;
+        let file = match &self.params {
+            Some(path) => Some((read_params_file(path)?, path.display().to_string())),
+            None => None,
+        };
+        let tables: Vec<(&serde_json::Value, &str)> =
+            file.iter().map(|(t, s)| (t, s.as_str())).collect();
+        let p = load_params(&tables, &self.set)?;
         std::fs::create_dir_all(&self.out).map_err(|e| format!("{}: {e}", self.out.display()))?;
         Ok(p)
     }
 
-    fn classify_options(&self) -> ClassifyOptions {
-        ClassifyOptions {
-            rel_tol: self.rel_tol,
-            max_period: self.max_period as u32,
-            ..ClassifyOptions::default()
-        }
-    }
-
-    fn spec(&self, samples_per_period: usize) -> SampleSpec {
-        SampleSpec {
-            transient_periods: self.transient,
+    /// The sampling and classifier settings.
+    fn run(&self) -> RunOptions {
+        RunOptions {
+            transient: self.transient,
             periods: self.periods,
-            samples_per_period,
+            max_period: self.max_period,
+            rel_tol: self.rel_tol,
         }
     }
 }
@@ -347,35 +327,6 @@ impl Progress {
     }
 }
 
-fn axis(names: &str, from: &str, to: &str, steps: usize) -> Result<Axis, String> {
-    let names = linked_names(names)?;
-    let var = parameter(&names[0])?;
-    let (a, b) = (parse_value(var, from)?, parse_value(var, to)?);
-    for (what, v) in [("from", a), ("to", b)] {
-        if !v.is_finite() {
-            return Err(format!("{}: the {what} value {v} is not finite", var.name));
-        }
-    }
-    Ok(Axis {
-        names,
-        values: linspace(a, b, steps),
-    })
-}
-
-/// Axis label "name (unit)" and the SI → display factor.
-fn axis_label(axis: &Axis) -> (String, String, f64) {
-    let (unit, factor) = parameter(&axis.names[0])
-        .map(display_unit)
-        .unwrap_or(("".into(), 1.0));
-    (format!("{} ({unit})", axis.names.join(" = ")), unit, factor)
-}
-
-fn csv_unit(unit: &str) -> String {
-    unit.replace('µ', "u")
-        .replace('/', "_per_")
-        .replace('·', "")
-}
-
 fn written(paths: &[PathBuf]) {
     for p in paths {
         say!("wrote {}", p.display());
@@ -384,10 +335,12 @@ fn written(paths: &[PathBuf]) {
 
 fn simulate(c: &Common, spp: usize, shown: usize, harmonics: usize) -> Result<(), String> {
     let p = c.load()?;
-    let (rec, cls, _) =
-        classify_gear(&p, &c.spec(spp), &c.classify_options(), None).map_err(|e| e.to_string())?;
-    let set = rec.poincare();
-    let spectrum = amplitude_spectrum(&rec.dte, rec.sample_rate());
+    let study::Simulated {
+        record: rec,
+        classification: cls,
+        poincare: set,
+        spectrum,
+    } = study::simulate(&p, &c.run(), spp)?;
     let fm = rec.mesh_frequency();
     let csv = |name: &str| c.out.join(name);
     export::time_series(&csv("simulate.csv"), &rec).map_err(|e| e.to_string())?;
@@ -433,59 +386,18 @@ fn simulate(c: &Common, spp: usize, shown: usize, harmonics: usize) -> Result<()
 
 fn classify_cmd(c: &Common, lyapunov: bool, d0: f64) -> Result<(), String> {
     let p = c.load()?;
-    let rec = simulate_gear(&p, &c.spec(8)).map_err(|e| e.to_string())?;
-    let lambda = if lyapunov {
-        Some(gear_lyapunov(&p, &c.spec(1), d0).map_err(|e| e.to_string())?)
-    } else {
-        None
-    };
-    let given = lambda.map(|l| move || Ok::<f64, String>(l));
-    let (cls, _) = confirm(
-        classify(&rec.poincare(), &c.classify_options()),
-        || {
-            simulate_gear(&tightened(&p), &c.spec(8))
-                .map(|r| classify(&r.poincare(), &c.classify_options()))
-                .map_err(|e| e.to_string())
-        },
-        given
-            .as_ref()
-            .map(|f| f as &dyn Fn() -> Result<f64, String>),
-    )?;
+    let (json, cls) = study::classify_report(&p, &c.run(), lyapunov, d0)?;
     say!(
         "{}: {}",
         operating_point(&p, &[]).replace('\n', "; "),
         cls.describe()
     );
-    let json = serde_json::json!({
-        "motion": cls.motion.label(),
-        "code": cls.motion.code(),
-        "clusters": cls.clusters,
-        "k": cls.k,
-        "lyapunov_per_s": lambda,
-        "lyapunov_per_mesh_period": lambda.map(|l| l * rec.mesh_period),
-        "mismatch": cls.mismatch,
-        "uncertain": cls.doubt.map(|d| d.to_string()),
-        "confirmed": cls.confirmed,
-        "mesh_frequency_hz": rec.mesh_frequency(),
-        "loss_of_contact_samples": rec.loss_of_contact(),
-        "transient_periods": c.transient,
-        "periods": c.periods,
-    });
     let text = serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?;
     say!("{text}");
     let path = c.out.join("classify.json");
     std::fs::write(&path, text + "\n").map_err(|e| e.to_string())?;
     written(&[path]);
     Ok(())
-}
-
-fn sweep_options(c: &Common, threads: usize, lyapunov: bool) -> SweepOptions {
-    SweepOptions {
-        sample: c.spec(8),
-        classify: c.classify_options(),
-        threads,
-        lyapunov_d0: lyapunov.then_some(1e-9),
-    }
 }
 
 /// An exclusive lock on a sweep's output directory (`.sweep.lock`, flock), held while the sweep
@@ -689,22 +601,6 @@ fn motion_of(record: &serde_json::Value) -> Option<Motion> {
     }
 }
 
-/// The settings that decide a sweep's results (not the thread count): a resumed run must have
-/// the same.
-fn manifest(command: &str, p: &Params, axes: &[&Axis], c: &Common, lyapunov: bool) -> String {
-    serde_json::json!({
-        "command": command,
-        "params": p,
-        "axes": axes,
-        "transient": c.transient,
-        "periods": c.periods,
-        "max_period": c.max_period,
-        "rel_tol": c.rel_tol,
-        "lyapunov": lyapunov,
-    })
-    .to_string()
-}
-
 /// The error of a sweep whose every point failed (the files with the reasons are written).
 /// An error when no point of a sweep gave a result, naming the first point's reason.
 fn all_failed(records: &[serde_json::Value]) -> Result<(), Failure> {
@@ -731,7 +627,7 @@ fn sweep_cmd(
     let p = c.load()?;
     let ax = axis(param, from, to, steps)?;
     let _lock = DirLock::acquire(&c.out)?;
-    let opts = sweep_options(c, run.threads, lyapunov);
+    let opts = c.run().sweep_options(run.threads, lyapunov);
     let (label, unit, factor) = axis_label(&ax);
     let u = csv_unit(&unit);
     let finals = [
@@ -744,32 +640,10 @@ fn sweep_cmd(
     let (records, ck) = run_sweep(
         &c.out,
         &finals,
-        &manifest("sweep", &p, &[&ax], c, lyapunov),
+        &study::manifest("sweep", &p, &[&ax], &c.run(), lyapunov),
         n,
         run,
-        |i| {
-            let pt = run_point(&p, &[(&ax.names, ax.values[i])], &opts);
-            let line = match &pt.outcome {
-                Ok(k) => match pt.lyapunov {
-                    Some(l) => format!(
-                        "{:12.5} {unit}: {}, λ₁ = {l:.4} 1/s",
-                        pt.value * factor,
-                        k.describe()
-                    ),
-                    None => format!("{:12.5} {unit}: {}", pt.value * factor, k.describe()),
-                },
-                Err(e) => format!("{:12.5} {unit}: failed: {e}", pt.value * factor),
-            };
-            serde_json::json!({
-                "classification": export::classification_row(&pt, factor),
-                "bifurcation": export::bifurcation_rows(&pt, factor),
-                "motion": pt.outcome.as_ref().ok().map(|k| k.motion.code()),
-                "error": pt.outcome.as_ref().err(),
-                "line": line,
-                "dte_um": pt.poincare.iter().map(|q| q[0] * 1e6).collect::<Vec<f64>>(),
-            })
-            .to_string()
-        },
+        |i| sweep_record(&p, &ax, i, &opts, &unit, factor),
     )?;
     let text = |key: &str| -> String {
         records
@@ -848,7 +722,7 @@ fn sweep2d_cmd(
         )));
     }
     let _lock = DirLock::acquire(&c.out)?;
-    let opts = sweep_options(c, run.threads, false);
+    let opts = c.run().sweep_options(run.threads, false);
     let ((lx, ux, fx), (ly, uy, fy)) = (axis_label(&ax), axis_label(&ay));
     let (ux, uy) = (csv_unit(&ux), csv_unit(&uy));
     let units = [(ux.as_str(), fx), (uy.as_str(), fy)];
@@ -856,19 +730,10 @@ fn sweep2d_cmd(
     let (records, ck) = run_sweep(
         &c.out,
         &finals,
-        &manifest("sweep2d", &p, &[&ax, &ay], c, false),
+        &study::manifest("sweep2d", &p, &[&ax, &ay], &c.run(), false),
         n,
         run,
-        |k| {
-            let (vx, vy) = (ax.values[k % nx], ay.values[k / nx]);
-            let outcome = run_point(&p, &[(&ax.names, vx), (&ay.names, vy)], &opts).outcome;
-            serde_json::json!({
-                "regime": export::regime_row(vx, vy, &outcome, units),
-                "motion": outcome.as_ref().ok().map(|k| k.motion.code()),
-                "error": outcome.as_ref().err(),
-            })
-            .to_string()
-        },
+        |k| regime_record(&p, &ax, &ay, k, &opts, units),
     )?;
     let path = c.out.join("regime.csv");
     let rows: String = records

@@ -1,0 +1,109 @@
+"""``python -m beveloid sweep|sweep2d ...``: the command line's sweeps on a Dask cluster.
+
+    python -m beveloid sweep --param pinion.Ra,gear.Ra --from 0.1um --to 3um --steps 146 \\
+        --out out/fig09                               # a LocalCluster, one worker per core
+    python -m beveloid sweep --scheduler tcp://host:8786 --param operating.speed \\
+        --from 500rpm --to 4500rpm --steps 400 --out out/speed
+    python -m beveloid sweep2d --x pinion.Ra,gear.Ra --x-from 0.1um --x-to 3um --x-steps 30 \\
+        --y operating.speed --y-from 500rpm --y-to 4500rpm --y-steps 41 --out out/regime
+
+The options are those of ``beveloid sweep``/``sweep2d`` (``--params``, ``--set``,
+``--transient``, ``--periods``, ``--max-period``, ``--rel-tol``, ``--resume``), plus where to run:
+``--scheduler ADDRESS`` (a running ``dask scheduler``), ``--workers N`` (the LocalCluster's
+size), ``--serial`` (this process) and ``--chunk-size``. The output files are the command line's
+CSVs (not its figures); the kept points are the command line's too, so either resumes the other.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from . import _sweep
+
+
+def _common(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--params", help="parameter file (TOML or JSON), as beveloid --params")
+    p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="override a parameter (repeatable)")
+    p.add_argument("--out", default="out", help="output directory (default: out)")
+    p.add_argument("--transient", type=int, default=200)
+    p.add_argument("--periods", type=int, default=256)
+    p.add_argument("--max-period", type=int, default=8)
+    p.add_argument("--rel-tol", type=float, default=1e-3)
+    p.add_argument("--resume", action="store_true", help="keep the points an interrupted run of the same sweep finished")
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--scheduler", help="address of a Dask scheduler, e.g. tcp://host:8786")
+    where.add_argument("--serial", action="store_true", help="run in this process (no Dask)")
+    p.add_argument("--workers", type=int, help="worker processes of the LocalCluster (default: one per core)")
+    p.add_argument("--chunk-size", type=int, help="points per Dask task")
+    p.add_argument("--threads", type=int, default=0, help="threads with --serial (0: one per core)")
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m beveloid", description=__doc__.split("\n")[0])
+    sub = ap.add_subparsers(dest="command", required=True)
+    s = sub.add_parser("sweep", help="bifurcation sweep of one parameter (or linked parameters)")
+    _common(s)
+    s.add_argument("--param", required=True)
+    s.add_argument("--from", dest="start", required=True)
+    s.add_argument("--to", dest="stop", required=True)
+    s.add_argument("--steps", type=int, default=50)
+    s.add_argument("--lyapunov", action="store_true")
+    m = sub.add_parser("sweep2d", help="regime map over two parameters")
+    _common(m)
+    for a in ("x", "y"):
+        m.add_argument(f"--{a}", required=True)
+        m.add_argument(f"--{a}-from", required=True)
+        m.add_argument(f"--{a}-to", required=True)
+        m.add_argument(f"--{a}-steps", type=int, default=20)
+    args = ap.parse_args(argv)
+    client = "serial" if args.serial else args.scheduler
+    common = dict(
+        params=args.params,
+        set=args.set,
+        transient=args.transient,
+        periods=args.periods,
+        max_period=args.max_period,
+        rel_tol=args.rel_tol,
+        client=client,
+        workers=args.workers,
+        out=args.out,
+        resume=args.resume,
+        chunk_size=args.chunk_size,
+        threads=args.threads,
+    )
+    try:
+        if args.command == "sweep":
+            df = _sweep.sweep(
+                args.param, start=args.start, stop=args.stop, steps=args.steps, lyapunov=args.lyapunov, **common
+            )
+            files = ["bifurcation.csv", "classification.csv"]
+        else:
+            df = _sweep.sweep2d(
+                args.x,
+                args.y,
+                x_start=args.x_from,
+                x_stop=args.x_to,
+                x_steps=args.x_steps,
+                y_start=args.y_from,
+                y_stop=args.y_to,
+                y_steps=args.y_steps,
+                **common,
+            )
+            files = ["regime.csv"]
+    except (ValueError, RuntimeError) as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print(f"interrupted: the finished points are kept in {args.out}/.sweep; run the same command with --resume", file=sys.stderr)
+        return 130
+    counts = df["motion"].value_counts().to_dict()
+    print(", ".join(f"{k}: {v}" for k, v in counts.items()))
+    for f in files:
+        print(f"wrote {args.out}/{f}")
+    failed = int((df["motion"] == "failed").sum())
+    return 1 if failed == len(df) else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,412 @@
+//! `beveloid._core`: the Rust half of the Python package `beveloid`. Thin wrappers over
+//! `beveloid_gear::analysis::study`, the functions the `beveloid` command line runs, so the
+//! package gives the command line's numbers bit for bit. Parameters travel as the JSON of
+//! `Params` (serde_json with exact float round trips), sweep points as the command line's
+//! point records (JSON text); the pure-Python half (`python/beveloid/`) makes DataFrames of
+//! them and spreads sweeps over Dask. Every long computation releases the GIL.
+
+use beveloid_gear::analysis::checkpoint::{write_atomic, Checkpoint as RustCheckpoint};
+use beveloid_gear::analysis::export::{self, Column, Table};
+use beveloid_gear::analysis::study::{self, RunOptions};
+use beveloid_gear::analysis::sweep::par_map;
+use beveloid_gear::analysis::Axis;
+use beveloid_gear::params::Params;
+use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+
+fn value_error(e: String) -> PyErr {
+    PyValueError::new_err(e)
+}
+
+fn params_of(json: &str) -> PyResult<Params> {
+    serde_json::from_str(json).map_err(|e| PyValueError::new_err(format!("parameters: {e}")))
+}
+
+/// A sweep axis as Python sees it: (linked names, values in SI units).
+type PyAxis = (Vec<String>, Vec<f64>);
+
+/// The run options as (transient, periods, max_period, rel_tol).
+type Run = (usize, usize, usize, f64);
+
+fn run_of((transient, periods, max_period, rel_tol): Run) -> PyResult<RunOptions> {
+    if !(rel_tol > 0.0 && rel_tol < 1.0) {
+        return Err(PyValueError::new_err(format!(
+            "rel_tol {rel_tol}: must be above 0 and below 1"
+        )));
+    }
+    if periods == 0 {
+        return Err(PyValueError::new_err("periods must be at least 1"));
+    }
+    if max_period == 0 {
+        return Err(PyValueError::new_err("max_period must be at least 1"));
+    }
+    Ok(RunOptions {
+        transient,
+        periods,
+        max_period,
+        rel_tol,
+    })
+}
+
+fn axis_of((names, values): PyAxis) -> Axis {
+    Axis { names, values }
+}
+
+fn table<'py>(py: Python<'py>, t: &Table) -> PyResult<Bound<'py, PyList>> {
+    let out = PyList::empty(py);
+    for (name, col) in &t.columns {
+        let values = match col {
+            Column::Float(v) => PyList::new(py, v)?,
+            Column::Int(v) => PyList::new(py, v)?,
+        };
+        out.append((*name, values))?;
+    }
+    Ok(out)
+}
+
+/// Loads parameters: the defaults, then each (JSON text of a table, source) in order, then the
+/// parameter file at `params_file` (TOML or JSON) if given, then the `name=value` assignments;
+/// validated. Returns the parameters' JSON.
+#[pyfunction]
+#[pyo3(signature = (tables, params_file, assignments))]
+fn load_params(
+    tables: Vec<(String, String)>,
+    params_file: Option<PathBuf>,
+    assignments: Vec<String>,
+) -> PyResult<String> {
+    let mut parsed: Vec<(serde_json::Value, String)> = Vec::new();
+    if let Some(path) = &params_file {
+        parsed.push((
+            study::read_params_file(path).map_err(value_error)?,
+            path.display().to_string(),
+        ));
+    }
+    for (text, source) in tables {
+        let v: serde_json::Value = serde_json::from_str(&text)
+            .map_err(|e| PyValueError::new_err(format!("{source}: {e}")))?;
+        parsed.push((v, source));
+    }
+    let refs: Vec<(&serde_json::Value, &str)> =
+        parsed.iter().map(|(v, s)| (v, s.as_str())).collect();
+    let p = study::load_params(&refs, &assignments).map_err(value_error)?;
+    serde_json::to_string(&p).map_err(|e| PyRuntimeError::new_err(e.to_string()))
+}
+
+/// Simulates one operating point as `beveloid simulate` does: returns a dict with the tables
+/// `time_series`, `poincare` and `spectrum` (lists of (column, values), the columns of the
+/// command line's CSVs), `classification` (dict), `description` and `mesh_frequency_hz`.
+#[pyfunction]
+fn simulate<'py>(
+    py: Python<'py>,
+    params_json: &str,
+    run: Run,
+    samples_per_period: usize,
+) -> PyResult<Bound<'py, PyDict>> {
+    let p = params_of(params_json)?;
+    let run = run_of(run)?;
+    if samples_per_period == 0 || samples_per_period > 4096 {
+        return Err(PyValueError::new_err(
+            "samples_per_period must be 1 to 4096",
+        ));
+    }
+    if run.periods.saturating_mul(samples_per_period) > 10_000_000 {
+        return Err(PyValueError::new_err(
+            "periods × samples_per_period: at most 10⁷ samples in one time series",
+        ));
+    }
+    let s = py
+        .detach(|| study::simulate(&p, &run, samples_per_period))
+        .map_err(PyRuntimeError::new_err)?;
+    let out = PyDict::new(py);
+    out.set_item(
+        "time_series",
+        table(py, &export::time_series_table(&s.record))?,
+    )?;
+    out.set_item(
+        "poincare",
+        table(py, &export::poincare_table(&s.poincare.points))?,
+    )?;
+    out.set_item("spectrum", table(py, &export::spectrum_table(&s.spectrum))?)?;
+    let c = &s.classification;
+    let cls = PyDict::new(py);
+    cls.set_item("motion", c.motion.label())?;
+    cls.set_item("code", c.motion.code())?;
+    cls.set_item("clusters", c.clusters)?;
+    cls.set_item("k", c.k)?;
+    cls.set_item("mismatch", c.mismatch)?;
+    cls.set_item("uncertain", c.doubt.map(|d| d.to_string()))?;
+    cls.set_item("confirmed", c.confirmed)?;
+    out.set_item("classification", cls)?;
+    out.set_item("description", c.describe())?;
+    out.set_item("mesh_frequency_hz", s.record.mesh_frequency())?;
+    out.set_item("loss_of_contact_samples", s.record.loss_of_contact())?;
+    Ok(out)
+}
+
+/// Classifies one operating point as `beveloid classify` does; returns the JSON of
+/// `classify.json`.
+#[pyfunction]
+fn classify(
+    py: Python<'_>,
+    params_json: &str,
+    run: Run,
+    lyapunov: bool,
+    d0: f64,
+) -> PyResult<String> {
+    let p = params_of(params_json)?;
+    let run = run_of(run)?;
+    if !(d0 > 0.0 && d0 <= 1e-3) {
+        return Err(PyValueError::new_err(format!(
+            "d0 {d0}: the initial separation must be above 0 and at most 1e-3 m"
+        )));
+    }
+    let (json, _) = py
+        .detach(|| study::classify_report(&p, &run, lyapunov, d0))
+        .map_err(PyRuntimeError::new_err)?;
+    serde_json::to_string_pretty(&json).map_err(|e| PyRuntimeError::new_err(e.to_string()))
+}
+
+/// A sweep axis `(names, values)` from linked names and `steps` values from `start` to `stop`
+/// (SI, or with a display unit), as the command line's `--from/--to/--steps`.
+#[pyfunction]
+fn axis(names: &str, start: &str, stop: &str, steps: usize) -> PyResult<PyAxis> {
+    if steps == 0 {
+        return Err(PyValueError::new_err("steps must be at least 1"));
+    }
+    let a = study::axis(names, start, stop, steps).map_err(value_error)?;
+    Ok((a.names, a.values))
+}
+
+/// A sweep axis `(names, values)` over given values (SI floats, or strings with a unit).
+#[pyfunction]
+fn axis_of_values(names: &str, values: Vec<String>) -> PyResult<PyAxis> {
+    let linked = beveloid_gear::analysis::values::linked_names(names).map_err(value_error)?;
+    let var = beveloid_gear::analysis::values::parameter(&linked[0]).map_err(value_error)?;
+    let parsed = values
+        .iter()
+        .map(|v| beveloid_gear::analysis::values::parse_value(var, v))
+        .collect::<Result<Vec<f64>, String>>()
+        .map_err(value_error)?;
+    let a = study::axis_of_values(names, parsed).map_err(value_error)?;
+    Ok((a.names, a.values))
+}
+
+/// `(label, display unit, CSV unit, SI → display factor)` of an axis.
+#[pyfunction]
+fn axis_label(ax: PyAxis) -> (String, String, String, f64) {
+    let (label, unit, factor) = study::axis_label(&axis_of(ax));
+    let csv = study::csv_unit(&unit);
+    (label, unit, csv, factor)
+}
+
+/// The manifest of a sweep ("sweep" with one axis, "sweep2d" with two), byte for byte the
+/// command line's: a sweep kept in a directory resumes from either front end.
+#[pyfunction]
+fn manifest(
+    command: &str,
+    params_json: &str,
+    axes: Vec<PyAxis>,
+    run: Run,
+    lyapunov: bool,
+) -> PyResult<String> {
+    let p = params_of(params_json)?;
+    let axes: Vec<Axis> = axes.into_iter().map(axis_of).collect();
+    let refs: Vec<&Axis> = axes.iter().collect();
+    Ok(study::manifest(command, &p, &refs, &run_of(run)?, lyapunov))
+}
+
+/// The records (JSON text) of the points `indices` of a 1-D sweep, computed on `threads`
+/// threads (0: one per core), in the order of `indices`.
+#[pyfunction]
+#[allow(clippy::too_many_arguments)]
+fn sweep_points(
+    py: Python<'_>,
+    params_json: &str,
+    ax: PyAxis,
+    indices: Vec<usize>,
+    run: Run,
+    lyapunov: bool,
+    threads: usize,
+) -> PyResult<Vec<String>> {
+    let p = params_of(params_json)?;
+    let ax = axis_of(ax);
+    if let Some(i) = indices.iter().find(|&&i| i >= ax.values.len()) {
+        return Err(PyValueError::new_err(format!(
+            "point {i} is not on the axis"
+        )));
+    }
+    let opts = run_of(run)?.sweep_options(threads, lyapunov);
+    let (_, unit, factor) = study::axis_label(&ax);
+    Ok(py.detach(|| {
+        par_map(&indices, threads, &|| {}, |&i| {
+            study::sweep_record(&p, &ax, i, &opts, &unit, factor)
+        })
+    }))
+}
+
+/// The record of a 1-D sweep point that could not be run (its row says `message`).
+#[pyfunction]
+fn failed_sweep_record(ax: PyAxis, index: usize, message: &str) -> PyResult<String> {
+    let ax = axis_of(ax);
+    let value = *ax
+        .values
+        .get(index)
+        .ok_or_else(|| PyValueError::new_err(format!("point {index} is not on the axis")))?;
+    let (_, unit, factor) = study::axis_label(&ax);
+    Ok(study::failed_sweep_record(value, message, &unit, factor))
+}
+
+fn regime_units(ax: &Axis, ay: &Axis) -> [(String, f64); 2] {
+    let (_, ux, fx) = study::axis_label(ax);
+    let (_, uy, fy) = study::axis_label(ay);
+    [(study::csv_unit(&ux), fx), (study::csv_unit(&uy), fy)]
+}
+
+/// The records (JSON text) of the cells `indices` of a regime map (row by row, x fastest).
+#[pyfunction]
+fn regime_points(
+    py: Python<'_>,
+    params_json: &str,
+    axes: (PyAxis, PyAxis),
+    indices: Vec<usize>,
+    run: Run,
+    threads: usize,
+) -> PyResult<Vec<String>> {
+    let p = params_of(params_json)?;
+    let (ax, ay) = (axis_of(axes.0), axis_of(axes.1));
+    let n = ax.values.len() * ay.values.len();
+    if let Some(i) = indices.iter().find(|&&i| i >= n) {
+        return Err(PyValueError::new_err(format!("cell {i} is not on the map")));
+    }
+    let opts = run_of(run)?.sweep_options(threads, false);
+    let u = regime_units(&ax, &ay);
+    let units = [(u[0].0.as_str(), u[0].1), (u[1].0.as_str(), u[1].1)];
+    Ok(py.detach(|| {
+        par_map(&indices, threads, &|| {}, |&k| {
+            study::regime_record(&p, &ax, &ay, k, &opts, units)
+        })
+    }))
+}
+
+/// The record of a regime-map cell that could not be run (its row says `message`).
+#[pyfunction]
+fn failed_regime_record(axes: (PyAxis, PyAxis), index: usize, message: &str) -> PyResult<String> {
+    let (ax, ay) = (axis_of(axes.0), axis_of(axes.1));
+    if index >= ax.values.len() * ay.values.len() {
+        return Err(PyValueError::new_err(format!(
+            "cell {index} is not on the map"
+        )));
+    }
+    let (x, y) = study::regime_cell(&ax, &ay, index);
+    let u = regime_units(&ax, &ay);
+    let units = [(u[0].0.as_str(), u[0].1), (u[1].0.as_str(), u[1].1)];
+    Ok(study::failed_regime_record(x, y, message, units))
+}
+
+/// CSV header lines (with the newline) of the command line's final files: `classification`
+/// and `bifurcation` (for a sweep axis), `regime` (for two axes).
+#[pyfunction]
+fn headers(axes: Vec<PyAxis>) -> PyResult<BTreeMap<String, String>> {
+    let axes: Vec<Axis> = axes.into_iter().map(axis_of).collect();
+    let mut out = BTreeMap::new();
+    match axes.as_slice() {
+        [a] => {
+            let (_, unit, _) = study::axis_label(a);
+            let u = study::csv_unit(&unit);
+            out.insert("classification".into(), export::classification_header(&u));
+            out.insert("bifurcation".into(), export::bifurcation_header(&u));
+        }
+        [a, b] => {
+            let u = regime_units(a, b);
+            let units = [(u[0].0.as_str(), u[0].1), (u[1].0.as_str(), u[1].1)];
+            out.insert("regime".into(), export::regime_header(units));
+        }
+        _ => return Err(PyValueError::new_err("one or two axes")),
+    }
+    Ok(out)
+}
+
+/// Writes `text` to `path` atomically (temporary file, flushed, renamed into place).
+#[pyfunction]
+fn write_file(path: PathBuf, text: &str) -> PyResult<()> {
+    write_atomic(&path, text.as_bytes())
+        .map_err(|e| PyRuntimeError::new_err(format!("{}: {e}", path.display())))
+}
+
+/// The points of a sweep kept in `out/.sweep` (the command line's layout: a manifest and one
+/// file per finished point), so that an interrupted sweep resumes.
+#[pyclass(module = "beveloid._core")]
+struct Checkpoint {
+    inner: Option<RustCheckpoint>,
+    out: PathBuf,
+}
+
+#[pymethods]
+impl Checkpoint {
+    /// Opens `out/.sweep` (see `analysis::checkpoint::Checkpoint::open`): returns the
+    /// checkpoint and the records of the points already finished, by index.
+    #[staticmethod]
+    fn open(
+        out: PathBuf,
+        manifest: &str,
+        resume: bool,
+    ) -> PyResult<(Checkpoint, BTreeMap<usize, String>)> {
+        std::fs::create_dir_all(&out)
+            .map_err(|e| PyRuntimeError::new_err(format!("{}: {e}", out.display())))?;
+        let (ck, done) = RustCheckpoint::open(&out, manifest, resume).map_err(value_error)?;
+        Ok((
+            Checkpoint {
+                inner: Some(ck),
+                out,
+            },
+            done,
+        ))
+    }
+
+    /// Keeps the record of point `index`.
+    fn record(&self, index: usize, text: &str) -> PyResult<()> {
+        let ck = self
+            .inner
+            .as_ref()
+            .ok_or_else(|| PyRuntimeError::new_err("the checkpoint was removed"))?;
+        ck.record(index, text).map_err(|e| {
+            PyRuntimeError::new_err(format!(
+                "{}: cannot keep point {index}: {e}",
+                self.out.display()
+            ))
+        })
+    }
+
+    /// Removes the kept points (once the final files are written).
+    fn remove(&mut self) -> PyResult<()> {
+        match self.inner.take() {
+            Some(ck) => ck
+                .remove()
+                .map_err(|e| PyRuntimeError::new_err(format!("{}: {e}", self.out.display()))),
+            None => Ok(()),
+        }
+    }
+}
+
+#[pymodule]
+fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add_function(wrap_pyfunction!(load_params, m)?)?;
+    m.add_function(wrap_pyfunction!(simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(classify, m)?)?;
+    m.add_function(wrap_pyfunction!(axis, m)?)?;
+    m.add_function(wrap_pyfunction!(axis_of_values, m)?)?;
+    m.add_function(wrap_pyfunction!(axis_label, m)?)?;
+    m.add_function(wrap_pyfunction!(manifest, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep_points, m)?)?;
+    m.add_function(wrap_pyfunction!(failed_sweep_record, m)?)?;
+    m.add_function(wrap_pyfunction!(regime_points, m)?)?;
+    m.add_function(wrap_pyfunction!(failed_regime_record, m)?)?;
+    m.add_function(wrap_pyfunction!(headers, m)?)?;
+    m.add_function(wrap_pyfunction!(write_file, m)?)?;
+    m.add_class::<Checkpoint>()?;
+    Ok(())
+}

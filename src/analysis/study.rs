@@ -1,0 +1,344 @@
+//! The studies of the `beveloid` command line as library functions, shared with the Python
+//! package (`pybeveloid/`): parameters from a file, a table and `name=value` overrides, sweep
+//! axes by variable name, the record kept for each point of a sweep or regime map (what
+//! `.sweep/points/` holds and the final CSVs are made of), the manifest that a resumed sweep
+//! must match, and the report of `classify`. Both front ends call these, so they give the same
+//! numbers and the same files.
+
+use super::classify::{classify, confirm};
+use super::export;
+use super::lyapunov::gear_lyapunov;
+use super::poincare::{simulate_gear, SampleSpec};
+use super::sweep::{linspace, run_point, tightened, Axis, SweepOptions, SweepPoint};
+use super::values::parse_value;
+use super::values::{apply_assignment, apply_file, display_unit, linked_names, parameter};
+use super::{Classification, ClassifyOptions};
+use crate::params::Params;
+use std::path::Path;
+
+/// The sampling and classifier settings every study takes (the command line's common options
+/// other than the parameters and the output directory).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunOptions {
+    /// Mesh periods discarded as transient.
+    pub transient: usize,
+    /// Mesh periods recorded, one Poincaré point each.
+    pub periods: usize,
+    /// Longest period reported as period-n.
+    pub max_period: usize,
+    /// Same-point tolerance relative to the attractor size (above 0, below 1).
+    pub rel_tol: f64,
+}
+
+impl Default for RunOptions {
+    /// The command line's defaults.
+    fn default() -> Self {
+        Self {
+            transient: 200,
+            periods: 256,
+            max_period: 8,
+            rel_tol: 1e-3,
+        }
+    }
+}
+
+impl RunOptions {
+    /// The classifier's settings.
+    pub fn classify_options(&self) -> ClassifyOptions {
+        ClassifyOptions {
+            rel_tol: self.rel_tol,
+            max_period: self.max_period as u32,
+            ..ClassifyOptions::default()
+        }
+    }
+
+    /// The sampling of a run with `samples_per_period` samples per mesh period.
+    pub fn spec(&self, samples_per_period: usize) -> SampleSpec {
+        SampleSpec {
+            transient_periods: self.transient,
+            periods: self.periods,
+            samples_per_period,
+        }
+    }
+
+    /// The settings of a sweep's runs (8 samples per mesh period, λ₁ with d₀ = 1e-9 m when
+    /// `lyapunov`).
+    pub fn sweep_options(&self, threads: usize, lyapunov: bool) -> SweepOptions {
+        SweepOptions {
+            sample: self.spec(8),
+            classify: self.classify_options(),
+            threads,
+            lyapunov_d0: lyapunov.then_some(1e-9),
+        }
+    }
+}
+
+/// Reads a parameter file (TOML, or JSON by the `.json` extension) into a table for
+/// [`load_params`].
+pub fn read_params_file(path: &Path) -> Result<serde_json::Value, String> {
+    let source = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{source}: {e}"))?;
+    if path.extension().is_some_and(|e| e == "json") {
+        serde_json::from_str(&text).map_err(|e| format!("{source}: {e}"))
+    } else {
+        let t: toml::Value = toml::from_str(&text).map_err(|e| format!("{source}: {e}"))?;
+        serde_json::to_value(t).map_err(|e| format!("{source}: {e}"))
+    }
+}
+
+/// The default parameters with, in this order, the values of the tables (each with the name
+/// its errors cite: a file, or the caller's table) and the `name=value` assignments applied,
+/// validated as the FMU validates them.
+pub fn load_params(
+    tables: &[(&serde_json::Value, &str)],
+    assignments: &[String],
+) -> Result<Params, String> {
+    let mut p = Params::default();
+    for (table, source) in tables {
+        apply_file(&mut p, table, source)?;
+    }
+    for a in assignments {
+        apply_assignment(&mut p, a)?;
+    }
+    crate::stepper::variables::validate(&p).map_err(|e| e.to_string())?;
+    Ok(p)
+}
+
+/// A sweep axis: the linked variable names (`pinion.Ra,gear.Ra`) and `steps` values from `from`
+/// to `to` (SI, or with a display unit: `0.2um`, `1000rpm`).
+pub fn axis(names: &str, from: &str, to: &str, steps: usize) -> Result<Axis, String> {
+    let names = linked_names(names)?;
+    let var = parameter(&names[0])?;
+    let (a, b) = (parse_value(var, from)?, parse_value(var, to)?);
+    for (what, v) in [("from", a), ("to", b)] {
+        if !v.is_finite() {
+            return Err(format!("{}: the {what} value {v} is not finite", var.name));
+        }
+    }
+    Ok(Axis {
+        names,
+        values: linspace(a, b, steps),
+    })
+}
+
+/// A sweep axis over given values (SI).
+pub fn axis_of_values(names: &str, values: Vec<f64>) -> Result<Axis, String> {
+    let names = linked_names(names)?;
+    let var = parameter(&names[0])?;
+    if values.is_empty() {
+        return Err(format!("{}: no values to sweep", var.name));
+    }
+    if let Some(v) = values.iter().find(|v| !v.is_finite()) {
+        return Err(format!("{}: the value {v} is not finite", var.name));
+    }
+    Ok(Axis { names, values })
+}
+
+/// Axis label "name (unit)", the display unit and the SI → display factor.
+pub fn axis_label(axis: &Axis) -> (String, String, f64) {
+    let (unit, factor) = parameter(&axis.names[0])
+        .map(display_unit)
+        .unwrap_or(("".into(), 1.0));
+    (format!("{} ({unit})", axis.names.join(" = ")), unit, factor)
+}
+
+/// A display unit as it appears in a CSV column name (`µm` → `um`, `rad/s` → `rad_per_s`).
+pub fn csv_unit(unit: &str) -> String {
+    unit.replace('µ', "u")
+        .replace('/', "_per_")
+        .replace('·', "")
+}
+
+/// The settings that decide a sweep's results (not the thread count): a resumed run must have
+/// the same.
+pub fn manifest(
+    command: &str,
+    p: &Params,
+    axes: &[&Axis],
+    run: &RunOptions,
+    lyapunov: bool,
+) -> String {
+    serde_json::json!({
+        "command": command,
+        "params": p,
+        "axes": axes,
+        "transient": run.transient,
+        "periods": run.periods,
+        "max_period": run.max_period,
+        "rel_tol": run.rel_tol,
+        "lyapunov": lyapunov,
+    })
+    .to_string()
+}
+
+fn sweep_record_of(pt: &SweepPoint, unit: &str, factor: f64) -> String {
+    let line = match &pt.outcome {
+        Ok(k) => match pt.lyapunov {
+            Some(l) => format!(
+                "{:12.5} {unit}: {}, λ₁ = {l:.4} 1/s",
+                pt.value * factor,
+                k.describe()
+            ),
+            None => format!("{:12.5} {unit}: {}", pt.value * factor, k.describe()),
+        },
+        Err(e) => format!("{:12.5} {unit}: failed: {e}", pt.value * factor),
+    };
+    serde_json::json!({
+        "classification": export::classification_row(pt, factor),
+        "bifurcation": export::bifurcation_rows(pt, factor),
+        "motion": pt.outcome.as_ref().ok().map(|k| k.motion.code()),
+        "error": pt.outcome.as_ref().err(),
+        "line": line,
+        "dte_um": pt.poincare.iter().map(|q| q[0] * 1e6).collect::<Vec<f64>>(),
+    })
+    .to_string()
+}
+
+/// The record of point `i` of a 1-D sweep (JSON text): its `classification.csv` row, its
+/// `bifurcation.csv` rows, the motion code (null when failed), the error, the line printed and
+/// the Poincaré δ values (µm) of the figure. `unit` and `factor` are the axis' display unit and
+/// SI → display factor ([`axis_label`]).
+pub fn sweep_record(
+    p: &Params,
+    ax: &Axis,
+    i: usize,
+    opts: &SweepOptions,
+    unit: &str,
+    factor: f64,
+) -> String {
+    let pt = run_point(p, &[(&ax.names, ax.values[i])], opts);
+    sweep_record_of(&pt, unit, factor)
+}
+
+/// The record of a point of a 1-D sweep that could not be run at all (e.g. its worker process
+/// died): a failed row with `message`, like a point whose run failed.
+pub fn failed_sweep_record(value: f64, message: &str, unit: &str, factor: f64) -> String {
+    let pt = SweepPoint {
+        value,
+        poincare: Vec::new(),
+        outcome: Err(message.to_string()),
+        lyapunov: None,
+    };
+    sweep_record_of(&pt, unit, factor)
+}
+
+/// The x and y values of cell `k` of a regime map (row by row: x fastest).
+pub fn regime_cell(ax: &Axis, ay: &Axis, k: usize) -> (f64, f64) {
+    let nx = ax.values.len();
+    (ax.values[k % nx], ay.values[k / nx])
+}
+
+fn regime_record_of(
+    (vx, vy): (f64, f64),
+    outcome: &Result<Classification, String>,
+    units: [(&str, f64); 2],
+) -> String {
+    serde_json::json!({
+        "regime": export::regime_row(vx, vy, outcome, units),
+        "motion": outcome.as_ref().ok().map(|k| k.motion.code()),
+        "error": outcome.as_ref().err(),
+    })
+    .to_string()
+}
+
+/// The record of cell `k` of a regime map (JSON text): its `regime.csv` row, the motion code
+/// (null when failed) and the error. `units` are the axes' CSV units and SI → display factors.
+pub fn regime_record(
+    p: &Params,
+    ax: &Axis,
+    ay: &Axis,
+    k: usize,
+    opts: &SweepOptions,
+    units: [(&str, f64); 2],
+) -> String {
+    let (vx, vy) = regime_cell(ax, ay, k);
+    let outcome = run_point(p, &[(&ax.names, vx), (&ay.names, vy)], opts).outcome;
+    regime_record_of((vx, vy), &outcome, units)
+}
+
+/// The record of a regime-map cell that could not be run at all, failed with `message`.
+pub fn failed_regime_record(x: f64, y: f64, message: &str, units: [(&str, f64); 2]) -> String {
+    regime_record_of((x, y), &Err(message.to_string()), units)
+}
+
+/// What `beveloid classify` reports of one operating point (the keys of `classify.json`), and
+/// the classification.
+pub fn classify_report(
+    p: &Params,
+    run: &RunOptions,
+    lyapunov: bool,
+    d0: f64,
+) -> Result<(serde_json::Value, Classification), String> {
+    let rec = simulate_gear(p, &run.spec(8)).map_err(|e| e.to_string())?;
+    let lambda = if lyapunov {
+        Some(gear_lyapunov(p, &run.spec(1), d0).map_err(|e| e.to_string())?)
+    } else {
+        None
+    };
+    let given = lambda.map(|l| move || Ok::<f64, String>(l));
+    let (cls, _) = confirm(
+        classify(&rec.poincare(), &run.classify_options()),
+        || {
+            simulate_gear(&tightened(p), &run.spec(8))
+                .map(|r| classify(&r.poincare(), &run.classify_options()))
+                .map_err(|e| e.to_string())
+        },
+        given
+            .as_ref()
+            .map(|f| f as &dyn Fn() -> Result<f64, String>),
+    )?;
+    let json = serde_json::json!({
+        "motion": cls.motion.label(),
+        "code": cls.motion.code(),
+        "clusters": cls.clusters,
+        "k": cls.k,
+        "lyapunov_per_s": lambda,
+        "lyapunov_per_mesh_period": lambda.map(|l| l * rec.mesh_period),
+        "mismatch": cls.mismatch,
+        "uncertain": cls.doubt.map(|d| d.to_string()),
+        "confirmed": cls.confirmed,
+        "mesh_frequency_hz": rec.mesh_frequency(),
+        "loss_of_contact_samples": rec.loss_of_contact(),
+        "transient_periods": run.transient,
+        "periods": run.periods,
+    });
+    Ok((json, cls))
+}
+
+/// One operating point simulated as `beveloid simulate` does it: the record at
+/// `samples_per_period`, its classification (with the confirming re-run), its Poincaré section
+/// and the amplitude spectrum of δ.
+#[derive(Debug, Clone)]
+pub struct Simulated {
+    /// The time series after the transient.
+    pub record: super::GearRecord,
+    /// The motion type.
+    pub classification: Classification,
+    /// One point per mesh period.
+    pub poincare: super::PoincareSet,
+    /// Amplitude spectrum of δ (m).
+    pub spectrum: super::Spectrum,
+}
+
+/// Simulates and classifies one operating point (see [`Simulated`]).
+pub fn simulate(
+    p: &Params,
+    run: &RunOptions,
+    samples_per_period: usize,
+) -> Result<Simulated, String> {
+    let (record, classification, _) = super::sweep::classify_gear(
+        p,
+        &run.spec(samples_per_period),
+        &run.classify_options(),
+        None,
+    )
+    .map_err(|e| e.to_string())?;
+    let poincare = record.poincare();
+    let spectrum = super::amplitude_spectrum(&record.dte, record.sample_rate());
+    Ok(Simulated {
+        record,
+        classification,
+        poincare,
+        spectrum,
+    })
+}
