@@ -5,7 +5,9 @@
 # motor -> gear -> propeller chain on libcosim and fmpy (test_chain.py) and the command line
 # of scripts/chain.py (test_chain_cli.py), the platforms
 # (test_platforms.py: glibc 2.17 and DLL import checks, every FMU's win64 DLL under wine against
-# its linux64 library, every advertised bound accepted); then the valgrind leak
+# its linux64 library, every advertised bound accepted), the Python package `beveloid` against
+# the `beveloid` command line, locally and on Dask (test_beveloid.py), and the fmpy parameter
+# variation on Dask (test_fmpy_dask.py); then the valgrind leak
 # check of the gear library (scripts/leak-check.sh). Extra arguments go to pytest. Exit status:
 # pytest's (where "no tests collected", 5, is a failure too), else the leak check's.
 set -euo pipefail
@@ -15,12 +17,13 @@ fmus="$(scripts/build-fmu.sh)"
 # objdump for the import tables, mingw-w64 for the Windows test master, wine to run it.
 PATH="$(scripts/build-tools.sh --test):$PATH"
 fmu="$(printf '%s\n' "$fmus" | grep '/beveloid_gear\.fmu$')"
-cargo build --release --example reference_run >&2
+cargo build --release --example reference_run --bin beveloid >&2
 py="$(scripts/python-env.sh)"
 export BEVELOID_FMU="$fmu"
 # The drivetrain FMUs (marine_propeller, drive_motor) next to it, for the chain tests.
 export BEVELOID_FMU_DIR="$(dirname "$fmu")"
 export BEVELOID_REFERENCE_RUN="$target/release/examples/reference_run"
+export BEVELOID_CLI="$target/release/beveloid"
 status=0
 "$py" -m pytest tests/python -q "$@" || status=$?
 case "$status" in
