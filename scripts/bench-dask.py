@@ -41,7 +41,7 @@ def main() -> None:
     times, tiny_times = {}, {}
     for workers in (1, 2):
         t = time.perf_counter()
-        with LocalCluster(n_workers=workers, threads_per_worker=1, dashboard_address=None) as cluster, \
+        with LocalCluster(n_workers=workers, threads_per_worker=1, dashboard_address=":0") as cluster, \
                 Client(cluster) as client:
             startup = time.perf_counter() - t
             client.submit(sum, [1]).result()  # warm

@@ -110,7 +110,7 @@ def variation(
 def main(fmu_path: str) -> None:
     ras = [0.4e-6, 0.8e-6, 1.2e-6, 1.6e-6, 2.0e-6]
     runs = [{"pinion.Ra": ra, "gear.Ra": ra, "mesh.stiffness_model": 2} for ra in ras]
-    with LocalCluster(n_workers=2, threads_per_worker=1, dashboard_address=None) as cluster, Client(cluster) as client:
+    with LocalCluster(n_workers=2, threads_per_worker=1, dashboard_address=":0") as cluster, Client(cluster) as client:
         results = variation(client, fmu_path, runs, stop_time=0.01, step=1e-5)
     for ra, r in zip(ras, results):
         dte = r[r[:, 0] > 0.005, 1]

@@ -27,7 +27,7 @@ import beveloid
 
 # %%
 if __name__ == "__main__":  # worker processes are spawned: guard the script's body
-    cluster = LocalCluster(n_workers=2, threads_per_worker=1, dashboard_address=None)
+    cluster = LocalCluster(n_workers=2, threads_per_worker=1, dashboard_address=":0")
     client = Client(cluster)
 
     df = beveloid.sweep2d(

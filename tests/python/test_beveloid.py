@@ -58,7 +58,7 @@ def cli_sweep(tmp_path_factory):
 def cluster():
     from distributed import Client, LocalCluster
 
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as c:
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0") as c:
         with Client(c) as client:
             yield client
 
@@ -174,6 +174,15 @@ def test_python_m_beveloid_on_a_scheduler(tmp_path, cluster, cli_sweep):
     assert r.returncode == 0, r.stderr
     assert "progress: 8/8 points (100%)" in r.stderr
     same_as_cli(tmp_path, cli_sweep)
+
+
+def test_default_is_a_local_cluster(capsys):
+    """client=None: a LocalCluster made for the call (here of two workers), progress on stderr."""
+    df = beveloid.sweep("pinion.Ra", ["0.4um", "1.2um"], set=SETS, **RUN, workers=2)
+    ref = beveloid.sweep("pinion.Ra", ["0.4um", "1.2um"], set=SETS, **RUN, client="serial", progress=False)
+    pd.testing.assert_frame_equal(df, ref, check_exact=True)
+    assert df["value_um"].tolist() == [0.4, 1.2]
+    assert "progress: 2/2 points (100%)" in capsys.readouterr().err
 
 
 def test_worker_killed_midway(tmp_path, cluster, cli_sweep):

@@ -86,7 +86,7 @@ def _open_client(client: ClientLike, stack: ExitStack, workers: int | None) -> A
             n_workers=workers or os.cpu_count() or 1,
             threads_per_worker=1,
             processes=True,
-            dashboard_address=None,
+            dashboard_address=":0",
         )
     )
     return stack.enter_context(Client(cluster))
