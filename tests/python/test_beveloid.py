@@ -203,3 +203,16 @@ def test_worker_killed_midway(tmp_path, cluster, cli_sweep):
     assert killed
     same_as_cli(tmp_path, cli_sweep)
     pd.testing.assert_frame_equal(df, read(cli_sweep / "classification.csv"), check_exact=True)
+
+
+def test_a_locked_output_directory_is_refused(tmp_path):
+    """The command line's lock (flock on out/.sweep.lock), held here, keeps a Python sweep out of
+    the directory; once released, the sweep runs."""
+    import fcntl
+
+    with open(tmp_path / ".sweep.lock", "a") as held:
+        fcntl.flock(held.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
+        with pytest.raises(RuntimeError, match="in use by another sweep"):
+            beveloid.sweep(**SWEEP, set=SETS, **RUN, client="serial", out=tmp_path, progress=False)
+    df = beveloid.sweep(**SWEEP, set=SETS, **RUN, client="serial", out=tmp_path)
+    assert len(df) == SWEEP["steps"]

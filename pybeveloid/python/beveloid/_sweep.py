@@ -185,17 +185,43 @@ def _table(header: str, rows: list[str]) -> pd.DataFrame:
     return pd.read_csv(io.StringIO(header + "".join(rows)))
 
 
-def _prepare_out(out: Any, finals: list[str], manifest: str, resume: bool) -> tuple[Any, dict[int, str], str | None]:
+def _lock_out(out: str) -> Any:
+    """An exclusive lock on the output directory (``.sweep.lock``, flock: the same lock the
+    command line takes), held while the returned file is open and released by the kernel when
+    the process ends. Another sweep into the same directory, from Python or the command line,
+    is refused. Unix only: elsewhere the file is opened but not locked."""
+    path = os.path.join(out, ".sweep.lock")
+    f = open(path, "a")
+    try:
+        import fcntl
+    except ImportError:  # not Unix
+        return f
+    try:
+        fcntl.flock(f.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        f.close()
+        raise RuntimeError(
+            f"{out} is in use by another sweep (locked: {path}); wait for it to end or use another out"
+        ) from None
+    return f
+
+
+def _prepare_out(
+    out: Any, finals: list[str], manifest: str, resume: bool
+) -> tuple[Any, dict[int, str], str | None, Any]:
+    """The checkpoint, the points it already holds, the directory and its lock (keep the lock
+    referenced for the whole sweep)."""
     if out is None:
-        return None, {}, None
+        return None, {}, None, None
     out = os.fspath(out)
     os.makedirs(out, exist_ok=True)
+    lock = _lock_out(out)
     for f in finals:
         path = os.path.join(out, f)
         if os.path.exists(path):
             os.remove(path)
     ck, done = _core.Checkpoint.open(out, manifest, bool(resume))
-    return ck, dict(done), out
+    return ck, dict(done), out, lock
 
 
 @overload
@@ -267,7 +293,7 @@ def sweep(
     if n > 100_000:
         raise ValueError(f"{n} points: at most 100000 per sweep")
     manifest = _core.manifest("sweep", pj, [ax], run, bool(lyapunov))
-    ck, done, outdir = _prepare_out(out, ["bifurcation.csv", "classification.csv"], manifest, resume)
+    ck, done, outdir, _lock = _prepare_out(out, ["bifurcation.csv", "classification.csv"], manifest, resume)
     records, unkept = _run_points(
         "sweep",
         n,
@@ -341,7 +367,7 @@ def sweep2d(
     if n > 100_000:
         raise ValueError(f"{len(ax[1])} × {len(ay[1])} = {n} cells: at most 100000 per map")
     manifest = _core.manifest("sweep2d", pj, [ax, ay], run, False)
-    ck, done, outdir = _prepare_out(out, ["regime.csv"], manifest, resume)
+    ck, done, outdir, _lock = _prepare_out(out, ["regime.csv"], manifest, resume)
     axes = (ax, ay)
     records, unkept = _run_points(
         "sweep2d",
