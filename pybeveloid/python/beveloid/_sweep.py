@@ -206,22 +206,39 @@ def _lock_out(out: str) -> Any:
     return f
 
 
-def _prepare_out(
-    out: Any, finals: list[str], manifest: str, resume: bool
-) -> tuple[Any, dict[int, str], str | None, Any]:
-    """The checkpoint, the points it already holds, the directory and its lock (keep the lock
-    referenced for the whole sweep)."""
-    if out is None:
-        return None, {}, None, None
-    out = os.fspath(out)
-    os.makedirs(out, exist_ok=True)
-    lock = _lock_out(out)
-    for f in finals:
-        path = os.path.join(out, f)
-        if os.path.exists(path):
-            os.remove(path)
-    ck, done = _core.Checkpoint.open(out, manifest, bool(resume))
-    return ck, dict(done), out, lock
+class _Output:
+    """A sweep's output directory (or none): its lock, its checkpoint and the points it already
+    holds; ``record`` keeps a finished point, ``finish`` writes the final files and drops the
+    checkpoint once every point is kept."""
+
+    def __init__(self, out: Any, finals: list[str], manifest: str, resume: bool) -> None:
+        self.dir: str | None = None
+        self.done: dict[int, str] = {}
+        self._ck: Any = None
+        self._lock: Any = None
+        if out is None:
+            return
+        self.dir = os.fspath(out)
+        os.makedirs(self.dir, exist_ok=True)
+        self._lock = _lock_out(self.dir)
+        for f in finals:
+            path = os.path.join(self.dir, f)
+            if os.path.exists(path):
+                os.remove(path)
+        self._ck, done = _core.Checkpoint.open(self.dir, manifest, bool(resume))
+        self.done = dict(done)
+
+    def record(self, i: int, text: str) -> None:
+        if self._ck is not None:
+            self._ck.record(i, text)
+
+    def finish(self, files: dict[str, str], unkept: Any) -> None:
+        if self.dir is None:
+            return
+        for name, text in files.items():
+            _core.write_file(os.path.join(self.dir, name), text)
+        if not unkept:
+            self._ck.remove()
 
 
 @overload
@@ -293,14 +310,14 @@ def sweep(
     if n > 100_000:
         raise ValueError(f"{n} points: at most 100000 per sweep")
     manifest = _core.manifest("sweep", pj, [ax], run, bool(lyapunov))
-    ck, done, outdir, _lock = _prepare_out(out, ["bifurcation.csv", "classification.csv"], manifest, resume)
+    output = _Output(out, ["bifurcation.csv", "classification.csv"], manifest, resume)
     records, unkept = _run_points(
         "sweep",
         n,
         (pj, ax, run, bool(lyapunov)),
         lambda i, msg: _core.failed_sweep_record(ax, i, msg),
-        (lambda i, t: ck.record(i, t)) if ck is not None else (lambda i, t: None),
-        done,
+        output.record,
+        output.done,
         client,
         chunk_size,
         progress,
@@ -311,11 +328,13 @@ def sweep(
     headers = _core.headers([ax])
     cls_rows = [r["classification"] for r in parsed]
     bif_rows = [r["bifurcation"] for r in parsed]
-    if outdir is not None:
-        _core.write_file(os.path.join(outdir, "bifurcation.csv"), headers["bifurcation"] + "".join(bif_rows))
-        _core.write_file(os.path.join(outdir, "classification.csv"), headers["classification"] + "".join(cls_rows))
-        if not unkept:
-            ck.remove()
+    output.finish(
+        {
+            "bifurcation.csv": headers["bifurcation"] + "".join(bif_rows),
+            "classification.csv": headers["classification"] + "".join(cls_rows),
+        },
+        unkept,
+    )
     cls = _table(headers["classification"], cls_rows)
     if poincare:
         return cls, _table(headers["bifurcation"], bif_rows)
@@ -367,15 +386,15 @@ def sweep2d(
     if n > 100_000:
         raise ValueError(f"{len(ax[1])} × {len(ay[1])} = {n} cells: at most 100000 per map")
     manifest = _core.manifest("sweep2d", pj, [ax, ay], run, False)
-    ck, done, outdir, _lock = _prepare_out(out, ["regime.csv"], manifest, resume)
+    output = _Output(out, ["regime.csv"], manifest, resume)
     axes = (ax, ay)
     records, unkept = _run_points(
         "sweep2d",
         n,
         (pj, axes, run, False),
         lambda i, msg: _core.failed_regime_record(axes, i, msg),
-        (lambda i, t: ck.record(i, t)) if ck is not None else (lambda i, t: None),
-        done,
+        output.record,
+        output.done,
         client,
         chunk_size,
         progress,
@@ -385,10 +404,7 @@ def sweep2d(
     parsed = [json.loads(records[i]) for i in range(n)]
     header = _core.headers([ax, ay])["regime"]
     rows = [r["regime"] for r in parsed]
-    if outdir is not None:
-        _core.write_file(os.path.join(outdir, "regime.csv"), header + "".join(rows))
-        if not unkept:
-            ck.remove()
+    output.finish({"regime.csv": header + "".join(rows)}, unkept)
     return _table(header, rows)
 
 
