@@ -167,6 +167,43 @@ fn type_checks(out: &mut String) {
         )
         .unwrap();
     }
+    let s = "fmi2EventInfo";
+    writeln!(
+        out,
+        "_Static_assert(sizeof({s}) == {} && _Alignof({s}) == {}, \"{s}\");",
+        size_of::<fmi2EventInfo>(),
+        align_of::<fmi2EventInfo>()
+    )
+    .unwrap();
+    for (field, off) in [
+        (
+            "newDiscreteStatesNeeded",
+            offset_of!(fmi2EventInfo, newDiscreteStatesNeeded),
+        ),
+        (
+            "terminateSimulation",
+            offset_of!(fmi2EventInfo, terminateSimulation),
+        ),
+        (
+            "nominalsOfContinuousStatesChanged",
+            offset_of!(fmi2EventInfo, nominalsOfContinuousStatesChanged),
+        ),
+        (
+            "valuesOfContinuousStatesChanged",
+            offset_of!(fmi2EventInfo, valuesOfContinuousStatesChanged),
+        ),
+        (
+            "nextEventTimeDefined",
+            offset_of!(fmi2EventInfo, nextEventTimeDefined),
+        ),
+        ("nextEventTime", offset_of!(fmi2EventInfo, nextEventTime)),
+    ] {
+        writeln!(
+            out,
+            "_Static_assert(offsetof({s}, {field}) == {off}, \"offset of {field}\");"
+        )
+        .unwrap();
+    }
     let enums = [
         ("fmi2True", fmi2True),
         ("fmi2False", fmi2False),

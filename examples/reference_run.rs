@@ -89,7 +89,7 @@ fn main() -> Result<(), String> {
             .iter()
             .map(|v| match v.access {
                 Access::Output { get, .. } => format!("{:e}", get(&o)),
-                Access::Param { .. } => String::new(),
+                _ => String::new(),
             })
             .collect();
         println!("{t:e},{}", row.join(","));

@@ -12,7 +12,7 @@ use common::*;
 use std::ffi::CStr;
 
 #[test]
-fn exports_every_common_and_co_simulation_function() {
+fn exports_every_common_co_simulation_and_model_exchange_function() {
     let fmu = Fmu::load();
     for name in FUNCTIONS {
         // SAFETY: symbols of the library loaded for this test, with the FMI 2.0 signatures (checked
@@ -20,9 +20,11 @@ fn exports_every_common_and_co_simulation_function() {
         // on purpose where the FMU must refuse them.
         unsafe { fmu.lib.get::<*const ()>(name.as_bytes()).expect(name) };
     }
-    assert_eq!(FUNCTIONS.len(), 34);
-    // Model Exchange functions are not exported by this Co-Simulation-only FMU.
-    assert!(unsafe { fmu.lib.get::<*const ()>(b"fmi2GetDerivatives") }.is_err());
+    // 34 common and Co-Simulation functions, 10 Model Exchange ones: every function of FMI 2.0.
+    assert_eq!(FUNCTIONS.len(), 44);
+    assert!(FUNCTIONS.contains(&"fmi2GetDerivatives"));
+    // SAFETY: looking a symbol up does not call it.
+    assert!(unsafe { fmu.lib.get::<*const ()>(b"fmi2NoSuchFunction") }.is_err());
     let version = unsafe { CStr::from_ptr((fmu.f.version)()) };
     // SAFETY: symbols of the library loaded for this test, with the FMI 2.0 signatures (checked
     // against fmi_headers/ at build time); instances and pointer arguments are live, or invalid on

@@ -151,6 +151,14 @@ impl FmuModel for Mock {
             _ => Err("bad mock snapshot".into()),
         }
     }
+    fn set_time(&mut self, t: f64) {
+        self.t = t;
+    }
+    fn continuous_states(&self, _: &mut [f64]) {}
+    fn set_continuous_states(&mut self, _: &[f64]) -> Result<(), String> {
+        Ok(())
+    }
+    fn derivatives(&self, _: &mut [f64]) {}
 }
 
 fn instantiate(log: &Log) -> fmi2Component {

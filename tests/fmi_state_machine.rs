@@ -517,10 +517,11 @@ fn instantiate_refuses_wrong_arguments_with_a_message() {
         ),
         (
             "a",
-            fmi2ModelExchange,
+            2,
             guid(),
-            "supports Co-Simulation only",
+            "is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)",
         ),
+        ("a", -1, guid(), "is neither"),
         ("", fmi2CoSimulation, guid(), "instanceName"),
     ];
     for (name, ty, g, reason) in cases {

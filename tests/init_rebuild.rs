@@ -24,6 +24,7 @@ fn new_instance() -> Instance<GearFmu> {
     let mut inst = Instance::<GearFmu>::new(
         "rebuild",
         Logger::new(None, std::ptr::null_mut(), "rebuild", false),
+        beveloid_gear::fmi::mode::Interface::CoSimulation,
     );
     // A small table keeps the test quick; the mechanism does not depend on its size.
     set(&mut inst, "mesh.table_resolution", 64.0);

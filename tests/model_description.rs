@@ -12,7 +12,7 @@ use beveloid_gear::drivetrain::motor::MotorFmu;
 use beveloid_gear::drivetrain::propeller::PropellerFmu;
 use beveloid_gear::drivetrain::shaft::ShaftFmu;
 use beveloid_gear::fmi::model_description::{format_real, guid_of, model_description};
-use beveloid_gear::fmi::variables::{Access, Causality, Unit, VarType};
+use beveloid_gear::fmi::variables::{Access, Causality, Unit, VarType, Variable};
 use beveloid_gear::fmi::{docs, FmuModel};
 use beveloid_gear::stepper::fmu::GearFmu;
 use std::collections::BTreeMap;
@@ -124,8 +124,9 @@ fn every_committed_model_description_and_variable_table_is_current() {
 }
 
 /// Names, value references, types, causalities, variabilities, start values, bounds and units
-/// in the XML are those of the table, numbers bit for bit; Outputs and InitialUnknowns list
-/// exactly the outputs; every unit used is defined, with its display units' factors exact; the
+/// in the XML are those of the table, numbers bit for bit; the states' `derivative=` and
+/// `nominal=`; Outputs, Derivatives and InitialUnknowns list exactly the outputs, derivatives
+/// and states; the number of event indicators; every unit used is defined, with its display units' factors exact; the
 /// default parameter set builds a model.
 fn check_round_trip<M: FmuModel>() {
     let fmu = id::<M>();
@@ -134,10 +135,9 @@ fn check_round_trip<M: FmuModel>() {
     let vars = M::variables();
     let defaults = M::Params::default();
     assert_eq!(element(&els, "CoSimulation")["modelIdentifier"], fmu);
-    assert_eq!(
-        element(&els, "fmiModelDescription")["modelName"],
-        M::info().model_name
-    );
+    assert_eq!(element(&els, "ModelExchange")["modelIdentifier"], fmu);
+    let root = element(&els, "fmiModelDescription");
+    assert_eq!(root["modelName"], M::info().model_name);
     let pairs: Vec<(&Element, &Element)> = els
         .windows(2)
         .filter(|w| w[0].0 == "ScalarVariable")
@@ -184,12 +184,40 @@ fn check_round_trip<M: FmuModel>() {
             (Causality::Input, _) => ("input", "discrete"),
             (Causality::Output, VarType::Real) => ("output", "continuous"),
             (Causality::Output, _) => ("output", "discrete"),
+            (Causality::Local, VarType::Real) => ("local", "continuous"),
+            (Causality::Local, _) => panic!("{what}: a local variable is Real"),
         };
         assert_eq!(sv["causality"], causality, "{what}");
         assert_eq!(sv["variability"], variability, "{what}");
+        let initial = match var.causality {
+            Causality::Parameter => Some("exact"),
+            Causality::Local => Some("calculated"),
+            _ => None,
+        };
+        assert_eq!(sv.get("initial").map(String::as_str), initial, "{what}");
+        // derivative= names the state's 1-based index; nominal= sits on the state.
+        let state_of = |v: &Variable<M::Params, M::Outputs>| match v.access {
+            Access::Derivative { of, nominal, .. } => Some((of, nominal)),
+            _ => None,
+        };
+        let derivative = state_of(var).map(|(of, _)| {
+            let i = vars
+                .iter()
+                .position(|v| v.name == of)
+                .expect("the state's variable");
+            (i + 1).to_string()
+        });
+        assert_eq!(attrs.get("derivative"), derivative.as_ref(), "{what}");
+        let nominal = vars
+            .iter()
+            .filter_map(state_of)
+            .find(|(of, _)| *of == var.name)
+            .map(|(_, n)| n);
         assert_eq!(
-            sv.get("initial").map(String::as_str),
-            (var.causality == Causality::Parameter).then_some("exact"),
+            attrs
+                .get("nominal")
+                .map(|n| n.parse::<f64>().unwrap().to_bits()),
+            nominal.map(f64::to_bits),
             "{what}"
         );
         // The unit: SI, defined in UnitDefinitions, with the display unit one of its own.
@@ -239,6 +267,12 @@ fn check_round_trip<M: FmuModel>() {
                     assert!(!attrs.contains_key(key), "{what} {key}");
                 }
             }
+            Access::State { .. } | Access::Derivative { .. } | Access::EventIndicator { .. } => {
+                assert_eq!(var.causality, Causality::Local, "{what}");
+                for key in ["start", "min", "max"] {
+                    assert!(!attrs.contains_key(key), "{what} {key}");
+                }
+            }
         }
     }
     // Every unit defined is used.
@@ -249,17 +283,56 @@ fn check_round_trip<M: FmuModel>() {
             "{fmu}: unit {name} defined but unused"
         );
     }
-    // Unknown indices are 1-based positions of outputs, listed in Outputs and InitialUnknowns.
-    let outputs: Vec<String> = (0..vars.len())
+    // Unknown indices are 1-based positions: the outputs in Outputs, the derivatives in state
+    // order in Derivatives, and in InitialUnknowns, in increasing order, the outputs, the states
+    // and the derivatives.
+    let outputs: Vec<usize> = (0..vars.len())
         .filter(|&i| vars[i].causality == Causality::Output)
-        .map(|i| (i + 1).to_string())
+        .map(|i| i + 1)
+        .collect();
+    let mut derivatives: Vec<(usize, usize, usize)> = vars
+        .iter()
+        .enumerate()
+        .filter_map(|(i, v)| match v.access {
+            Access::Derivative { index, of, .. } => {
+                let state = vars.iter().position(|s| s.name == of).unwrap() + 1;
+                Some((index, i + 1, state))
+            }
+            _ => None,
+        })
+        .collect();
+    derivatives.sort_unstable();
+    assert!(
+        derivatives.iter().enumerate().all(|(k, d)| d.0 == k),
+        "{fmu}: state indices"
+    );
+    let mut initial: Vec<usize> = outputs
+        .iter()
+        .copied()
+        .chain(derivatives.iter().flat_map(|d| [d.1, d.2]))
+        .collect();
+    initial.sort_unstable();
+    initial.dedup();
+    let expected: Vec<String> = outputs
+        .iter()
+        .chain(derivatives.iter().map(|d| &d.1))
+        .chain(&initial)
+        .map(usize::to_string)
         .collect();
     let unknowns: Vec<String> = els
         .iter()
         .filter(|(n, _)| n == "Unknown")
         .map(|(_, a)| a["index"].clone())
         .collect();
-    assert_eq!(unknowns, [outputs.clone(), outputs].concat(), "{fmu}");
+    assert_eq!(unknowns, expected, "{fmu}");
+    let count = |access: fn(&Access<M::Params, M::Outputs>) -> bool| {
+        vars.iter().filter(|v| access(&v.access)).count()
+    };
+    assert_eq!(
+        root["numberOfEventIndicators"],
+        count(|a| matches!(a, Access::EventIndicator { .. })).to_string(),
+        "{fmu}"
+    );
     // The default parameter set builds a model.
     M::exit_initialization(defaults, 0.0, None)
         .unwrap_or_else(|e| panic!("{fmu}: the default parameters: {e}"));

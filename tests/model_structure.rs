@@ -23,7 +23,7 @@ fn outputs_of<M: FmuModel>(model: &M) -> Vec<f64> {
         .iter()
         .filter_map(|v| match v.access {
             Access::Output { get, .. } => Some(get(&o)),
-            Access::Param { .. } => None,
+            _ => None,
         })
         .collect()
 }
@@ -158,7 +158,20 @@ fn check_xml<M: FmuModel>() {
         .filter(|&i| vars[i - 1].causality == Causality::Parameter)
         .collect();
     let outputs = unknowns(&xml, "Outputs");
-    let initial = unknowns(&xml, "InitialUnknowns");
+    let states: Vec<usize> = vars
+        .iter()
+        .filter_map(|v| match v.access {
+            Access::Derivative { of, .. } => Some(index(of)),
+            _ => None,
+        })
+        .collect();
+    let output_index: BTreeSet<usize> = (1..=vars.len())
+        .filter(|&i| vars[i - 1].causality == Causality::Output)
+        .collect();
+    let initial: Vec<_> = unknowns(&xml, "InitialUnknowns")
+        .into_iter()
+        .filter(|(i, _)| output_index.contains(i))
+        .collect();
     let declared: Vec<(usize, &Var<M>)> = vars
         .iter()
         .enumerate()
@@ -174,16 +187,98 @@ fn check_xml<M: FmuModel>() {
         };
         assert_eq!((*i, *i), (*oi, *ii));
         let mut step: Vec<usize> = feedthrough.step.iter().map(|n| index(n)).collect();
+        if feedthrough.states {
+            step.extend(&states);
+        }
         step.sort_unstable();
+        step.dedup();
         assert_eq!(&step, odeps, "{}", var.name);
         let mut init: Vec<usize> = parameters.clone();
         init.extend(feedthrough.initial.iter().map(|n| index(n)));
         init.sort_unstable();
         assert_eq!(&init, ideps, "{}", var.name);
         for &d in odeps {
-            assert_eq!(vars[d - 1].causality, Causality::Input, "{}", var.name);
+            let known = vars[d - 1].causality == Causality::Input || states.contains(&d);
+            assert!(
+                known,
+                "{}: depends on {d}, neither input nor state",
+                var.name
+            );
         }
     }
+}
+
+/// Model Exchange: every output and state derivative that changes when one continuous state
+/// or one input is moved (at a point after a few steps) lists that state or input among its
+/// `dependencies` in the XML — no undeclared dependency (the declarations may be wider: the
+/// outputs that depend on the state are declared to depend on every state).
+fn check_exchange_dependencies<M: FmuModel>(configure: fn(&mut M::Params), warm_up: f64) {
+    let vars = M::variables();
+    let xml = model_description::<M>();
+    let n = beveloid_gear::fmi::variables::state_count(vars);
+    let index = |name: &str| vars.iter().position(|v| v.name == name).unwrap() + 1;
+    // (index of the unknown, its name, its declared dependencies)
+    let mut declared: Vec<(usize, &str, Vec<usize>)> = Vec::new();
+    for list in ["Outputs", "Derivatives"] {
+        if xml.contains(&format!("<{list}>")) {
+            for (i, deps) in unknowns(&xml, list) {
+                declared.push((i, vars[i - 1].name, deps));
+            }
+        }
+    }
+    let read = |m: &M| -> Vec<f64> {
+        let mut dx = vec![0.0; n];
+        m.derivatives(&mut dx);
+        let mut values = outputs_of(m);
+        values.extend(dx);
+        values
+    };
+    let mut params = M::Params::default();
+    configure(&mut params);
+    let mut m = M::exit_initialization(params, 0.0, None).expect("a valid model");
+    m.do_step(warm_up).expect("the warm-up steps");
+    let base = read(&m);
+    let mut x = vec![0.0; n];
+    m.continuous_states(&mut x);
+    let mut wrong = Vec::new();
+    let mut compare = |known: usize, what: &str, moved: &[f64]| {
+        for ((unknown, name, deps), (a, b)) in declared.iter().zip(base.iter().zip(moved)) {
+            if a.to_bits() != b.to_bits() && !deps.contains(&known) {
+                wrong.push(format!("{name} (index {unknown}) changes with {what}"));
+            }
+        }
+    };
+    for j in 0..n {
+        let mut y = x.clone();
+        y[j] += 1e-3 * y[j].abs().max(1e-3);
+        let mut p = M::from_snapshot(&m.snapshot()).unwrap();
+        p.set_continuous_states(&y).unwrap();
+        let state = vars
+            .iter()
+            .find_map(|v| match v.access {
+                Access::Derivative { index: i, of, .. } if i == j => Some(of),
+                _ => None,
+            })
+            .unwrap();
+        compare(index(state), state, &read(&p));
+    }
+    for input in vars.iter().filter(|v| v.causality == Causality::Input) {
+        let Access::Param { get, set, .. } = input.access else {
+            unreachable!()
+        };
+        let mut p = M::from_snapshot(&m.snapshot()).unwrap();
+        let mut with_input = p.params().clone();
+        let value = perturbed::<M>(input, get(&with_input));
+        set(&mut with_input, value);
+        p.set_inputs(&with_input).unwrap();
+        compare(index(input.name), input.name, &read(&p));
+    }
+    assert!(
+        wrong.is_empty(),
+        "{}: undeclared dependencies:\n{}",
+        M::info().model_identifier,
+        wrong.join("\n")
+    );
 }
 
 #[test]
@@ -210,12 +305,16 @@ fn gear_outputs_depend_on_what_the_model_description_says() {
     ];
     check_dependencies::<GearFmu>(&configs, 2e-4);
     check_xml::<GearFmu>();
+    for configure in configs {
+        check_exchange_dependencies::<GearFmu>(configure, 2e-4);
+    }
 }
 
 #[test]
 fn propeller_outputs_depend_on_what_the_model_description_says() {
     check_dependencies::<PropellerFmu>(&[|_| {}], 1e-3);
     check_xml::<PropellerFmu>();
+    check_exchange_dependencies::<PropellerFmu>(|_| {}, 1e-3);
 }
 
 #[test]
@@ -231,10 +330,27 @@ fn motor_outputs_depend_on_what_the_model_description_says() {
         1e-3,
     );
     check_xml::<MotorFmu>();
+    check_exchange_dependencies::<MotorFmu>(
+        |p| {
+            p.motor.speed_setpoint = 200.0;
+            p.shaft_speed = 150.0;
+            p.initial_torque = 300.0;
+            p.motor.rated_power = 1e4;
+        },
+        1e-3,
+    );
 }
 
 #[test]
 fn shaft_outputs_depend_on_what_the_model_description_says() {
     check_dependencies::<ShaftFmu>(&[|_| {}], 1e-3);
     check_xml::<ShaftFmu>();
+    check_exchange_dependencies::<ShaftFmu>(
+        |p| {
+            p.speed_a = 150.0;
+            p.torque_b = 1200.0;
+            p.initial_speed = 100.0;
+        },
+        1e-3,
+    );
 }

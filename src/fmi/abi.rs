@@ -16,7 +16,7 @@
 
 use super::instance::{is_live, Instance};
 use super::logger::{Category, Logger};
-use super::mode::{self, Mode};
+use super::mode::{self, Interface, Mode};
 use super::status::{Failure, FmiResult, Status};
 use super::types::*;
 use super::FmuModel;
@@ -147,11 +147,16 @@ pub unsafe fn instantiate<M: FmuModel>(
             if name.is_empty() {
                 return Err("instanceName is NULL, empty or not UTF-8".to_string());
             }
-            if fmu_type != fmi2CoSimulation {
+            let interface = if fmu_type == fmi2CoSimulation {
+                Interface::CoSimulation
+            } else if fmu_type == fmi2ModelExchange {
+                Interface::ModelExchange
+            } else {
                 return Err(format!(
-                    "fmuType = {fmu_type}: this FMU supports Co-Simulation only"
+                    "fmuType = {fmu_type} is neither fmi2ModelExchange ({fmi2ModelExchange}) \
+                     nor fmi2CoSimulation ({fmi2CoSimulation})"
                 ));
-            }
+            };
             let guid = string(guid, "fmuGUID").map_err(|f| f.message)?;
             if guid != M::guid() {
                 return Err(format!(
@@ -159,18 +164,28 @@ pub unsafe fn instantiate<M: FmuModel>(
                     M::guid()
                 ));
             }
-            Ok(())
+            Ok(interface)
         })();
-        if let Err(e) = checked {
-            logger.log(
-                Status::Error,
-                Category::StatusError,
-                &format!("fmi2Instantiate: {e}"),
-            );
-            return None;
-        }
-        logger.event(|| format!("instantiated {} as \"{name}\"", M::info().model_identifier));
-        Some(Box::into_raw(Box::new(Instance::<M>::new(name, logger))) as fmi2Component)
+        let interface = match checked {
+            Ok(interface) => interface,
+            Err(e) => {
+                logger.log(
+                    Status::Error,
+                    Category::StatusError,
+                    &format!("fmi2Instantiate: {e}"),
+                );
+                return None;
+            }
+        };
+        logger.event(|| {
+            format!(
+                "instantiated {} as \"{name}\" for {}",
+                M::info().model_identifier,
+                interface.name()
+            )
+        });
+        let instance = Instance::<M>::new(name, logger, interface);
+        Some(Box::into_raw(Box::new(instance)) as fmi2Component)
     }));
     result.ok().flatten().unwrap_or(std::ptr::null_mut())
 }
@@ -338,7 +353,8 @@ pub unsafe fn derivatives<M: FmuModel>(
         ),
         false => ("fmi2SetRealInputDerivatives", mode::SET, Causality::Input),
     };
-    call::<M>(c, function, allowed, |_| {
+    call::<M>(c, function, allowed, |inst| {
+        inst.require(Interface::CoSimulation)?;
         let vrs = slice(vr, nvr, "vr[]")?;
         let orders = slice(order, nvr, "order[]")?;
         if nvr > 0 && value_is_null {
@@ -403,6 +419,7 @@ pub unsafe fn get_status<M: FmuModel, T>(
     read: fn(&Instance<M>, fmi2StatusKind) -> Option<T>,
 ) -> fmi2Status {
     call::<M>(c, function, mode::GET_STATUS, |inst| {
+        inst.require(Interface::CoSimulation)?;
         if !(fmi2DoStepStatus..=fmi2Terminated).contains(&kind) {
             return Err(Failure::error(format!("invalid fmi2StatusKind {kind}")));
         }

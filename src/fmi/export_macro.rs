@@ -1,6 +1,6 @@
 //! [`export_fmi2!`]: the `#[no_mangle]` C functions of one model's FMU.
 
-/// Exports the FMI 2.0 common and Co-Simulation functions for the model type given (a path that
+/// Exports the FMI 2.0 common, Co-Simulation and Model Exchange functions for the model type given (a path that
 /// resolves at the invocation site), in a module `fmi2_exports`. Each export is coerced to its
 /// type in [`crate::fmi::signatures`] (`const _: fmi2DoStepTYPE = fmi2DoStep;`), so a signature
 /// that differs from the table (and so, by `build.rs`, from the standard's header) does not
@@ -19,6 +19,7 @@ macro_rules! export_fmi2 {
             use super::*;
             use ::std::ffi::c_char;
             use $crate::fmi::abi;
+            use $crate::fmi::abi_me;
             use $crate::fmi::signatures::*;
             use $crate::fmi::types::*;
             use $crate::fmi::variables::VarType;
@@ -448,6 +449,104 @@ macro_rules! export_fmi2 {
                 abi::get_status::<M, fmi2String>(c, "fmi2GetStringStatus", s, value, abi::no_status)
             }
             const _: fmi2GetStringStatusTYPE = fmi2GetStringStatus;
+
+            /// `fmi2EnterEventMode` (Model Exchange).
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+                abi_me::enter_event_mode::<M>(c)
+            }
+            const _: fmi2EnterEventModeTYPE = fmi2EnterEventMode;
+
+            /// `fmi2NewDiscreteStates` (Model Exchange).
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2NewDiscreteStates(
+                c: fmi2Component,
+                fmi2eventInfo: *mut fmi2EventInfo,
+            ) -> fmi2Status {
+                abi_me::new_discrete_states::<M>(c, fmi2eventInfo)
+            }
+            const _: fmi2NewDiscreteStatesTYPE = fmi2NewDiscreteStates;
+
+            /// `fmi2EnterContinuousTimeMode` (Model Exchange).
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+                abi_me::enter_continuous_time_mode::<M>(c)
+            }
+            const _: fmi2EnterContinuousTimeModeTYPE = fmi2EnterContinuousTimeMode;
+
+            /// `fmi2CompletedIntegratorStep` (Model Exchange).
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+                c: fmi2Component,
+                noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+                enterEventMode: *mut fmi2Boolean,
+                terminateSimulation: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                abi_me::completed_integrator_step::<M>(c, enterEventMode, terminateSimulation)
+            }
+            const _: fmi2CompletedIntegratorStepTYPE = fmi2CompletedIntegratorStep;
+
+            /// `fmi2SetTime` (Model Exchange).
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+                abi_me::set_time::<M>(c, time)
+            }
+            const _: fmi2SetTimeTYPE = fmi2SetTime;
+
+            /// `fmi2SetContinuousStates` (Model Exchange).
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetContinuousStates(
+                c: fmi2Component,
+                x: *const fmi2Real,
+                nx: size_t,
+            ) -> fmi2Status {
+                abi_me::set_continuous_states::<M>(c, x, nx)
+            }
+            const _: fmi2SetContinuousStatesTYPE = fmi2SetContinuousStates;
+
+            /// `fmi2GetDerivatives` (Model Exchange).
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetDerivatives(
+                c: fmi2Component,
+                derivatives: *mut fmi2Real,
+                nx: size_t,
+            ) -> fmi2Status {
+                abi_me::get_vector::<M>(c, abi_me::Vector::Derivatives, derivatives, nx)
+            }
+            const _: fmi2GetDerivativesTYPE = fmi2GetDerivatives;
+
+            /// `fmi2GetEventIndicators` (Model Exchange).
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetEventIndicators(
+                c: fmi2Component,
+                eventIndicators: *mut fmi2Real,
+                ni: size_t,
+            ) -> fmi2Status {
+                abi_me::get_vector::<M>(c, abi_me::Vector::EventIndicators, eventIndicators, ni)
+            }
+            const _: fmi2GetEventIndicatorsTYPE = fmi2GetEventIndicators;
+
+            /// `fmi2GetContinuousStates` (Model Exchange).
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetContinuousStates(
+                c: fmi2Component,
+                x: *mut fmi2Real,
+                nx: size_t,
+            ) -> fmi2Status {
+                abi_me::get_vector::<M>(c, abi_me::Vector::States, x, nx)
+            }
+            const _: fmi2GetContinuousStatesTYPE = fmi2GetContinuousStates;
+
+            /// `fmi2GetNominalsOfContinuousStates` (Model Exchange).
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+                c: fmi2Component,
+                x_nominal: *mut fmi2Real,
+                nx: size_t,
+            ) -> fmi2Status {
+                abi_me::get_vector::<M>(c, abi_me::Vector::Nominals, x_nominal, nx)
+            }
+            const _: fmi2GetNominalsOfContinuousStatesTYPE = fmi2GetNominalsOfContinuousStates;
         }
     };
 }

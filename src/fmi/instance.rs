@@ -1,14 +1,15 @@
-//! One FMU instance: the Co-Simulation state machine over an [`FmuModel`], in safe Rust. The C
-//! functions of [`super::abi`] check their pointers and call these methods.
+//! One FMU instance: the Co-Simulation and Model Exchange state machines over an [`FmuModel`],
+//! in safe Rust. The C functions of [`super::abi`] and [`super::abi_me`] check their pointers
+//! and call these methods.
 
 use super::logger::{Category, Logger};
-use super::mode::Mode;
+use super::mode::{Interface, Mode};
 pub use super::session::{Experiment, Session};
 use super::state::FmuState;
 use super::status::{Failure, FmiResult, Status};
 use super::types::fmi2FMUstate;
 use super::FmuModel;
-use crate::fmi::variables::{Access, Causality, VarType, Variable};
+use crate::fmi::variables::{self, Access, Causality, VarType, Variable};
 use crate::framing::fnv1a;
 use std::sync::atomic::{AtomicU64, Ordering};
 
@@ -107,6 +108,7 @@ pub struct Instance<M: FmuModel> {
     pub name: String,
     /// The logger.
     pub logger: Logger,
+    interface: Interface,
     session: Session,
     params: M::Params,
     model: Option<M>,
@@ -121,8 +123,8 @@ pub struct Instance<M: FmuModel> {
 type Var<M> = Variable<<M as FmuModel>::Params, <M as FmuModel>::Outputs>;
 
 impl<M: FmuModel> Instance<M> {
-    /// A freshly instantiated instance with the default parameters.
-    pub fn new(name: &str, logger: Logger) -> Self {
+    /// A freshly instantiated instance of `interface` with the default parameters.
+    pub fn new(name: &str, logger: Logger, interface: Interface) -> Self {
         Self {
             header: Header {
                 magic: MAGIC,
@@ -130,6 +132,7 @@ impl<M: FmuModel> Instance<M> {
             },
             name: name.to_string(),
             logger,
+            interface,
             session: Session::default(),
             params: M::Params::default(),
             model: None,
@@ -152,6 +155,23 @@ impl<M: FmuModel> Instance<M> {
     /// Current time (s).
     pub fn time(&self) -> f64 {
         self.session.time
+    }
+
+    /// The interface the instance was instantiated for.
+    pub fn interface(&self) -> Interface {
+        self.interface
+    }
+
+    /// Refuses a function of the other interface (`function` names it in the message).
+    pub fn require(&self, interface: Interface) -> FmiResult<()> {
+        if self.interface == interface {
+            return Ok(());
+        }
+        Err(Failure::error(format!(
+            "a {} function, but this instance was instantiated for {}",
+            interface.name(),
+            self.interface.name()
+        )))
     }
 
     /// Enters the `error` state (after an internal failure).
@@ -231,13 +251,17 @@ impl<M: FmuModel> Instance<M> {
     /// initialization mode so that the parameters can be corrected).
     pub fn exit_initialization_mode(&mut self) -> FmiResult {
         self.ensure_model()?;
-        self.session.mode = Mode::StepComplete;
+        self.session.mode = match self.interface {
+            Interface::CoSimulation => Mode::StepComplete,
+            Interface::ModelExchange => Mode::EventMode,
+        };
         self.session.time = self.session.experiment.start;
         self.session.last_successful_time = self.session.time;
         self.logger.event(|| {
             format!(
-                "initialized at t = {} s, now in stepComplete",
-                self.session.time
+                "initialized at t = {} s, now in {}",
+                self.session.time,
+                self.session.mode.name()
             )
         });
         Ok(Status::Ok)
@@ -349,29 +373,53 @@ impl<M: FmuModel> Instance<M> {
         for &vr in vrs {
             vars.push(Self::variable(vr, ty)?);
         }
-        if vars
-            .iter()
-            .any(|v| matches!(v.access, Access::Output { .. }))
-            && self.outputs.is_none()
-        {
-            let outputs = match (self.session.mode, self.model.as_ref()) {
-                (_, Some(m)) => m.outputs(),
-                (Mode::InitializationMode, None) => self.ensure_model()?.outputs(),
-                (mode, None) => {
+        let computed = |v: &&Var<M>| !matches!(v.access, Access::Param { .. });
+        if vars.iter().any(computed) && self.model.is_none() {
+            match self.session.mode {
+                Mode::InitializationMode => {
+                    self.ensure_model()?;
+                }
+                mode => {
                     return Err(Failure::error(format!(
-                        "outputs are not available in state {} before initialization",
+                        "computed variables are not available in state {} before \
+                         initialization",
                         mode.name()
                     )))
                 }
-            };
-            self.outputs = Some(outputs);
+            }
         }
-        let params = self.model.as_ref().map_or(&self.params, |m| m.params());
+        let any = |f: fn(&Access<M::Params, M::Outputs>) -> bool| vars.iter().any(|v| f(&v.access));
+        let model = self.model.as_ref();
+        if self.outputs.is_none() && any(|a| matches!(a, Access::Output { .. })) {
+            self.outputs = model.map(|m| m.outputs());
+        }
+        let table = M::variables();
+        let mut states = Vec::new();
+        let mut derivatives = Vec::new();
+        let mut indicators = Vec::new();
+        if let Some(m) = model {
+            if any(|a| matches!(a, Access::State { .. })) {
+                states = vec![0.0; variables::state_count(table)];
+                m.continuous_states(&mut states);
+            }
+            if any(|a| matches!(a, Access::Derivative { .. })) {
+                derivatives = vec![0.0; variables::state_count(table)];
+                m.derivatives(&mut derivatives);
+            }
+            if any(|a| matches!(a, Access::EventIndicator { .. })) {
+                indicators = vec![0.0; variables::event_indicator_count(table)];
+                m.event_indicators(&mut indicators);
+            }
+        }
+        let params = model.map_or(&self.params, |m| m.params());
+        let missing = || Failure::error("the model has no such value");
         for (i, var) in vars.iter().enumerate() {
-            let value = match (var.access, self.outputs.as_ref()) {
-                (Access::Param { get, .. }, _) => get(params),
-                (Access::Output { get, .. }, Some(o)) => get(o),
-                (Access::Output { .. }, None) => return Err(Failure::error("no outputs")),
+            let value = match var.access {
+                Access::Param { get, .. } => get(params),
+                Access::Output { get, .. } => get(self.outputs.as_ref().ok_or_else(missing)?),
+                Access::State { index } => *states.get(index).ok_or_else(missing)?,
+                Access::Derivative { index, .. } => *derivatives.get(index).ok_or_else(missing)?,
+                Access::EventIndicator { index } => *indicators.get(index).ok_or_else(missing)?,
             };
             write(i, value);
         }
@@ -391,7 +439,7 @@ impl<M: FmuModel> Instance<M> {
             let check = |v: f64| var.check(v).map_err(|e| Failure::error(e.to_string()));
             let Access::Param { set, .. } = var.access else {
                 check(value)?;
-                return Err(Failure::error(format!("{} is an output", var.name)));
+                return Err(Failure::error(format!("{} cannot be set", var.name)));
             };
             if !before_init && var.causality == Causality::Parameter {
                 return Err(Failure::error(format!(
@@ -532,8 +580,20 @@ impl<M: FmuModel> Instance<M> {
         )
     }
 
-    /// Restores a saved state (all or nothing).
+    /// Restores a saved state (all or nothing); a state of the other interface's state machine
+    /// (saved by an instance instantiated for the other interface) is refused.
     pub fn restore_state(&mut self, state: &FmuState<M>) -> FmiResult<()> {
+        if !self.interface.has_mode(state.session.mode) {
+            return Err(Failure::error(format!(
+                "the FMU state was saved in state {} of {}, this instance is a {} instance",
+                state.session.mode.name(),
+                match self.interface {
+                    Interface::CoSimulation => Interface::ModelExchange.name(),
+                    Interface::ModelExchange => Interface::CoSimulation.name(),
+                },
+                self.interface.name()
+            )));
+        }
         match (&state.model, self.model.as_mut()) {
             (Some(snap), Some(model)) => model.restore(snap).map_err(Failure::error)?,
             (Some(snap), None) => {
@@ -602,4 +662,160 @@ impl<M: FmuModel> Instance<M> {
     pub fn state_count(&self) -> usize {
         self.states.len()
     }
+
+    /// The built model, for the Model Exchange calls (built at `fmi2ExitInitializationMode`, or
+    /// on demand in initialization mode).
+    fn exchange_model(&mut self) -> FmiResult<&mut M> {
+        self.require(Interface::ModelExchange)?;
+        self.ensure_model()
+    }
+
+    /// A state or event-indicator array's length must be the model's.
+    fn check_length(what: &str, n: usize, expected: usize) -> FmiResult<()> {
+        if n == expected {
+            return Ok(());
+        }
+        Err(Failure::error(format!(
+            "{what} has length {n}, this FMU has {expected} (numberOf{})",
+            if what.starts_with("eventIndicators") {
+                "EventIndicators"
+            } else {
+                "ContinuousStates: the <Derivatives> of the model description"
+            }
+        )))
+    }
+
+    /// `fmi2EnterEventMode`.
+    pub fn enter_event_mode(&mut self) -> FmiResult {
+        self.require(Interface::ModelExchange)?;
+        self.session.mode = Mode::EventMode;
+        self.logger
+            .event(|| format!("entered eventMode at t = {} s", self.session.time));
+        Ok(Status::Ok)
+    }
+
+    /// `fmi2NewDiscreteStates`: the model has no discrete states and no time events, so the
+    /// event iteration converges at once (every flag false, no next event time).
+    pub fn new_discrete_states(&mut self) -> FmiResult<EventInfo> {
+        self.require(Interface::ModelExchange)?;
+        Ok(EventInfo::default())
+    }
+
+    /// `fmi2EnterContinuousTimeMode`.
+    pub fn enter_continuous_time_mode(&mut self) -> FmiResult {
+        self.require(Interface::ModelExchange)?;
+        self.session.mode = Mode::ContinuousTimeMode;
+        Ok(Status::Ok)
+    }
+
+    /// `fmi2CompletedIntegratorStep`: no step events, never asks to terminate; the states
+    /// must be finite.
+    pub fn completed_integrator_step(&mut self) -> FmiResult<EventInfo> {
+        self.require(Interface::ModelExchange)?;
+        self.session.last_successful_time = self.session.time;
+        Ok(EventInfo::default())
+    }
+
+    /// `fmi2SetTime`: a finite time, not before the start time.
+    pub fn set_time(&mut self, t: f64) -> FmiResult {
+        if !t.is_finite() || t < self.session.experiment.start {
+            return Err(Failure::error(format!(
+                "time = {t} must be finite and not before the start time {} s",
+                self.session.experiment.start
+            )));
+        }
+        self.exchange_model()?.set_time(t);
+        self.session.time = t;
+        self.outputs = None;
+        Ok(Status::Ok)
+    }
+
+    /// `fmi2SetContinuousStates`: `x` must have the model's length and be finite.
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> FmiResult {
+        let n = variables::state_count(M::variables());
+        Self::check_length("x[]", x.len(), n)?;
+        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+            return Err(Failure::error(format!(
+                "x[{i}] = {} ({}) is not finite",
+                x[i],
+                state_name::<M>(i)
+            )));
+        }
+        self.exchange_model()?
+            .set_continuous_states(x)
+            .map_err(Failure::error)?;
+        self.outputs = None;
+        Ok(Status::Ok)
+    }
+
+    /// `fmi2GetContinuousStates`.
+    pub fn continuous_states(&mut self, x: &mut [f64]) -> FmiResult {
+        let n = variables::state_count(M::variables());
+        Self::check_length("x[]", x.len(), n)?;
+        self.exchange_model()?.continuous_states(x);
+        Ok(Status::Ok)
+    }
+
+    /// `fmi2GetDerivatives`.
+    pub fn derivatives(&mut self, dx: &mut [f64]) -> FmiResult {
+        let n = variables::state_count(M::variables());
+        Self::check_length("derivatives[]", dx.len(), n)?;
+        self.exchange_model()?.derivatives(dx);
+        if let Some(i) = dx.iter().position(|v| !v.is_finite()) {
+            return Err(Failure::error(format!(
+                "the derivative of {} is {} at t = {} s: the states are outside the model's \
+                 range",
+                state_name::<M>(i),
+                dx[i],
+                self.session.time
+            )));
+        }
+        Ok(Status::Ok)
+    }
+
+    /// `fmi2GetEventIndicators`.
+    pub fn event_indicators(&mut self, z: &mut [f64]) -> FmiResult {
+        let n = variables::event_indicator_count(M::variables());
+        Self::check_length("eventIndicators[]", z.len(), n)?;
+        self.exchange_model()?.event_indicators(z);
+        Ok(Status::Ok)
+    }
+
+    /// `fmi2GetNominalsOfContinuousStates`: the table's nominal values (also the `nominal`
+    /// attributes of the model description), available before initialization.
+    pub fn nominals(&mut self, nominals: &mut [f64]) -> FmiResult {
+        self.require(Interface::ModelExchange)?;
+        let table = variables::state_nominals(M::variables());
+        Self::check_length("x_nominal[]", nominals.len(), table.len())?;
+        nominals.copy_from_slice(&table);
+        Ok(Status::Ok)
+    }
+}
+
+/// The name of the variable of continuous state `i` (for messages).
+fn state_name<M: FmuModel>(i: usize) -> &'static str {
+    M::variables()
+        .iter()
+        .find_map(|v| match v.access {
+            Access::Derivative { index, of, .. } if index == i => Some(of),
+            _ => None,
+        })
+        .unwrap_or("a state")
+}
+
+/// What `fmi2NewDiscreteStates` and `fmi2CompletedIntegratorStep` report (`fmi2EventInfo`
+/// and the flags of `fmi2CompletedIntegratorStep`).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct EventInfo {
+    /// Another event iteration is needed (`newDiscreteStatesNeeded`; `enterEventMode` after
+    /// an integrator step).
+    pub new_discrete_states_needed: bool,
+    /// The model asks to terminate (`terminateSimulation`).
+    pub terminate_simulation: bool,
+    /// The nominals changed (`nominalsOfContinuousStatesChanged`).
+    pub nominals_changed: bool,
+    /// The states were changed by the event (`valuesOfContinuousStatesChanged`).
+    pub values_changed: bool,
+    /// The next time event (`nextEventTime`, if `nextEventTimeDefined`).
+    pub next_event_time: Option<f64>,
 }

@@ -1,11 +1,11 @@
-//! The FMI 2.0 Co-Simulation layer: a thin, model-free wrapper that turns any [`FmuModel`] into
+//! The FMI 2.0 layer (Co-Simulation and Model Exchange): a thin, model-free wrapper that turns any [`FmuModel`] into
 //! an FMU. It owns no physics and imports no model; the models implement [`FmuModel`] beside
 //! their physics (the gear pair in `stepper::fmu`, the drivetrain FMUs in `drivetrain::*`).
 //!
 //! - [`types`], [`signatures`]: the C types and the exported functions' types (checked against
 //!   `fmi_headers/` by `build.rs`);
-//! - [`abi`]: the generic bodies of the C functions and [`export_fmi2!`](crate::export_fmi2),
-//!   which exports them for one model;
+//! - [`abi`], [`abi_me`]: the generic bodies of the C functions (common and Co-Simulation;
+//!   Model Exchange) and [`export_fmi2!`](crate::export_fmi2), which exports them for one model;
 //! - [`instance`], [`mode`], [`session`], [`state`]: the instance state machine, the standard's
 //!   table of allowed calls, what an instance and a saved state share, and FMU states with their
 //!   byte form;
@@ -17,6 +17,7 @@
 //! - [`plain_state`]: the FMU-state byte form of models whose state is plain serde data.
 
 pub mod abi;
+pub mod abi_me;
 mod abi_state;
 pub mod docs;
 mod export_macro;
@@ -104,7 +105,7 @@ impl std::fmt::Display for StepError {
 
 impl std::error::Error for StepError {}
 
-/// A model the FMI layer can export as a Co-Simulation FMU.
+/// A model the FMI layer can export as a Co-Simulation and Model Exchange FMU.
 ///
 /// The layer keeps the parameter set until `fmi2ExitInitializationMode`, reads and writes
 /// parameters and inputs through the accessors of [`FmuModel::variables`] (value reference =
@@ -112,6 +113,12 @@ impl std::error::Error for StepError {}
 /// its outputs, passes input changes to [`FmuModel::set_inputs`], and saves/restores it through
 /// [`FmuModel::Snapshot`]. Reset is handled by the layer (it drops the model and returns to
 /// `Params::default()`).
+///
+/// For Model Exchange the importer owns the time and the continuous states: the layer passes
+/// them in with [`FmuModel::set_time`] and [`FmuModel::set_continuous_states`] and reads
+/// [`FmuModel::derivatives`] and [`FmuModel::event_indicators`] at that point;
+/// [`FmuModel::do_step`] is never called. The states are those of the table's
+/// [`Access::Derivative`](variables::Access::Derivative) entries, in their `index` order.
 pub trait FmuModel: Sized + 'static {
     /// The parameter set (parameters and current inputs); its default gives the start values.
     type Params: Clone + Default;
@@ -179,4 +186,20 @@ pub trait FmuModel: Sized + 'static {
     fn snapshot_to_bytes(snapshot: &Self::Snapshot) -> Vec<u8>;
     /// Parses [`FmuModel::snapshot_to_bytes`]; any corruption is an error.
     fn snapshot_from_bytes(bytes: &[u8]) -> Result<Self::Snapshot, String>;
+
+    /// Model Exchange: moves the model to time `t` (s, finite) without integrating; the
+    /// outputs, derivatives and event indicators are then those at `t`.
+    fn set_time(&mut self, t: f64);
+    /// Model Exchange: the continuous states x at the current point (length: the table's
+    /// number of states, [`variables::state_count`]).
+    fn continuous_states(&self, x: &mut [f64]);
+    /// Model Exchange: replaces the continuous states (finite values of the right length,
+    /// checked by the layer); the model may refuse values it cannot evaluate.
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String>;
+    /// Model Exchange: the derivatives dx/dt at the current time, states and inputs.
+    fn derivatives(&self, dx: &mut [f64]);
+    /// Model Exchange: the event indicators z at the current point (length: the table's
+    /// number of [`Access::EventIndicator`](variables::Access::EventIndicator) entries); the
+    /// right-hand side is smooth while none changes sign. Default: none.
+    fn event_indicators(&self, _z: &mut [f64]) {}
 }

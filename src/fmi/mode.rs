@@ -1,5 +1,8 @@
-//! The Co-Simulation states of an FMU instance and which functions each state allows (the
-//! state table of FMI 2.0, section 4.2.4).
+//! The states of an FMU instance and which functions each state allows: the Co-Simulation
+//! state table of FMI 2.0 (section 4.2.4) and the Model Exchange one (section 3.2.3); the
+//! masks are those of the standard's tables (as the Reference-FMUs apply them). An instance
+//! instantiated for one interface never reaches the other's states, so one set of masks serves
+//! both.
 //!
 //! `fmi2DoStep` always completes synchronously, so `stepInProgress` and `stepCanceled` never
 //! occur; they are listed because the table names them (`fmi2CancelStep` is therefore always
@@ -28,11 +31,15 @@ pub enum Mode {
     Error = 7,
     /// After a fatal error (never entered: instances share no state).
     Fatal = 8,
+    /// Model Exchange: after `fmi2ExitInitializationMode` or `fmi2EnterEventMode`.
+    EventMode = 9,
+    /// Model Exchange: after `fmi2EnterContinuousTimeMode`, while the importer integrates.
+    ContinuousTimeMode = 10,
 }
 
 impl Mode {
     /// Every state, in order.
-    pub const ALL: [Mode; 9] = [
+    pub const ALL: [Mode; 11] = [
         Mode::Instantiated,
         Mode::InitializationMode,
         Mode::StepComplete,
@@ -42,6 +49,8 @@ impl Mode {
         Mode::Terminated,
         Mode::Error,
         Mode::Fatal,
+        Mode::EventMode,
+        Mode::ContinuousTimeMode,
     ];
 
     /// The state's bit in a mask.
@@ -61,6 +70,8 @@ impl Mode {
             Mode::Terminated => "terminated",
             Mode::Error => "error",
             Mode::Fatal => "fatal",
+            Mode::EventMode => "eventMode",
+            Mode::ContinuousTimeMode => "continuousTimeMode",
         }
     }
 
@@ -96,6 +107,8 @@ use Mode::*;
 pub const SET_DEBUG_LOGGING: u16 = mask(&[
     Instantiated,
     InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
     StepComplete,
     StepInProgress,
     StepFailed,
@@ -107,6 +120,8 @@ pub const SET_DEBUG_LOGGING: u16 = mask(&[
 pub const FREE_INSTANCE: u16 = mask(&[
     Instantiated,
     InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
     StepComplete,
     StepFailed,
     StepCanceled,
@@ -118,10 +133,12 @@ pub const INSTANTIATED: u16 = mask(&[Instantiated]);
 /// `fmi2ExitInitializationMode`.
 pub const INITIALIZATION: u16 = mask(&[InitializationMode]);
 /// `fmi2Terminate`.
-pub const TERMINATE: u16 = mask(&[StepComplete, StepFailed]);
+pub const TERMINATE: u16 = mask(&[EventMode, ContinuousTimeMode, StepComplete, StepFailed]);
 /// `fmi2GetReal/Integer/Boolean/String`, `fmi2GetDirectionalDerivative`.
 pub const GET: u16 = mask(&[
     InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
     StepComplete,
     StepFailed,
     StepCanceled,
@@ -129,7 +146,13 @@ pub const GET: u16 = mask(&[
     Error,
 ]);
 /// `fmi2SetReal/Integer/Boolean/String`, `fmi2SetRealInputDerivatives`.
-pub const SET: u16 = mask(&[Instantiated, InitializationMode, StepComplete]);
+pub const SET: u16 = mask(&[
+    Instantiated,
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+    StepComplete,
+]);
 /// `fmi2GetRealOutputDerivatives`.
 pub const GET_OUTPUT_DERIVATIVES: u16 =
     mask(&[StepComplete, StepFailed, StepCanceled, Terminated, Error]);
@@ -139,3 +162,58 @@ pub const DO_STEP: u16 = mask(&[StepComplete]);
 pub const CANCEL_STEP: u16 = mask(&[StepInProgress]);
 /// `fmi2GetStatus` and the typed status getters.
 pub const GET_STATUS: u16 = mask(&[StepComplete, StepInProgress, StepFailed, Terminated]);
+/// `fmi2EnterEventMode`, `fmi2SetTime`.
+pub const EVENT_OR_CONTINUOUS: u16 = mask(&[EventMode, ContinuousTimeMode]);
+/// `fmi2NewDiscreteStates`, `fmi2EnterContinuousTimeMode`.
+pub const EVENT: u16 = mask(&[EventMode]);
+/// `fmi2CompletedIntegratorStep`, `fmi2SetContinuousStates`.
+pub const CONTINUOUS: u16 = mask(&[ContinuousTimeMode]);
+/// `fmi2GetEventIndicators`, `fmi2GetContinuousStates`.
+pub const GET_STATES: u16 = mask(&[
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+    Terminated,
+    Error,
+]);
+/// `fmi2GetDerivatives`.
+pub const GET_DERIVATIVES: u16 = mask(&[EventMode, ContinuousTimeMode, Terminated, Error]);
+/// `fmi2GetNominalsOfContinuousStates`.
+pub const GET_NOMINALS: u16 = mask(&[
+    Instantiated,
+    EventMode,
+    ContinuousTimeMode,
+    Terminated,
+    Error,
+]);
+
+/// The interface an instance was instantiated for (`fmuType` of `fmi2Instantiate`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Interface {
+    /// Co-Simulation: the FMU integrates itself (`fmi2DoStep`).
+    CoSimulation,
+    /// Model Exchange: the importer integrates the continuous states.
+    ModelExchange,
+}
+
+impl Interface {
+    /// The standard's name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Interface::CoSimulation => "Co-Simulation",
+            Interface::ModelExchange => "Model Exchange",
+        }
+    }
+
+    /// Whether an instance of this interface can be in `mode` (the states of the other
+    /// interface's state machine are not).
+    pub fn has_mode(self, mode: Mode) -> bool {
+        let cs_only = mask(&[StepComplete, StepInProgress, StepFailed, StepCanceled]);
+        let me_only = mask(&[EventMode, ContinuousTimeMode]);
+        let foreign = match self {
+            Interface::CoSimulation => me_only,
+            Interface::ModelExchange => cs_only,
+        };
+        mode.bit() & foreign == 0
+    }
+}

@@ -6,7 +6,9 @@
 
 use super::logger::CATEGORIES;
 use super::FmuModel;
-use crate::fmi::variables::{Access, Causality, Unit, VarType, Variable};
+use crate::fmi::variables::{
+    event_indicator_count, Access, Causality, Depends, Unit, VarType, Variable,
+};
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 use std::io;
@@ -29,7 +31,8 @@ pub fn format_real(v: f64) -> String {
     }
 }
 
-/// `fixed` for parameters, `continuous` for Real inputs and outputs, `discrete` otherwise.
+/// `fixed` for parameters, `continuous` for Real inputs, outputs and locals, `discrete`
+/// otherwise.
 pub fn variability<P, O>(var: &Variable<P, O>) -> &'static str {
     match (var.causality, var.ty) {
         (Causality::Parameter, _) => "fixed",
@@ -44,6 +47,7 @@ pub fn causality<P, O>(var: &Variable<P, O>) -> &'static str {
         Causality::Parameter => "parameter",
         Causality::Input => "input",
         Causality::Output => "output",
+        Causality::Local => "local",
     }
 }
 
@@ -60,7 +64,7 @@ pub fn format_value<P, O>(var: &Variable<P, O>, v: f64) -> String {
 pub fn start_value<M: FmuModel>(var: &Variable<M::Params, M::Outputs>) -> Option<String> {
     match var.access {
         Access::Param { get, .. } => Some(format_value(var, get(&M::Params::default()))),
-        Access::Output { .. } => None,
+        _ => None,
     }
 }
 
@@ -211,10 +215,23 @@ fn write_document<M: FmuModel>(
         attrs.push(("generationDateAndTime", date));
     }
     attrs.push(("variableNamingConvention", "structured"));
-    attrs.push(("numberOfEventIndicators", "0"));
+    let indicators = event_indicator_count(vars).to_string();
+    attrs.push(("numberOfEventIndicators", &indicators));
     w.create_element("fmiModelDescription")
         .with_attributes(attrs)
         .write_inner_content(|w| {
+            w.create_element("ModelExchange")
+                .with_attributes([
+                    ("modelIdentifier", info.model_identifier),
+                    ("needsExecutionTool", "false"),
+                    ("completedIntegratorStepNotNeeded", "true"),
+                    ("canBeInstantiatedOnlyOncePerProcess", "false"),
+                    ("canNotUseMemoryManagementFunctions", "true"),
+                    ("canGetAndSetFMUstate", "true"),
+                    ("canSerializeFMUstate", "true"),
+                    ("providesDirectionalDerivative", "false"),
+                ])
+                .write_empty()?;
             w.create_element("CoSimulation")
                 .with_attributes([
                     ("modelIdentifier", info.model_identifier),
@@ -308,8 +325,10 @@ fn write_variable<M: FmuModel>(
         ("causality", causality(var)),
         ("variability", variability(var)),
     ];
-    if var.causality == Causality::Parameter {
-        attrs.push(("initial", "exact"));
+    match var.causality {
+        Causality::Parameter => attrs.push(("initial", "exact")),
+        Causality::Local => attrs.push(("initial", "calculated")),
+        _ => {}
     }
     let mut typed: Vec<(&str, String)> = Vec::new();
     if let Some(start) = start_value::<M>(var) {
@@ -334,6 +353,16 @@ fn write_variable<M: FmuModel>(
             typed.push(("displayUnit", d.into()));
         }
     }
+    let vars = M::variables();
+    if let Access::Derivative { of, .. } = var.access {
+        typed.push(("derivative", index_of(vars, of).to_string()));
+    }
+    if let Some(nominal) = vars.iter().find_map(|v| match v.access {
+        Access::Derivative { of, nominal, .. } if of == var.name => Some(nominal),
+        _ => None,
+    }) {
+        typed.push(("nominal", format_real(nominal)));
+    }
     let ty = super::instance::type_name(var.ty);
     w.create_element("ScalarVariable")
         .with_attributes(attrs)
@@ -346,22 +375,59 @@ fn write_variable<M: FmuModel>(
     Ok(())
 }
 
-/// Outputs and InitialUnknowns: every output (index = 1-based position = vr + 1). Its
-/// dependencies are the inputs of its [`Feedthrough`](crate::fmi::variables::Feedthrough) (at communication points), and in
-/// initialization mode also every parameter (all are `initial="exact"` knowns there).
+/// The 1-based index (position in `<ModelVariables>`) of the variable called `name`.
+fn index_of<P, O>(vars: &[Variable<P, O>], name: &str) -> usize {
+    vars.iter()
+        .position(|v| v.name == name)
+        .map(|i| i + 1)
+        .unwrap_or_else(|| panic!("the variable table names {name}, which it does not have"))
+}
+
+/// `<ModelStructure>` (indices are 1-based positions = vr + 1, each list in increasing order):
+/// - `<Outputs>`: every output; its dependencies are the inputs of its
+///   [`Feedthrough`](crate::fmi::variables::Feedthrough) (at communication points and in
+///   continuous-time mode) and, when it depends on the state, every continuous state;
+/// - `<Derivatives>`: every state derivative in state order, with the knowns of its
+///   [`Depends`];
+/// - `<InitialUnknowns>`: the outputs (depending on their feedthrough's initial inputs), the
+///   continuous states and their derivatives (computed at initialization: depending on every
+///   input), each also on every parameter (all are `initial="exact"` knowns there).
 fn write_structure<P, O>(w: &mut Writer<Vec<u8>>, vars: &[Variable<P, O>]) -> io::Result<()> {
-    let index_of = |name: &str| {
-        vars.iter()
-            .position(|v| v.name == name && v.causality == Causality::Input)
-            .map(|i| i + 1)
-            .unwrap_or_else(|| panic!("feedthrough names {name}, which is not an input"))
+    let input = |name: &str| {
+        let i = index_of(vars, name);
+        assert!(
+            matches!(vars[i - 1].causality, Causality::Input),
+            "a dependency names {name}, which is not an input"
+        );
+        i
     };
-    let parameters: Vec<usize> = vars
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Parameter)
-        .map(|(i, _)| i + 1)
-        .collect();
+    let of_causality = |c: Causality| -> Vec<usize> {
+        vars.iter()
+            .enumerate()
+            .filter(|(_, v)| v.causality == c)
+            .map(|(i, _)| i + 1)
+            .collect()
+    };
+    let (parameters, inputs) = (
+        of_causality(Causality::Parameter),
+        of_causality(Causality::Input),
+    );
+    let mut derivatives: Vec<(usize, usize, Depends)> = Vec::new();
+    for (i, var) in vars.iter().enumerate() {
+        if let Access::Derivative {
+            index, of, depends, ..
+        } = var.access
+        {
+            assert_eq!(
+                index,
+                derivatives.len(),
+                "{}: derivatives out of state order",
+                var.name
+            );
+            derivatives.push((i + 1, index_of(vars, of), depends));
+        }
+    }
+    let states: Vec<usize> = derivatives.iter().map(|d| d.1).collect();
     let list = |mut indices: Vec<usize>| {
         indices.sort_unstable();
         indices.dedup();
@@ -371,31 +437,56 @@ fn write_structure<P, O>(w: &mut Writer<Vec<u8>>, vars: &[Variable<P, O>]) -> io
             .collect::<Vec<_>>()
             .join(" ")
     };
+    let with = |a: &[usize], b: &[usize]| a.iter().chain(b).copied().collect::<Vec<_>>();
     let mut outputs = Vec::new();
     let mut initial = Vec::new();
     for (i, var) in vars.iter().enumerate() {
         if let Access::Output { feedthrough, .. } = var.access {
-            let index = (i + 1).to_string();
-            outputs.push((
-                index.clone(),
-                list(feedthrough.step.iter().map(|n| index_of(n)).collect()),
-            ));
-            let mut knowns = parameters.clone();
-            knowns.extend(feedthrough.initial.iter().map(|n| index_of(n)));
-            initial.push((index, list(knowns)));
+            let mut knowns: Vec<usize> = feedthrough.step.iter().map(|n| input(n)).collect();
+            if feedthrough.states {
+                knowns.extend(&states);
+            }
+            outputs.push((i + 1, list(knowns)));
+            let inputs: Vec<usize> = feedthrough.initial.iter().map(|n| input(n)).collect();
+            initial.push((i + 1, list(with(&parameters, &inputs))));
         }
     }
+    let derivative_unknowns: Vec<(usize, String)> = derivatives
+        .iter()
+        .map(|&(i, _, depends)| {
+            let knowns = match depends {
+                Depends::StatesAnd(names) => {
+                    with(&states, &names.iter().map(|n| input(n)).collect::<Vec<_>>())
+                }
+                Depends::Only(names) => names.iter().map(|n| index_of(vars, n)).collect(),
+            };
+            (i, list(knowns))
+        })
+        .collect();
+    for &(i, state, _) in &derivatives {
+        for unknown in [state, i] {
+            if initial.iter().all(|(j, _)| *j != unknown) {
+                initial.push((unknown, list(with(&parameters, &inputs))));
+            }
+        }
+    }
+    initial.sort_by_key(|(i, _)| *i);
     w.create_element("ModelStructure")
         .write_inner_content(|w| {
-            if outputs.is_empty() {
-                return Ok(());
-            }
-            for (element, unknowns) in [("Outputs", &outputs), ("InitialUnknowns", &initial)] {
+            let sections = [
+                ("Outputs", &outputs),
+                ("Derivatives", &derivative_unknowns),
+                ("InitialUnknowns", &initial),
+            ];
+            for (element, unknowns) in sections {
+                if unknowns.is_empty() {
+                    continue;
+                }
                 w.create_element(element).write_inner_content(|w| {
-                    for (index, dependencies) in unknowns {
+                    for (index, dependencies) in unknowns.iter() {
                         w.create_element("Unknown")
                             .with_attributes([
-                                ("index", index.as_str()),
+                                ("index", index.to_string().as_str()),
                                 ("dependencies", dependencies.as_str()),
                             ])
                             .write_empty()?;

@@ -1,5 +1,5 @@
-// The C signatures of every function this FMU exports (FMI 2.0 common and Co-Simulation
-// functions; Model Exchange functions are not exported by a Co-Simulation-only FMU).
+// The C signatures of every function this FMU exports (FMI 2.0 common, Co-Simulation and Model
+// Exchange functions: one library serves both interfaces).
 //
 // This file is a single macro invocation, `include!`d twice with two definitions of
 // `fmi2_functions!`: by `src/fmi/signatures.rs`, which turns each entry into the Rust function
@@ -41,4 +41,14 @@ fmi2_functions! {
     fmi2GetIntegerStatus: fmi2GetIntegerStatusTYPE(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status;
     fmi2GetBooleanStatus: fmi2GetBooleanStatusTYPE(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status;
     fmi2GetStringStatus: fmi2GetStringStatusTYPE(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status;
+    fmi2EnterEventMode: fmi2EnterEventModeTYPE(c: fmi2Component) -> fmi2Status;
+    fmi2NewDiscreteStates: fmi2NewDiscreteStatesTYPE(c: fmi2Component, fmi2eventInfo: *mut fmi2EventInfo) -> fmi2Status;
+    fmi2EnterContinuousTimeMode: fmi2EnterContinuousTimeModeTYPE(c: fmi2Component) -> fmi2Status;
+    fmi2CompletedIntegratorStep: fmi2CompletedIntegratorStepTYPE(c: fmi2Component, noSetFMUStatePriorToCurrentPoint: fmi2Boolean, enterEventMode: *mut fmi2Boolean, terminateSimulation: *mut fmi2Boolean) -> fmi2Status;
+    fmi2SetTime: fmi2SetTimeTYPE(c: fmi2Component, time: fmi2Real) -> fmi2Status;
+    fmi2SetContinuousStates: fmi2SetContinuousStatesTYPE(c: fmi2Component, x: *const fmi2Real, nx: size_t) -> fmi2Status;
+    fmi2GetDerivatives: fmi2GetDerivativesTYPE(c: fmi2Component, derivatives: *mut fmi2Real, nx: size_t) -> fmi2Status;
+    fmi2GetEventIndicators: fmi2GetEventIndicatorsTYPE(c: fmi2Component, eventIndicators: *mut fmi2Real, ni: size_t) -> fmi2Status;
+    fmi2GetContinuousStates: fmi2GetContinuousStatesTYPE(c: fmi2Component, x: *mut fmi2Real, nx: size_t) -> fmi2Status;
+    fmi2GetNominalsOfContinuousStates: fmi2GetNominalsOfContinuousStatesTYPE(c: fmi2Component, x_nominal: *mut fmi2Real, nx: size_t) -> fmi2Status;
 }

@@ -60,7 +60,7 @@ impl<M: FmuModel> FmuState<M> {
             .iter()
             .filter_map(|v| match v.access {
                 Access::Param { get, .. } => Some(get(&self.params)),
-                Access::Output { .. } => None,
+                _ => None,
             })
             .collect();
         body.extend_from_slice(&(values.len() as u32).to_le_bytes());

@@ -90,3 +90,22 @@ pub struct fmi2CallbackFunctions {
     /// Passed back to the logger.
     pub componentEnvironment: fmi2ComponentEnvironment,
 }
+
+/// `fmi2EventInfo`, filled by `fmi2NewDiscreteStates`.
+#[repr(C)]
+#[allow(non_snake_case)]
+#[derive(Debug, Clone, Copy, Default)]
+pub struct fmi2EventInfo {
+    /// Another event iteration is needed.
+    pub newDiscreteStatesNeeded: fmi2Boolean,
+    /// The FMU asks to terminate.
+    pub terminateSimulation: fmi2Boolean,
+    /// The nominals of the continuous states changed.
+    pub nominalsOfContinuousStatesChanged: fmi2Boolean,
+    /// The values of the continuous states changed.
+    pub valuesOfContinuousStatesChanged: fmi2Boolean,
+    /// `nextEventTime` is defined.
+    pub nextEventTimeDefined: fmi2Boolean,
+    /// The next time event (s).
+    pub nextEventTime: fmi2Real,
+}

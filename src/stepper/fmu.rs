@@ -4,7 +4,7 @@
 
 use super::variables::{self, Variable};
 use super::{SimError, Simulation, Snapshot};
-use crate::dynamics::{Inputs, Outputs};
+use crate::dynamics::{Inputs, Outputs, State};
 use crate::fmi::{DefaultExperiment, FmuModel, ModelInfo, StepError};
 use crate::params::{DriveMode, Params};
 use crate::solver::SolverError;
@@ -255,5 +255,38 @@ impl FmuModel for GearFmu {
 
     fn snapshot_from_bytes(bytes: &[u8]) -> Result<Snapshot, String> {
         Snapshot::from_bytes(bytes).map_err(|e| e.to_string())
+    }
+
+    fn set_time(&mut self, t: f64) {
+        let y = *self.sim.state();
+        self.sim.place(t, y);
+    }
+
+    /// [q, q̇] (m, rad, m/s, rad/s), the states of [`crate::dynamics::State`].
+    fn continuous_states(&self, x: &mut [f64]) {
+        x.copy_from_slice(self.sim.state());
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
+        let y: State = x.try_into().map_err(|_| "the gear pair has 16 states")?;
+        self.sim.place(self.sim.time(), y);
+        Ok(())
+    }
+
+    /// The equations of motion at (t, x) ([`Simulation::derivatives`]).
+    fn derivatives(&self, dx: &mut [f64]) {
+        dx.copy_from_slice(&self.sim.derivatives());
+    }
+
+    /// [δ − δ_d, δ − δ_c] (m): the drive flanks touch where the first becomes positive, the
+    /// coast flanks where the second becomes negative; in between is the dead zone, where the
+    /// mesh force (and, with `mesh.damping_in_contact_only`, the mesh damping) is switched off.
+    fn event_indicators(&self, z: &mut [f64]) {
+        let m = self
+            .sim
+            .system()
+            .mesh_state(self.sim.time(), self.sim.state());
+        z[0] = m.delta - m.sample.drive_threshold();
+        z[1] = m.delta - m.sample.coast_threshold();
     }
 }

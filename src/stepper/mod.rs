@@ -446,6 +446,22 @@ impl Simulation {
         Ok(())
     }
 
+    /// Puts the simulation at time `t` (s) and state `y` without integrating and without
+    /// restarting the integrator: Model Exchange, where the importer's solver owns both. The
+    /// outputs are then those at (t, y); [`Simulation::advance_to`] must not follow (the
+    /// integrator's own time is not moved).
+    pub fn place(&mut self, t: f64, y: State) {
+        self.t = t;
+        self.y = y;
+    }
+
+    /// The right-hand side dy/dt of the equations of motion at the current time and state.
+    pub fn derivatives(&self) -> State {
+        let mut dy = [0.0; NSTATE];
+        crate::solver::OdeSystem::rhs(&self.system, self.t, &self.y, &mut dy);
+        dy
+    }
+
     /// The current external torques.
     pub fn inputs(&self) -> Inputs {
         self.system.inputs

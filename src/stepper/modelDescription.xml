@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BeveloidGearPair" guid="{0c15b881-362e-1cc2-4801-e5d381a96093}" description="Crossed beveloid gear pair: 8-DOF nonlinear dynamics with time-varying mesh stiffness, backlash, fractal tooth roughness and EHL friction" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BeveloidGearPair" guid="{4a4e791b-c6fb-420b-c273-8471ff2018d6}" description="Crossed beveloid gear pair: 8-DOF nonlinear dynamics with time-varying mesh stiffness, backlash, fractal tooth roughness and EHL friction" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured" numberOfEventIndicators="2">
+  <ModelExchange modelIdentifier="beveloid_gear" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="beveloid_gear" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -48,6 +49,12 @@
     <Unit name="Pa.s">
       <BaseUnit kg="1" m="-1" s="-1"/>
       <DisplayUnit name="mPa.s" factor="1e3"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -414,52 +421,172 @@
     <ScalarVariable name="mesh.root_fillet" valueReference="117" description="Tooth root in the potential-energy stiffness: 1 straight cantilever of the base-circle width below the base circle, 2 rack-generated trochoid fillet below the form circle" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
+    <ScalarVariable name="state.pinion.x" valueReference="118" description="Pinion radial displacement x_p (towards the mesh)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m" nominal="1e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.pinion.y" valueReference="119" description="Pinion tangential displacement y_p" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m" nominal="1e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.pinion.z" valueReference="120" description="Pinion axial displacement z_p" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m" nominal="1e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.pinion.theta" valueReference="121" description="Pinion rotation theta_p: vibratory (about the nominal rotation) in the nominal-speed mode, absolute in the drivetrain mode" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad" nominal="1e-4"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.gear.x" valueReference="122" description="Gear radial displacement x_g (towards the mesh)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m" nominal="1e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.gear.y" valueReference="123" description="Gear tangential displacement y_g" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m" nominal="1e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.gear.z" valueReference="124" description="Gear axial displacement z_g" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m" nominal="1e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.gear.theta" valueReference="125" description="Gear rotation theta_g: vibratory in the nominal-speed mode, absolute in the drivetrain mode" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad" nominal="1e-4"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.pinion.vx" valueReference="126" description="Rate of x_p" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" nominal="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.pinion.vy" valueReference="127" description="Rate of y_p" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" nominal="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.pinion.vz" valueReference="128" description="Rate of z_p" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" nominal="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.pinion.omega" valueReference="129" description="Rate of theta_p (vibratory in the nominal-speed mode, the pinion speed in the drivetrain mode)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" nominal="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.gear.vx" valueReference="130" description="Rate of x_g" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" nominal="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.gear.vy" valueReference="131" description="Rate of y_g" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" nominal="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.gear.vz" valueReference="132" description="Rate of z_g" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" nominal="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.gear.omega" valueReference="133" description="Rate of theta_g (vibratory in the nominal-speed mode, the gear speed in the drivetrain mode)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" nominal="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.pinion.x)" valueReference="134" description="Time derivative of the state (its rate)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="119"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.pinion.y)" valueReference="135" description="Time derivative of the state (its rate)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="120"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.pinion.z)" valueReference="136" description="Time derivative of the state (its rate)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="121"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.pinion.theta)" valueReference="137" description="Time derivative of the state (its rate)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="122"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.gear.x)" valueReference="138" description="Time derivative of the state (its rate)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="123"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.gear.y)" valueReference="139" description="Time derivative of the state (its rate)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="124"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.gear.z)" valueReference="140" description="Time derivative of the state (its rate)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="125"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.gear.theta)" valueReference="141" description="Time derivative of the state (its rate)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="126"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.pinion.vx)" valueReference="142" description="Time derivative of the rate: the equations of motion M q&apos;&apos; = F(t, q, q&apos;)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="127"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.pinion.vy)" valueReference="143" description="Time derivative of the rate: the equations of motion M q&apos;&apos; = F(t, q, q&apos;)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="128"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.pinion.vz)" valueReference="144" description="Time derivative of the rate: the equations of motion M q&apos;&apos; = F(t, q, q&apos;)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="129"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.pinion.omega)" valueReference="145" description="Time derivative of the rate: the equations of motion M q&apos;&apos; = F(t, q, q&apos;)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="130"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.gear.vx)" valueReference="146" description="Time derivative of the rate: the equations of motion M q&apos;&apos; = F(t, q, q&apos;)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="131"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.gear.vy)" valueReference="147" description="Time derivative of the rate: the equations of motion M q&apos;&apos; = F(t, q, q&apos;)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="132"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.gear.vz)" valueReference="148" description="Time derivative of the rate: the equations of motion M q&apos;&apos; = F(t, q, q&apos;)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="133"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.gear.omega)" valueReference="149" description="Time derivative of the rate: the equations of motion M q&apos;&apos; = F(t, q, q&apos;)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="134"/>
+    </ScalarVariable>
+    <ScalarVariable name="mesh.drive_indicator" valueReference="150" description="Event indicator delta - delta_d: the drive flanks come into contact where it becomes positive" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="mesh.coast_indicator" valueReference="151" description="Event indicator delta - delta_c: the coast flanks come into contact where it becomes negative" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies=""/>
-      <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies=""/>
-      <Unknown index="79" dependencies=""/>
-      <Unknown index="80" dependencies=""/>
-      <Unknown index="81" dependencies=""/>
-      <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies=""/>
-      <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies=""/>
-      <Unknown index="91" dependencies=""/>
-      <Unknown index="92" dependencies=""/>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
-      <Unknown index="96" dependencies=""/>
-      <Unknown index="97" dependencies=""/>
-      <Unknown index="98" dependencies=""/>
-      <Unknown index="99" dependencies=""/>
-      <Unknown index="100" dependencies=""/>
-      <Unknown index="101" dependencies=""/>
-      <Unknown index="102" dependencies=""/>
-      <Unknown index="103" dependencies=""/>
-      <Unknown index="104" dependencies=""/>
-      <Unknown index="105" dependencies=""/>
-      <Unknown index="106" dependencies=""/>
-      <Unknown index="107" dependencies=""/>
-      <Unknown index="108" dependencies=""/>
-      <Unknown index="109" dependencies=""/>
-      <Unknown index="110" dependencies=""/>
-      <Unknown index="111" dependencies=""/>
-      <Unknown index="112" dependencies=""/>
-      <Unknown index="113" dependencies="73 74"/>
-      <Unknown index="114" dependencies=""/>
-      <Unknown index="115" dependencies=""/>
-      <Unknown index="116" dependencies=""/>
+      <Unknown index="75" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="76" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="77" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="78" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="79" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="80" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="81" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="82" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="83" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="84" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="85" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="86" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="87" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="88" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="89" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="90" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="91" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="92" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="93" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="94" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="95" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="96" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="97" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="98" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="99" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="100" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="101" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="102" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="103" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="104" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="105" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="106" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="107" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="108" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="109" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="110" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="111" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="112" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="113" dependencies="73 74 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="114" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="115" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="116" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="135" dependencies="127"/>
+      <Unknown index="136" dependencies="128"/>
+      <Unknown index="137" dependencies="129"/>
+      <Unknown index="138" dependencies="130"/>
+      <Unknown index="139" dependencies="131"/>
+      <Unknown index="140" dependencies="132"/>
+      <Unknown index="141" dependencies="133"/>
+      <Unknown index="142" dependencies="134"/>
+      <Unknown index="143" dependencies="73 74 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="144" dependencies="73 74 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="145" dependencies="73 74 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="146" dependencies="73 74 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="147" dependencies="73 74 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="148" dependencies="73 74 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="149" dependencies="73 74 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="150" dependencies="73 74 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 117 118"/>
       <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 117 118"/>
@@ -503,6 +630,38 @@
       <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 117 118"/>
       <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 117 118"/>
       <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 117 118"/>
+      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="125" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="132" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="133" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="134" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="135" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="136" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="137" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="138" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="139" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="140" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="141" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="142" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="143" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="144" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="145" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="146" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="147" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="148" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="149" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
+      <Unknown index="150" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 117 118"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -417,7 +417,7 @@ pub fn direct_outputs(sim: &beveloid_gear::stepper::Simulation) -> Vec<f64> {
         .iter()
         .filter_map(|v| match v.access {
             Access::Output { get, .. } => Some(get(&o)),
-            Access::Param { .. } => None,
+            _ => None,
         })
         .collect()
 }

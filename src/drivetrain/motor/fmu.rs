@@ -175,6 +175,33 @@ impl FmuModel for MotorFmu {
     }
 
     crate::plain_state_snapshots!(MAGIC, FORMAT_VERSION);
+
+    fn set_time(&mut self, t: f64) {
+        self.time = t;
+    }
+
+    /// [∫e (rad), T (N·m)].
+    fn continuous_states(&self, x: &mut [f64]) {
+        x.copy_from_slice(&[self.state.integral, self.state.torque]);
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
+        self.state.integral = x[0];
+        self.state.torque = x[1];
+        Ok(())
+    }
+
+    /// [`MotorState::rates`] with the current inputs.
+    fn derivatives(&self, dx: &mut [f64]) {
+        let (motor, omega) = (&self.params.motor, self.params.shaft_speed);
+        dx.copy_from_slice(&self.state.rates(motor, motor.speed_setpoint, omega));
+    }
+
+    /// [`MotorState::limit_margins`] with the current inputs.
+    fn event_indicators(&self, z: &mut [f64]) {
+        let (motor, omega) = (&self.params.motor, self.params.shaft_speed);
+        z.copy_from_slice(&self.state.limit_margins(motor, motor.speed_setpoint, omega));
+    }
 }
 
 #[cfg(test)]

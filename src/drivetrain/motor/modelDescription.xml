@@ -1,7 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DriveMotor" guid="{7e01d274-0728-fe6b-47f9-95aad906e9e2}" description="Electric drive motor: PI speed controller with anti-windup, torque-speed limit min(T_rated, P_rated/|omega|), first-order torque response" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DriveMotor" guid="{5d7a0ed0-73f0-020d-ce0e-182547f18ffa}" description="Electric drive motor: PI speed controller with anti-windup, torque-speed limit min(T_rated, P_rated/|omega|), first-order torque response" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured" numberOfEventIndicators="2">
+  <ModelExchange modelIdentifier="drive_motor" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="drive_motor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
       <DisplayUnit name="rpm" factor="9.549296585513721"/>
@@ -21,6 +26,9 @@
     </Unit>
     <Unit name="N.m/rad">
       <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="N.m/s">
+      <BaseUnit kg="1" m="2" s="-3"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -58,7 +66,7 @@
       <Real start="261.79938779914943" min="-1e4" max="1e4" unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <ScalarVariable name="motor.torque" valueReference="8" description="Delivered torque T (connect to the gear&apos;s drive.torque)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+      <Real unit="N.m" nominal="1e3"/>
     </ScalarVariable>
     <ScalarVariable name="motor.torque_limit" valueReference="9" description="Torque limit min(T_rated, P_rated/|omega|) at the measured speed" causality="output" variability="continuous">
       <Real unit="N.m"/>
@@ -69,19 +77,41 @@
     <ScalarVariable name="motor.power" valueReference="11" description="Mechanical power T omega" causality="output" variability="continuous">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
+    <ScalarVariable name="motor.integral" valueReference="12" description="Integral of the speed error, int e dt (the PI controller&apos;s state; continuous state 0)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad" nominal="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(motor.integral)" valueReference="13" description="d/dt of the integral: the speed error e, or 0 while the command is saturated and e drives it further (conditional integration)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="13"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(motor.torque)" valueReference="14" description="dT/dt = (clamp(K_p e + K_i int e, +-T_limit) - T)/tau (continuous state 1: motor.torque)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m/s" derivative="9"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.upper_limit_margin" valueReference="15" description="Event indicator T_limit - u: the command u = K_p e + K_i int e reaches the upper torque limit where it changes sign" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.lower_limit_margin" valueReference="16" description="Event indicator T_limit + u: the command reaches the lower torque limit where it changes sign" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="9" dependencies=""/>
+      <Unknown index="9" dependencies="9 13"/>
       <Unknown index="10" dependencies="8"/>
       <Unknown index="11" dependencies="7 8"/>
-      <Unknown index="12" dependencies="8"/>
+      <Unknown index="12" dependencies="8 9 13"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="14" dependencies="7 8 9 13"/>
+      <Unknown index="15" dependencies="7 8 9 13"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="9" dependencies="1 2 3 4 5 6"/>
       <Unknown index="10" dependencies="1 2 3 4 5 6 8"/>
       <Unknown index="11" dependencies="1 2 3 4 5 6 7 8"/>
       <Unknown index="12" dependencies="1 2 3 4 5 6 8"/>
+      <Unknown index="13" dependencies="1 2 3 4 5 6 7 8"/>
+      <Unknown index="14" dependencies="1 2 3 4 5 6 7 8"/>
+      <Unknown index="15" dependencies="1 2 3 4 5 6 7 8"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -84,6 +84,34 @@ impl MotorState {
     }
 }
 
+impl MotorState {
+    /// The unclamped command u = K_p e + K_i ∫e (N·m) at set-point ω_ref and speed ω (rad/s).
+    pub fn command(&self, p: &MotorParams, setpoint: f64, omega: f64) -> f64 {
+        p.kp * (setpoint - omega) + p.ki * self.integral
+    }
+
+    /// The continuous-time equations of [`MotorState::step`] (Model Exchange): d∫e/dt = e
+    /// unless the command u is beyond the limit and e drives it further (conditional
+    /// integration), dT/dt = (clamp(u, ±T_limit) − T)/τ. Returns [d∫e/dt (rad/s), dT/dt (N·m/s)].
+    pub fn rates(&self, p: &MotorParams, setpoint: f64, omega: f64) -> [f64; 2] {
+        let e = setpoint - omega;
+        let limit = p.torque_limit(omega);
+        let u = self.command(p, setpoint, omega);
+        let integrating = u.abs() <= limit || u.signum() != e.signum();
+        [
+            if integrating { e } else { 0.0 },
+            (u.clamp(-limit, limit) - self.torque) / p.time_constant,
+        ]
+    }
+
+    /// The command's margins to the two limits [T_limit − u, T_limit + u] (N·m): the right-hand
+    /// side of [`MotorState::rates`] switches where one of them changes sign.
+    pub fn limit_margins(&self, p: &MotorParams, setpoint: f64, omega: f64) -> [f64; 2] {
+        let (limit, u) = (p.torque_limit(omega), self.command(p, setpoint, omega));
+        [limit - u, limit + u]
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -139,6 +139,19 @@ impl FmuModel for PropellerFmu {
     }
 
     crate::plain_state_snapshots!(MAGIC, FORMAT_VERSION);
+
+    fn set_time(&mut self, t: f64) {
+        self.time = t;
+    }
+
+    /// The propeller has no continuous state.
+    fn continuous_states(&self, _x: &mut [f64]) {}
+
+    fn set_continuous_states(&mut self, _x: &[f64]) -> Result<(), String> {
+        Ok(())
+    }
+
+    fn derivatives(&self, _dx: &mut [f64]) {}
 }
 
 #[cfg(test)]

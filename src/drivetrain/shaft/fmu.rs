@@ -177,6 +177,30 @@ impl FmuModel for ShaftFmu {
     }
 
     crate::plain_state_snapshots!(MAGIC, FORMAT_VERSION);
+
+    fn set_time(&mut self, t: f64) {
+        self.time = t;
+    }
+
+    /// [φ (rad), ω_b (rad/s)].
+    fn continuous_states(&self, x: &mut [f64]) {
+        x.copy_from_slice(&[self.twist, self.speed_b]);
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
+        self.twist = x[0];
+        self.speed_b = x[1];
+        Ok(())
+    }
+
+    /// dφ/dt = ω_a − ω_b, dω_b/dt = (k φ + c (ω_a − ω_b) − T_b)/J: the equations
+    /// [`propagator`] integrates exactly over a Co-Simulation step.
+    fn derivatives(&self, dx: &mut [f64]) {
+        let p = &self.params;
+        let slip = p.speed_a - self.speed_b;
+        dx[0] = slip;
+        dx[1] = (p.stiffness * self.twist + p.damping * slip - p.torque_b) / p.inertia;
+    }
 }
 
 #[cfg(test)]

@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexibleShaft" guid="{337b07ed-5317-9653-a76f-7bc62b8ceb33}" description="Torsionally flexible shaft: spring-damper from the driving flange (speed in, torque out) to a lumped inertia at the driven end (torque in, speed out)" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexibleShaft" guid="{0648c7b2-f251-6483-55d3-927bb122875e}" description="Torsionally flexible shaft: spring-damper from the driving flange (speed in, torque out) to a lumped inertia at the driven end (torque in, speed out)" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="flexible_shaft" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="flexible_shaft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -21,6 +22,9 @@
     </Unit>
     <Unit name="N.m/rad">
       <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -58,27 +62,39 @@
       <Real unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="flange_b.speed" valueReference="8" description="Driven-end speed omega_b (connect to the propeller&apos;s shaft.speed)" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="rpm"/>
+      <Real unit="rad/s" displayUnit="rpm" nominal="100"/>
     </ScalarVariable>
     <ScalarVariable name="shaft.twist" valueReference="9" description="Twist phi = theta_a - theta_b" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real unit="rad" displayUnit="deg" nominal="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="shaft.spring_torque" valueReference="10" description="Spring torque k phi" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
+    <ScalarVariable name="der(shaft.twist)" valueReference="11" description="d phi/dt = omega_a - omega_b (continuous state 0: shaft.twist)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(flange_b.speed)" valueReference="12" description="d omega_b/dt = (k phi + c (omega_a - omega_b) - T_b)/J (continuous state 1: flange_b.speed)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="9"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="8" dependencies="6"/>
-      <Unknown index="9" dependencies=""/>
-      <Unknown index="10" dependencies=""/>
-      <Unknown index="11" dependencies=""/>
+      <Unknown index="8" dependencies="6 9 10"/>
+      <Unknown index="9" dependencies="9 10"/>
+      <Unknown index="10" dependencies="9 10"/>
+      <Unknown index="11" dependencies="9 10"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="12" dependencies="6 9"/>
+      <Unknown index="13" dependencies="6 7 9 10"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="8" dependencies="1 2 3 4 5 6"/>
       <Unknown index="9" dependencies="1 2 3 4 5"/>
       <Unknown index="10" dependencies="1 2 3 4 5"/>
       <Unknown index="11" dependencies="1 2 3 4 5"/>
+      <Unknown index="12" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="13" dependencies="1 2 3 4 5 6 7"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -3,7 +3,8 @@
 //! of entries is the order of value references.
 
 use super::fmu::{ShaftFmuParams as P, ShaftOutputs as O};
-use crate::fmi::variables::{inline_table, real_output, real_param, Bounds, InlineTable, Variable};
+use crate::fmi::variables::{inline_table, local_var, real_output, real_param};
+use crate::fmi::variables::{Access, Bounds, Depends, InlineTable, Variable};
 
 /// The table, in value-reference order.
 pub fn variables() -> &'static [Variable<P, O>] {
@@ -21,6 +22,8 @@ pub fn variables() -> &'static [Variable<P, O>] {
             real_output!(P, O, "flange_b.speed", RadianPerSecond, Some("rpm"), "Driven-end speed omega_b (connect to the propeller's shaft.speed)", speed_b),
             real_output!(P, O, "shaft.twist", Radian, Some("deg"), "Twist phi = theta_a - theta_b", twist),
             real_output!(P, O, "shaft.spring_torque", NewtonMetre, None, "Spring torque k phi", spring_torque),
+            local_var!(P, O, "der(shaft.twist)", RadianPerSecond, "d phi/dt = omega_a - omega_b (continuous state 0: shaft.twist)", Access::Derivative { index: 0, of: "shaft.twist", nominal: 0.01, depends: Depends::Only(&["flange_a.speed", "flange_b.speed"]) }),
+            local_var!(P, O, "der(flange_b.speed)", RadianPerSecondSquared, "d omega_b/dt = (k phi + c (omega_a - omega_b) - T_b)/J (continuous state 1: flange_b.speed)", Access::Derivative { index: 1, of: "flange_b.speed", nominal: 100.0, depends: Depends::StatesAnd(&["flange_a.speed", "flange_b.torque"]) }),
         ]
     })
 }

@@ -7,7 +7,7 @@
 mod real_vars;
 mod units;
 
-pub(crate) use real_vars::{real_output, real_param};
+pub(crate) use real_vars::{local_var, real_output, real_param};
 pub use units::{DisplayUnit, Unit};
 
 /// FMI base type of a variable.
@@ -30,6 +30,9 @@ pub enum Causality {
     Input,
     /// Computed by the model.
     Output,
+    /// Computed by the model and not meant for connections: the continuous states, their
+    /// derivatives and the event indicators (Model Exchange; readable in Co-Simulation too).
+    Local,
 }
 
 /// Allowed range of a parameter or input value; integer and boolean types also require an
@@ -157,6 +160,38 @@ pub enum Access<P, O> {
         /// The inputs the value depends on directly (`<ModelStructure>`'s dependencies).
         feedthrough: Feedthrough,
     },
+    /// Continuous state x[index] of the model's ODE (local), read from the model's state vector.
+    State {
+        /// Position in the state vector.
+        index: usize,
+    },
+    /// The derivative dx[index]/dt of a continuous state (local): `derivative=` in the XML and
+    /// an `<Unknown>` of `<Derivatives>`. The table lists the derivatives in state order.
+    Derivative {
+        /// Position of the state in the state vector.
+        index: usize,
+        /// The state's variable (an [`Access::State`] entry or an output equal to it).
+        of: &'static str,
+        /// The state's nominal magnitude (`nominal=` of the state's variable and
+        /// `fmi2GetNominalsOfContinuousStates`): the scale the importer's error control uses.
+        nominal: f64,
+        /// The knowns the derivative depends on.
+        depends: Depends,
+    },
+    /// Event indicator z[index] (local): a state event occurs where it changes sign.
+    EventIndicator {
+        /// Position in the vector of event indicators.
+        index: usize,
+    },
+}
+
+/// The knowns a state derivative depends on (`dependencies` of its `<Unknown>`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Depends {
+    /// Every continuous state and the inputs named.
+    StatesAnd(&'static [&'static str]),
+    /// Exactly the variables named (states or inputs), e.g. the rate of a position.
+    Only(&'static [&'static str]),
 }
 
 /// Which inputs an output depends on directly, by name: the `dependencies` of its
@@ -171,6 +206,9 @@ pub struct Feedthrough {
     /// Inputs the output's value in initialization mode depends on (`<InitialUnknowns>`, where
     /// the parameters are knowns too and are listed as well).
     pub initial: &'static [&'static str],
+    /// The output depends on the continuous states (it is listed as depending on every state,
+    /// the knowns of `<Outputs>` being the inputs and the states).
+    pub states: bool,
 }
 
 impl Feedthrough {
@@ -178,13 +216,25 @@ impl Feedthrough {
     pub const NONE: Feedthrough = Feedthrough {
         step: &[],
         initial: &[],
+        states: true,
     };
 
-    /// The same inputs at communication points and in initialization mode.
+    /// A function of the state and of these inputs, at communication points and in
+    /// initialization mode.
     pub const fn on(inputs: &'static [&'static str]) -> Feedthrough {
         Feedthrough {
             step: inputs,
             initial: inputs,
+            states: true,
+        }
+    }
+
+    /// A function of these inputs alone (and of the parameters), not of the state.
+    pub const fn inputs_only(inputs: &'static [&'static str]) -> Feedthrough {
+        Feedthrough {
+            step: inputs,
+            initial: inputs,
+            states: false,
         }
     }
 }
@@ -256,7 +306,11 @@ impl<P, O> Variable<P, O> {
     /// Checks a candidate value for this parameter or input against its type and bounds.
     pub fn check(&self, value: f64) -> Result<(), ValueError> {
         let Access::Param { bounds, .. } = self.access else {
-            return Err(self.reject(value, "is an output and cannot be set".into()));
+            let what = match self.causality {
+                Causality::Local => "is computed by the model (a local variable)",
+                _ => "is an output",
+            };
+            return Err(self.reject(value, format!("{what} and cannot be set")));
         };
         if !value.is_finite() {
             return Err(self.reject(
@@ -326,8 +380,38 @@ pub fn check_all<P, O>(table: &[Variable<P, O>], params: &P) -> Result<(), Value
     Ok(())
 }
 
+/// Number of continuous states of a table: its [`Access::Derivative`] entries.
+pub fn state_count<P, O>(table: &[Variable<P, O>]) -> usize {
+    table
+        .iter()
+        .filter(|v| matches!(v.access, Access::Derivative { .. }))
+        .count()
+}
+
+/// Number of event indicators of a table: its [`Access::EventIndicator`] entries.
+pub fn event_indicator_count<P, O>(table: &[Variable<P, O>]) -> usize {
+    table
+        .iter()
+        .filter(|v| matches!(v.access, Access::EventIndicator { .. }))
+        .count()
+}
+
+/// The nominal magnitudes of the continuous states, in state order (from the
+/// [`Access::Derivative`] entries).
+pub fn state_nominals<P, O>(table: &[Variable<P, O>]) -> Vec<f64> {
+    let mut nominals = vec![1.0; state_count(table)];
+    for var in table {
+        if let Access::Derivative { index, nominal, .. } = var.access {
+            if let Some(n) = nominals.get_mut(index) {
+                *n = nominal;
+            }
+        }
+    }
+    nominals
+}
+
 /// Most variables a model's table can hold inline ([`InlineTable`]).
-pub const CAPACITY: usize = 128;
+pub const CAPACITY: usize = 192;
 
 /// Keeps a model's variable table inline in static memory instead of on the heap, so that
 /// unloading the FMU library (`dlclose`, as fmpy does after every run) leaves no allocation

@@ -40,9 +40,41 @@ macro_rules! real_output {
             },
         }
     };
+    ($p:ty, $o:ty, only [$($input:literal),*], $name:expr, $unit:ident, $disp:expr, $desc:expr, $($f:tt)+) => {
+        $crate::fmi::variables::Variable::<$p, $o> {
+            name: $name,
+            description: $desc,
+            ty: $crate::fmi::variables::VarType::Real,
+            causality: $crate::fmi::variables::Causality::Output,
+            unit: $crate::fmi::variables::Unit::$unit,
+            display_unit: $disp,
+            access: $crate::fmi::variables::Access::Output {
+                get: |o: &$o| o.$($f)+,
+                feedthrough: $crate::fmi::variables::Feedthrough::inputs_only(&[$($input),*]),
+            },
+        }
+    };
     ($p:ty, $o:ty, $name:expr, $unit:ident, $disp:expr, $desc:expr, $($f:tt)+) => {
         real_output!($p, $o, feeds [], $name, $unit, $disp, $desc, $($f)+)
     };
 }
 
-pub(crate) use {real_output, real_param};
+/// A local variable computed by the model (causality local, Real): `local_var!(P, O, "name",
+/// Unit, "description", access)` with an [`Access::State`](crate::fmi::variables::Access::State),
+/// [`Access::Derivative`](crate::fmi::variables::Access::Derivative) or
+/// [`Access::EventIndicator`](crate::fmi::variables::Access::EventIndicator).
+macro_rules! local_var {
+    ($p:ty, $o:ty, $name:expr, $unit:ident, $desc:expr, $access:expr) => {
+        $crate::fmi::variables::Variable::<$p, $o> {
+            name: $name,
+            description: $desc,
+            ty: $crate::fmi::variables::VarType::Real,
+            causality: $crate::fmi::variables::Causality::Local,
+            unit: $crate::fmi::variables::Unit::$unit,
+            display_unit: None,
+            access: $access,
+        }
+    };
+}
+
+pub(crate) use {local_var, real_output, real_param};

@@ -39,6 +39,12 @@ pub enum Unit {
     NewtonMetreSecondPerRadian,
     /// Newton metre per radian (N.m/rad): a torque per angle (integral gain, torsional stiffness).
     NewtonMetrePerRadian,
+    /// Metre per second squared (m/s2): a translational acceleration.
+    MetrePerSecondSquared,
+    /// Radian per second squared (rad/s2): an angular acceleration.
+    RadianPerSecondSquared,
+    /// Newton metre per second (N.m/s): a torque rate.
+    NewtonMetrePerSecond,
 }
 
 /// A display unit: display value = factor · SI value + offset.
@@ -62,7 +68,7 @@ const fn display(name: &'static str, factor: f64) -> DisplayUnit {
 
 impl Unit {
     /// Every unit, in a fixed order (used for the XML unit definitions).
-    pub const ALL: [Unit; 18] = [
+    pub const ALL: [Unit; 21] = [
         Unit::One,
         Unit::Metre,
         Unit::Radian,
@@ -81,6 +87,9 @@ impl Unit {
         Unit::Watt,
         Unit::NewtonMetreSecondPerRadian,
         Unit::NewtonMetrePerRadian,
+        Unit::MetrePerSecondSquared,
+        Unit::RadianPerSecondSquared,
+        Unit::NewtonMetrePerSecond,
     ];
 
     /// The unit's name in the FMI XML (FMI convention: "." for products, "/" for quotients).
@@ -104,6 +113,9 @@ impl Unit {
             Unit::Watt => "W",
             Unit::NewtonMetreSecondPerRadian => "N.m.s/rad",
             Unit::NewtonMetrePerRadian => "N.m/rad",
+            Unit::MetrePerSecondSquared => "m/s2",
+            Unit::RadianPerSecondSquared => "rad/s2",
+            Unit::NewtonMetrePerSecond => "N.m/s",
         }
     }
 
@@ -128,6 +140,9 @@ impl Unit {
             Unit::Watt => [1, 2, -3, 0, 0, 0, 0, 0],
             Unit::NewtonMetreSecondPerRadian => [1, 2, -1, 0, 0, 0, 0, -1],
             Unit::NewtonMetrePerRadian => [1, 2, -2, 0, 0, 0, 0, -1],
+            Unit::MetrePerSecondSquared => [0, 1, -2, 0, 0, 0, 0, 0],
+            Unit::RadianPerSecondSquared => [0, 0, -2, 0, 0, 0, 0, 1],
+            Unit::NewtonMetrePerSecond => [1, 2, -3, 0, 0, 0, 0, 0],
         }
     }
 

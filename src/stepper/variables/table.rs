@@ -16,6 +16,7 @@ const DEG: f64 = std::f64::consts::PI / 180.0;
 const STATE_OUTPUT: Feedthrough = Feedthrough {
     step: &[],
     initial: &["drive.torque"],
+    states: true,
 };
 
 macro_rules! param {
@@ -435,8 +436,58 @@ fn appended_params() -> Vec<Variable> {
     ]
 }
 
-/// Every variable, in value-reference order: parameters, inputs, outputs, then the parameters
-/// appended later (`appended_params`).
+/// The continuous states [q, q̇] of the equations of motion, their derivatives and the two
+/// event indicators of the dead zone, for Model Exchange (appended after everything else).
+/// State i is `STATES[i]`, in the order of [`crate::dynamics::State`].
+#[rustfmt::skip]
+fn continuous() -> Vec<Variable> {
+    use crate::dynamics::NSTATE;
+    use crate::fmi::variables::{local_var, Depends};
+    /// (state name, unit, derivative name, derivative unit, nominal, description)
+    const STATES: [(&str, Unit, &str, Unit, f64, &str); NSTATE] = [
+        ("state.pinion.x", Unit::Metre, "der(state.pinion.x)", Unit::MetrePerSecond, 1e-5, "Pinion radial displacement x_p (towards the mesh)"),
+        ("state.pinion.y", Unit::Metre, "der(state.pinion.y)", Unit::MetrePerSecond, 1e-5, "Pinion tangential displacement y_p"),
+        ("state.pinion.z", Unit::Metre, "der(state.pinion.z)", Unit::MetrePerSecond, 1e-5, "Pinion axial displacement z_p"),
+        ("state.pinion.theta", Unit::Radian, "der(state.pinion.theta)", Unit::RadianPerSecond, 1e-4, "Pinion rotation theta_p: vibratory (about the nominal rotation) in the nominal-speed mode, absolute in the drivetrain mode"),
+        ("state.gear.x", Unit::Metre, "der(state.gear.x)", Unit::MetrePerSecond, 1e-5, "Gear radial displacement x_g (towards the mesh)"),
+        ("state.gear.y", Unit::Metre, "der(state.gear.y)", Unit::MetrePerSecond, 1e-5, "Gear tangential displacement y_g"),
+        ("state.gear.z", Unit::Metre, "der(state.gear.z)", Unit::MetrePerSecond, 1e-5, "Gear axial displacement z_g"),
+        ("state.gear.theta", Unit::Radian, "der(state.gear.theta)", Unit::RadianPerSecond, 1e-4, "Gear rotation theta_g: vibratory in the nominal-speed mode, absolute in the drivetrain mode"),
+        ("state.pinion.vx", Unit::MetrePerSecond, "der(state.pinion.vx)", Unit::MetrePerSecondSquared, 0.1, "Rate of x_p"),
+        ("state.pinion.vy", Unit::MetrePerSecond, "der(state.pinion.vy)", Unit::MetrePerSecondSquared, 0.1, "Rate of y_p"),
+        ("state.pinion.vz", Unit::MetrePerSecond, "der(state.pinion.vz)", Unit::MetrePerSecondSquared, 0.1, "Rate of z_p"),
+        ("state.pinion.omega", Unit::RadianPerSecond, "der(state.pinion.omega)", Unit::RadianPerSecondSquared, 1.0, "Rate of theta_p (vibratory in the nominal-speed mode, the pinion speed in the drivetrain mode)"),
+        ("state.gear.vx", Unit::MetrePerSecond, "der(state.gear.vx)", Unit::MetrePerSecondSquared, 0.1, "Rate of x_g"),
+        ("state.gear.vy", Unit::MetrePerSecond, "der(state.gear.vy)", Unit::MetrePerSecondSquared, 0.1, "Rate of y_g"),
+        ("state.gear.vz", Unit::MetrePerSecond, "der(state.gear.vz)", Unit::MetrePerSecondSquared, 0.1, "Rate of z_g"),
+        ("state.gear.omega", Unit::RadianPerSecond, "der(state.gear.omega)", Unit::RadianPerSecondSquared, 1.0, "Rate of theta_g (vibratory in the nominal-speed mode, the gear speed in the drivetrain mode)"),
+    ];
+    const NDOF: usize = NSTATE / 2;
+    /// A position's derivative is its rate: state i + NDOF.
+    const RATE_OF: [&[&str]; NDOF] = [
+        &[STATES[8].0], &[STATES[9].0], &[STATES[10].0], &[STATES[11].0],
+        &[STATES[12].0], &[STATES[13].0], &[STATES[14].0], &[STATES[15].0],
+    ];
+    const TORQUES: &[&str] = &["drive.torque", "load.torque"];
+    let mut v = Vec::new();
+    for (i, (name, unit, _, _, _, desc)) in STATES.iter().enumerate() {
+        v.push(Variable { unit: *unit, ..local_var!(Params, Outputs, name, One, desc, Access::State { index: i }) });
+    }
+    for (i, (name, _, der, unit, nominal, _)) in STATES.iter().enumerate() {
+        let depends = if i < NDOF { Depends::Only(RATE_OF[i]) } else { Depends::StatesAnd(TORQUES) };
+        let desc = if i < NDOF { "Time derivative of the state (its rate)" } else { "Time derivative of the rate: the equations of motion M q'' = F(t, q, q')" };
+        v.push(Variable { unit: *unit, ..local_var!(Params, Outputs, der, One, desc, Access::Derivative { index: i, of: name, nominal: *nominal, depends }) });
+    }
+    v.extend([
+        local_var!(Params, Outputs, "mesh.drive_indicator", Metre, "Event indicator delta - delta_d: the drive flanks come into contact where it becomes positive", Access::EventIndicator { index: 0 }),
+        local_var!(Params, Outputs, "mesh.coast_indicator", Metre, "Event indicator delta - delta_c: the coast flanks come into contact where it becomes negative", Access::EventIndicator { index: 1 }),
+    ]);
+    v
+}
+
+/// Every variable, in value-reference order: parameters, inputs, outputs, the parameters
+/// appended later (`appended_params`), then the continuous states, their derivatives and the
+/// event indicators (`continuous`).
 ///
 /// The table is kept inline in static memory, not on the heap: unloading the FMU library
 /// (`dlclose`, as fmpy does after every run) then leaves no allocation behind.
@@ -449,6 +500,7 @@ pub fn variables() -> &'static [Variable] {
         v.extend(inputs());
         v.extend(outputs());
         v.extend(appended_params());
+        v.extend(continuous());
         v
     })
 }
