@@ -1,7 +1,9 @@
 //! Fuzzing through the C ABI with proptest (bounded, deterministic seed; `FUZZ_CASES=n` scales
 //! the case counts): fmi2DeSerializeFMUstate with random, mutated, truncated and re-framed
 //! (checksums recomputed, so the parser's inner checks are reached) byte strings, and random
-//! call sequences with random value references, values (NaN, inf, huge) and step sizes. The FMU
+//! call sequences with random value references, values (NaN, inf, huge) and step sizes, on
+//! Co-Simulation and Model Exchange instances (with the Model Exchange calls: random times,
+//! state vectors of any length and content, array getters of any length). The FMU
 //! must never crash, hang or panic (a caught panic is logged as "internal error"), every status
 //! must be a valid one, and a fresh instance must work afterwards.
 
@@ -52,13 +54,24 @@ fn fresh_instance_works(fmu: &Fmu) {
     assert!(inst.get_real("mesh.force").is_finite());
 }
 
-/// The serialized state of a cheap instance after a few steps.
-fn valid_state(fmu: &Fmu) -> Vec<u8> {
-    let inst = fmu.instance("source", false);
+/// The serialized state of a cheap instance after a few steps (Co-Simulation), or in
+/// continuous-time mode at a later time with other states (Model Exchange).
+fn valid_state(fmu: &Fmu, exchange: bool) -> Vec<u8> {
+    let inst = match exchange {
+        true => fmu.exchange_instance("source"),
+        false => fmu.instance("source", false),
+    };
     cheap(&inst);
     inst.initialize(None);
-    for k in 0..3 {
-        assert_eq!(inst.do_step(k as f64 * 1e-5, 1e-5), OK);
+    if exchange {
+        assert_eq!((inst.enter_continuous(), inst.set_time(3e-5)), (OK, OK));
+        let mut x = inst.states(NX).1;
+        x[NX / 2 + 3] += 1.0;
+        assert_eq!(inst.set_states(&x), OK);
+    } else {
+        for k in 0..3 {
+            assert_eq!(inst.do_step(k as f64 * 1e-5, 1e-5), OK);
+        }
     }
     let mut s = null_mut();
     assert_eq!(inst.get_state(&mut s), OK);
@@ -196,12 +209,17 @@ fn materialize(case: &Bytes, valid: &[u8]) -> Vec<u8> {
 #[test]
 fn deserialize_never_crashes_on_random_mutated_or_truncated_bytes() {
     let fmu = Fmu::load();
-    let valid = valid_state(&fmu);
+    let valid = [valid_state(&fmu, false), valid_state(&fmu, true)];
     let reframed_ok = std::cell::Cell::new(0);
     let mut runner = runner(1000);
-    let result = runner.run(&bytes_case(), |case| {
-        let bytes = materialize(&case, &valid);
-        let inst = fmu.instance("fuzz", false);
+    // (mutation, the source state is Model Exchange's, the instance reading it is)
+    let case = (bytes_case(), any::<bool>(), any::<bool>());
+    let result = runner.run(&case, |(case, from_exchange, into_exchange)| {
+        let bytes = materialize(&case, &valid[from_exchange as usize]);
+        let inst = match into_exchange {
+            true => fmu.exchange_instance("fuzz"),
+            false => fmu.instance("fuzz", false),
+        };
         cheap(&inst);
         let (s, state) = inst.deserialize(&bytes);
         check(&inst, s, "fmi2DeSerializeFMUstate")?;
@@ -211,11 +229,16 @@ fn deserialize_never_crashes_on_random_mutated_or_truncated_bytes() {
             reframed_ok.set(reframed_ok.get() + 1);
             let s = inst.set_state(state);
             check(&inst, s, "fmi2SetFMUstate")?;
-            let mut t = 0.0;
-            // SAFETY: the FMI 2.0 functions of the loaded FMU with a live instance; pointer
-            // arguments are live locals (fuzzed bytes go in as a slice with its length).
-            unsafe { (fmu.f.get_real_status)(inst.c, fmi2LastSuccessfulTime, &mut t) };
-            check(&inst, inst.do_step(t, 1e-5), "fmi2DoStep")?;
+            if into_exchange {
+                check(&inst, inst.derivatives(NX).0, "fmi2GetDerivatives")?;
+                check(&inst, inst.indicators(NZ).0, "fmi2GetEventIndicators")?;
+            } else {
+                let mut t = 0.0;
+                // SAFETY: the FMI 2.0 functions of the loaded FMU with a live instance; pointer
+                // arguments are live locals (fuzzed bytes go in as a slice with its length).
+                unsafe { (fmu.f.get_real_status)(inst.c, fmi2LastSuccessfulTime, &mut t) };
+                check(&inst, inst.do_step(t, 1e-5), "fmi2DoStep")?;
+            }
             check(
                 &inst,
                 inst.get_reals(&[vr("mesh.force"), vr("mesh.dte")]).0,
@@ -261,6 +284,14 @@ enum Op {
     FreeState(usize),
     RoundTrip(usize),
     Status(u8, i32),
+    EnterEventMode,
+    NewDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
+    SetTime(f64),
+    SetStates(Vec<f64>),
+    /// Derivatives, event indicators, states or nominals, into an array of that length.
+    GetVector(u8, usize),
 }
 
 fn op() -> impl Strategy<Value = Op> {
@@ -294,6 +325,17 @@ fn op() -> impl Strategy<Value = Op> {
         1 => (0..3usize).prop_map(Op::FreeState),
         1 => (0..3usize).prop_map(Op::RoundTrip),
         1 => (0..5u8, -1..6i32).prop_map(|(f, k)| Op::Status(f, k)),
+        1 => Just(Op::EnterEventMode),
+        1 => Just(Op::NewDiscreteStates),
+        2 => Just(Op::EnterContinuousTimeMode),
+        1 => Just(Op::CompletedIntegratorStep),
+        2 => value().prop_map(Op::SetTime),
+        2 => prop_oneof![
+            3 => prop::collection::vec(-1e-3..1e-3f64, NX..=NX),
+            1 => prop::collection::vec(value(), 0..20),
+        ].prop_map(Op::SetStates),
+        3 => (0..4u8, prop_oneof![3 => Just(NX), 1 => Just(NZ), 1 => 0..20usize])
+            .prop_map(|(w, n)| Op::GetVector(w, n)),
     ]
 }
 
@@ -353,6 +395,24 @@ fn apply(inst: &Inst, op: &Op, states: &mut [fmi2FMUstate; 3]) -> fmi2Status {
                 3 => (f.get_boolean_status)(c, kind, &mut 0),
                 _ => (f.get_string_status)(c, kind, &mut std::ptr::null()),
             },
+            Op::EnterEventMode => (f.enter_event_mode)(c),
+            Op::NewDiscreteStates => (f.new_discrete_states)(c, &mut fmi2EventInfo::default()),
+            Op::EnterContinuousTimeMode => (f.enter_continuous_time_mode)(c),
+            Op::CompletedIntegratorStep => {
+                (f.completed_integrator_step)(c, fmi2True, &mut 0, &mut 0)
+            }
+            Op::SetTime(t) => (f.set_time)(c, t),
+            Op::SetStates(ref x) => (f.set_continuous_states)(c, x.as_ptr(), x.len()),
+            Op::GetVector(which, n) => {
+                let mut out = vec![0.0; n];
+                let p = out.as_mut_ptr();
+                match which {
+                    0 => (f.get_derivatives)(c, p, n),
+                    1 => (f.get_event_indicators)(c, p, n),
+                    2 => (f.get_continuous_states)(c, p, n),
+                    _ => (f.get_nominals)(c, p, n),
+                }
+            }
         }
     }
 }
@@ -360,11 +420,18 @@ fn apply(inst: &Inst, op: &Op, states: &mut [fmi2FMUstate; 3]) -> fmi2Status {
 #[test]
 fn random_call_sequences_never_crash_hang_or_panic() {
     let fmu = Fmu::load();
-    let case = (0..3u8, prop::collection::vec(op(), 1..40));
+    let case = (0..3u8, any::<bool>(), prop::collection::vec(op(), 1..40));
     let calls = std::cell::Cell::new(0usize);
     let mut runner = runner(500);
-    let result = runner.run(&case, |(start, ops)| {
-        let inst = fmu.instance("fuzz", start == 2);
+    let result = runner.run(&case, |(start, exchange, ops)| {
+        let ty = if exchange {
+            fmi2ModelExchange
+        } else {
+            fmi2CoSimulation
+        };
+        let inst = fmu
+            .try_instance("fuzz", ty, &guid(), start == 2)
+            .expect("an instance");
         cheap(&inst);
         if start >= 1 {
             inst.initialize(None);

@@ -22,6 +22,22 @@ enum Start {
     StepComplete,
     StepFailed,
     Terminated,
+    /// A Model Exchange instance just instantiated.
+    MeInstantiated,
+    /// A Model Exchange instance in eventMode at the start time.
+    Event,
+    /// A Model Exchange instance in continuousTimeMode at T.
+    Continuous,
+}
+
+impl Start {
+    /// Rows from this state run on a Model Exchange instance.
+    fn exchange(self) -> bool {
+        matches!(
+            self,
+            Start::MeInstantiated | Start::Event | Start::Continuous
+        )
+    }
 }
 
 /// The expected status; for a failed step also what fmi2Terminated must say.
@@ -58,6 +74,12 @@ fn reach(inst: &Inst, from: Start) -> fmi2FMUstate {
         inst.initialize(None);
         assert_eq!((inst.do_step(0.0, H), inst.do_step(H, H)), (OK, OK));
     }
+    if matches!(from, Start::Event | Start::Continuous) {
+        inst.initialize(None);
+    }
+    if from == Start::Continuous {
+        assert_eq!((inst.enter_continuous(), inst.set_time(T)), (OK, OK));
+    }
     assert_eq!(inst.get_state(&mut saved), OK);
     match from {
         Start::StepFailed => assert_eq!(inst.do_step(T, 1e6), DISCARD),
@@ -84,6 +106,22 @@ fn works_on(inst: &Inst, from: Start) {
         }
         Start::StepComplete | Start::StepFailed => {
             assert_eq!(inst.do_step(T, H), OK, "{:?}", inst.log.messages())
+        }
+        Start::MeInstantiated => {
+            inst.initialize(None);
+            assert_eq!(inst.enter_continuous(), OK);
+            assert_eq!(inst.derivatives(NX).0, OK);
+        }
+        Start::Event => {
+            assert_eq!(inst.enter_continuous(), OK, "{:?}", inst.log.messages());
+            assert_eq!(inst.derivatives(NX).0, OK);
+        }
+        Start::Continuous => {
+            let (s, x) = inst.states(NX);
+            assert_eq!(s, OK, "{:?}", inst.log.messages());
+            assert_eq!((inst.set_time(T + H), inst.set_states(&x)), (OK, OK));
+            let (s, dx) = inst.derivatives(NX);
+            assert!(s == OK && dx.iter().all(|v| v.is_finite()), "{dx:?}");
         }
         Start::Terminated => {
             assert_eq!(inst.get_reals(&[vr("mesh.force")]).0, OK);
@@ -126,6 +164,22 @@ fn freed_state_is_refused(i: &Inst) -> fmi2Status {
     // the row tests).
     assert_eq!(unsafe { (i.fmu.f.free_state)(i.c, &mut s) }, OK);
     i.set_state(stale)
+}
+
+/// A Co-Simulation instance's state (stepComplete), serialized and read into a Model Exchange
+/// instance, then restored there: refused.
+fn cs_state_into_exchange(i: &Inst) -> fmi2Status {
+    let other = i.fmu.instance("cs", false);
+    cheap(&other);
+    other.initialize(None);
+    let mut s = null_mut();
+    assert_eq!(other.get_state(&mut s), OK);
+    let bytes = other.serialize(s);
+    let mut mine = null_mut();
+    // SAFETY: `bytes` is a live buffer of the length passed; `mine` a live out-pointer.
+    let read = unsafe { (i.fmu.f.deserialize)(i.c, bytes.as_ptr() as _, bytes.len(), &mut mine) };
+    assert_eq!(read, OK, "{:?}", i.log.messages());
+    i.set_state(mine)
 }
 
 fn buffer_too_small(i: &Inst) -> fmi2Status {
@@ -196,6 +250,41 @@ fn rows() -> Vec<Row> {
         (StepComplete, |i| unsafe { (i.fmu.f.cancel_step)(i.c) }, Error, Same, "fmi2CancelStep", &["in state stepComplete: steps are synchronous", "allowed in: stepInProgress"]),
         (StepFailed, |i| unsafe { (i.fmu.f.cancel_step)(i.c) }, Error, Rollback, "fmi2CancelStep", &["steps are synchronous"]),
         (Terminated, |i| unsafe { (i.fmu.f.cancel_step)(i.c) }, Error, Same, "fmi2CancelStep", &["steps are synchronous"]),
+        // Model Exchange: calls in the wrong state of its state machine.
+        (MeInstantiated, |i| i.set_time(0.0), Error, Same, "fmi2SetTime", &["not allowed in state instantiated (allowed in: eventMode, continuousTimeMode)"]),
+        (MeInstantiated, |i| i.derivatives(NX).0, Error, Same, "fmi2GetDerivatives", &["not allowed in state instantiated"]),
+        (MeInstantiated, |i| i.states(NX).0, Error, Same, "fmi2GetContinuousStates", &["instantiated"]),
+        (Event, |i| i.do_step(0.0, H), Error, Same, "fmi2DoStep", &["not allowed in state eventMode (allowed in: stepComplete)"]),
+        (Event, |i| i.set_states(&[0.0; NX]), Error, Same, "fmi2SetContinuousStates", &["not allowed in state eventMode"]),
+        (Event, |i| unsafe { (i.fmu.f.completed_integrator_step)(i.c, fmi2True, &mut 0, &mut 0) }, Error, Same, "fmi2CompletedIntegratorStep", &["eventMode"]),
+        (Event, |i| i.exit(), Error, Same, "fmi2ExitInitializationMode", &["not allowed in state eventMode"]),
+        (Continuous, |i| unsafe { (i.fmu.f.new_discrete_states)(i.c, &mut fmi2EventInfo::default()) }, Error, Same, "fmi2NewDiscreteStates", &["not allowed in state continuousTimeMode (allowed in: eventMode)"]),
+        (Continuous, |i| i.enter_continuous(), Error, Same, "fmi2EnterContinuousTimeMode", &["continuousTimeMode"]),
+        (Continuous, |i| i.enter(), Error, Same, "fmi2EnterInitializationMode", &["continuousTimeMode"]),
+        (Continuous, |i| unsafe { (i.fmu.f.get_real_status)(i.c, fmi2LastSuccessfulTime, &mut 0.0) }, Error, Same, "fmi2GetRealStatus", &["not allowed in state continuousTimeMode"]),
+        // The other interface's functions: Co-Simulation ones on Model Exchange and back.
+        (Event, |i| unsafe { (i.fmu.f.set_input_derivatives)(i.c, &vr("drive.torque"), 1, &1, &1.0) }, Error, Same, "fmi2SetRealInputDerivatives", &["a Co-Simulation function, but this instance was instantiated for Model Exchange"]),
+        (Initialization, |i| i.states(NX).0, Error, Same, "fmi2GetContinuousStates", &["a Model Exchange function, but this instance was instantiated for Co-Simulation"]),
+        (Terminated, |i| i.indicators(NZ).0, Error, Same, "fmi2GetEventIndicators", &["a Model Exchange function"]),
+        (Instantiated, |i| unsafe { (i.fmu.f.get_nominals)(i.c, [0.0; NX].as_mut_ptr(), NX) }, Error, Same, "fmi2GetNominalsOfContinuousStates", &["instantiated for Co-Simulation"]),
+        (StepComplete, |i| i.derivatives(NX).0, Error, Same, "fmi2GetDerivatives", &["not allowed in state stepComplete"]),
+        (Continuous, cs_state_into_exchange, Error, Same, "fmi2SetFMUstate", &["saved in state stepComplete of Co-Simulation, this instance is a Model Exchange instance"]),
+        // Model Exchange arguments: lengths, NULL arrays and pointers, non-finite values.
+        (Continuous, |i| i.set_states(&[0.0; 3]), Error, Same, "fmi2SetContinuousStates", &["x[] has length 3, this FMU has 16"]),
+        (Continuous, |i| { let mut x = i.states(NX).1; x[3] = f64::NAN; i.set_states(&x) }, Error, Same, "fmi2SetContinuousStates", &["x[3] = NaN (state.pinion.theta) is not finite"]),
+        (Continuous, |i| unsafe { (i.fmu.f.set_continuous_states)(i.c, null(), NX) }, Error, Same, "fmi2SetContinuousStates", &["x[] is NULL although its length is 16"]),
+        (Continuous, |i| i.derivatives(NX + 1).0, Error, Same, "fmi2GetDerivatives", &["derivatives[] has length 17, this FMU has 16"]),
+        (Continuous, |i| unsafe { (i.fmu.f.get_derivatives)(i.c, null_mut(), NX) }, Error, Same, "fmi2GetDerivatives", &["derivatives[] is NULL"]),
+        (Continuous, |i| i.indicators(3).0, Error, Same, "fmi2GetEventIndicators", &["eventIndicators[] has length 3, this FMU has 2 (numberOfEventIndicators)"]),
+        (Continuous, |i| i.states(0).0, Error, Same, "fmi2GetContinuousStates", &["x[] has length 0, this FMU has 16"]),
+        (Continuous, |i| unsafe { (i.fmu.f.get_nominals)(i.c, null_mut(), NX) }, Error, Same, "fmi2GetNominalsOfContinuousStates", &["x_nominal[] is NULL"]),
+        (Continuous, |i| unsafe { (i.fmu.f.completed_integrator_step)(i.c, fmi2True, null_mut(), &mut 0) }, Error, Same, "fmi2CompletedIntegratorStep", &["enterEventMode is NULL"]),
+        (Event, |i| unsafe { (i.fmu.f.new_discrete_states)(i.c, null_mut()) }, Error, Same, "fmi2NewDiscreteStates", &["fmi2eventInfo is NULL"]),
+        (Continuous, |i| i.set_time(f64::NAN), Error, Same, "fmi2SetTime", &["time = NaN must be finite"]),
+        (Event, |i| i.set_time(-1.0), Error, Same, "fmi2SetTime", &["time = -1 must be finite and not before the start time 0 s"]),
+        (Continuous, |i| i.set_real("state.pinion.x", 1e-6), Error, Same, "fmi2SetReal", &["state.pinion.x = 0.000001: is computed by the model (a local variable) and cannot be set"]),
+        (Event, |i| i.set_real("pinion.Ra", 1e-6), Error, Same, "fmi2SetReal", &["pinion.Ra is a fixed parameter"]),
+        (Continuous, |i| { i.set_states(&[1e300; NX]); i.derivatives(NX).0 }, Error, Rollback, "fmi2GetDerivatives", &["the derivative of", "outside the model's range"]),
         // Writes to outputs, and to fixed parameters after initialization.
         (Instantiated, |i| i.set_real("mesh.force", 1.0), Error, Same, "fmi2SetReal", &["mesh.force = 1: is an output and cannot be set"]),
         (StepComplete, |i| i.set_real("mesh.force", 1.0), Error, Same, "fmi2SetReal", &["mesh.force = 1: is an output"]),
@@ -387,7 +476,10 @@ fn every_row_is_refused_with_the_standards_status_a_logged_reason_and_the_instan
     let rows = rows();
     for (k, &(from, call, expect, after, function, parts)) in rows.iter().enumerate() {
         // Quiet instances: errors and discards must be reported without loggingOn.
-        let inst = fmu.instance("row", false);
+        let inst = match from.exchange() {
+            true => fmu.exchange_instance("row"),
+            false => fmu.instance("row", false),
+        };
         let saved = reach(&inst, from);
         let before = inst.log.messages().len();
         let (status, cat) = category(expect);
@@ -427,7 +519,12 @@ fn every_row_is_refused_with_the_standards_status_a_logged_reason_and_the_instan
             );
         }
         if after == After::Rollback {
-            assert_eq!(inst.set_state(saved), OK, "{what}: rollback");
+            assert_eq!(
+                inst.set_state(saved),
+                OK,
+                "{what}: rollback {:?}",
+                inst.log.messages()
+            );
         }
         works_on(&inst, from);
     }
@@ -477,10 +574,20 @@ fn null_instance_is_an_error_for_every_function() {
             (f.get_integer_status)(c, fmi2DoStepStatus, &mut n),
             (f.get_boolean_status)(c, fmi2Terminated, &mut b),
             (f.get_string_status)(c, fmi2PendingStatus, &mut s),
+            (f.enter_event_mode)(c),
+            (f.new_discrete_states)(c, &mut fmi2EventInfo::default()),
+            (f.enter_continuous_time_mode)(c),
+            (f.completed_integrator_step)(c, fmi2True, &mut b, &mut b),
+            (f.set_time)(c, 0.0),
+            (f.set_continuous_states)(c, &x, 1),
+            (f.get_derivatives)(c, &mut x, 1),
+            (f.get_event_indicators)(c, &mut x, 1),
+            (f.get_continuous_states)(c, &mut x, 1),
+            (f.get_nominals)(c, &mut x, 1),
         ];
         assert_eq!(
             statuses.len(),
-            30,
+            40,
             "every function taking an instance but FreeInstance"
         );
         assert!(statuses.iter().all(|&s| s == ERROR), "{statuses:?}");

@@ -1,7 +1,8 @@
 //! Thread safety: eight instances of the full model (potential-energy stiffness, roughness,
 //! friction), each with its own parameters and inputs, run at the same time on eight threads
 //! through the C ABI and give the same outputs, bit for bit, as the same eight runs one after
-//! the other. FMU states taken on one thread restore on another.
+//! the other. FMU states taken on one thread restore on another. The same for Model Exchange
+//! instances driven by an RK4 through the ME functions.
 
 mod common;
 
@@ -80,4 +81,45 @@ fn eight_simultaneous_instances_equal_sequential_runs_bit_for_bit() {
     let there = std::thread::scope(|s| s.spawn(|| resume(&fmu)).join().unwrap());
     assert_eq!(there, resume(&fmu));
     println!("{THREADS} threads x {STEPS} steps: bit-identical to sequential runs");
+}
+
+/// Model Exchange run `k` (the full model, its own backlash and seed): RK4 through the ME
+/// functions; the states after every block of steps.
+fn exchange_run(fmu: &Fmu, k: usize) -> Vec<u64> {
+    let inst = fmu.exchange_instance(&format!("me{k}"));
+    assert_eq!(
+        inst.set_real("mesh.backlash0", (30.0 + 5.0 * k as f64) * 1e-6),
+        OK
+    );
+    assert_eq!(inst.set_integer("surface.seed", k as i32), OK);
+    inst.initialize(None);
+    assert_eq!(inst.enter_continuous(), OK);
+    let mut bits = Vec::new();
+    for i in 0..20 {
+        let x = exchange_rk4(&inst, i as f64 * 1e-6, 1e-7, 10);
+        bits.extend(x.iter().map(|v| v.to_bits()));
+    }
+    bits
+}
+
+#[test]
+fn eight_simultaneous_model_exchange_instances_equal_sequential_runs_bit_for_bit() {
+    let fmu = Fmu::load();
+    let sequential: Vec<_> = (0..THREADS).map(|k| exchange_run(&fmu, k)).collect();
+    let parallel: Vec<_> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..THREADS)
+            .map(|k| {
+                let fmu = &fmu;
+                s.spawn(move || exchange_run(fmu, k))
+            })
+            .collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    for k in 0..THREADS {
+        assert!(sequential[k] == parallel[k], "ME thread {k} differs");
+        assert!(
+            k == 0 || sequential[k] != sequential[0],
+            "runs {k} and 0 must differ"
+        );
+    }
 }

@@ -133,6 +133,8 @@ pub struct Simulation {
     t_limit: f64,
     evaluation_budget: u64,
     mesh_builds: u64,
+    /// (t, y) were set by [`Simulation::place`]: the integrator is not at them.
+    placed: bool,
 }
 
 /// Per-component tolerances: displacements get `abs_tol`, angles `abs_tol/r`, rates those times a
@@ -307,6 +309,7 @@ impl Simulation {
             t_limit: f64::INFINITY,
             evaluation_budget: MAX_EVALUATIONS_PER_CALL,
             mesh_builds,
+            placed: false,
         }
     }
 
@@ -453,6 +456,7 @@ impl Simulation {
     pub fn place(&mut self, t: f64, y: State) {
         self.t = t;
         self.y = y;
+        self.placed = true;
     }
 
     /// The right-hand side dy/dt of the equations of motion at the current time and state.
@@ -540,6 +544,13 @@ impl Simulation {
 
     /// A snapshot of the whole simulation state (plain data).
     pub fn snapshot(&self) -> Snapshot {
+        if self.placed {
+            // The integrator is elsewhere: save one restarted at (t, y), as restoring builds it.
+            let mut method = self.method.clone();
+            let (system, t, y) = (&self.system, self.t, self.y);
+            with_integrator!(&mut method, i => i.restart(system, t, y));
+            return Snapshot::capture(&self.params, t, &y, self.t_limit, &method);
+        }
         Snapshot::capture(&self.params, self.t, &self.y, self.t_limit, &self.method)
     }
 
@@ -573,6 +584,7 @@ impl Simulation {
         self.y = snap.y()?;
         self.t_limit = snap.t_limit;
         self.mesh_builds = mesh_builds;
+        self.placed = false;
         Ok(())
     }
 }

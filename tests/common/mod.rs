@@ -79,7 +79,22 @@ functions! {
     get_integer_status: fmi2GetIntegerStatusTYPE = b"fmi2GetIntegerStatus",
     get_boolean_status: fmi2GetBooleanStatusTYPE = b"fmi2GetBooleanStatus",
     get_string_status: fmi2GetStringStatusTYPE = b"fmi2GetStringStatus",
+    enter_event_mode: fmi2EnterEventModeTYPE = b"fmi2EnterEventMode",
+    new_discrete_states: fmi2NewDiscreteStatesTYPE = b"fmi2NewDiscreteStates",
+    enter_continuous_time_mode: fmi2EnterContinuousTimeModeTYPE = b"fmi2EnterContinuousTimeMode",
+    completed_integrator_step: fmi2CompletedIntegratorStepTYPE = b"fmi2CompletedIntegratorStep",
+    set_time: fmi2SetTimeTYPE = b"fmi2SetTime",
+    set_continuous_states: fmi2SetContinuousStatesTYPE = b"fmi2SetContinuousStates",
+    get_derivatives: fmi2GetDerivativesTYPE = b"fmi2GetDerivatives",
+    get_event_indicators: fmi2GetEventIndicatorsTYPE = b"fmi2GetEventIndicators",
+    get_continuous_states: fmi2GetContinuousStatesTYPE = b"fmi2GetContinuousStates",
+    get_nominals: fmi2GetNominalsOfContinuousStatesTYPE = b"fmi2GetNominalsOfContinuousStates",
 }
+
+/// Number of continuous states of the gear pair (Model Exchange).
+pub const NX: usize = 16;
+/// Number of event indicators of the gear pair.
+pub const NZ: usize = 2;
 
 /// The loaded library.
 pub struct Fmu {
@@ -107,6 +122,14 @@ impl Fmu {
     /// A new instance (its log collected separately); panics if instantiation fails.
     pub fn instance(&self, name: &str, logging_on: bool) -> Inst<'_> {
         match self.try_instance(name, fmi2CoSimulation, &guid(), logging_on) {
+            Ok(inst) => inst,
+            Err(log) => panic!("fmi2Instantiate returned NULL: {log:?}"),
+        }
+    }
+
+    /// A new Model Exchange instance; panics if instantiation fails.
+    pub fn exchange_instance(&self, name: &str) -> Inst<'_> {
+        match self.try_instance(name, fmi2ModelExchange, &guid(), false) {
             Ok(inst) => inst,
             Err(log) => panic!("fmi2Instantiate returned NULL: {log:?}"),
         }
@@ -314,6 +337,42 @@ impl Inst<'_> {
             unsafe { (self.fmu.f.get_integer)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
         (s, out)
     }
+    /// Model Exchange: `fmi2EnterContinuousTimeMode`.
+    pub fn enter_continuous(&self) -> fmi2Status {
+        // SAFETY: `self.c` is an instance of the loaded library, alive until `Drop`.
+        unsafe { (self.fmu.f.enter_continuous_time_mode)(self.c) }
+    }
+    /// Model Exchange: `fmi2SetTime`.
+    pub fn set_time(&self, t: f64) -> fmi2Status {
+        // SAFETY: `self.c` is an instance of the loaded library, alive until `Drop`.
+        unsafe { (self.fmu.f.set_time)(self.c, t) }
+    }
+    /// Model Exchange: `fmi2SetContinuousStates` of `x`.
+    pub fn set_states(&self, x: &[f64]) -> fmi2Status {
+        // SAFETY: `x` is a live slice of the length passed.
+        unsafe { (self.fmu.f.set_continuous_states)(self.c, x.as_ptr(), x.len()) }
+    }
+    /// Model Exchange: `fmi2GetContinuousStates` into `n` values.
+    pub fn states(&self, n: usize) -> (fmi2Status, Vec<f64>) {
+        let mut x = vec![f64::NAN; n];
+        // SAFETY: `x` is a live buffer of the length passed.
+        let s = unsafe { (self.fmu.f.get_continuous_states)(self.c, x.as_mut_ptr(), n) };
+        (s, x)
+    }
+    /// Model Exchange: `fmi2GetDerivatives` into `n` values.
+    pub fn derivatives(&self, n: usize) -> (fmi2Status, Vec<f64>) {
+        let mut dx = vec![f64::NAN; n];
+        // SAFETY: `dx` is a live buffer of the length passed.
+        let s = unsafe { (self.fmu.f.get_derivatives)(self.c, dx.as_mut_ptr(), n) };
+        (s, dx)
+    }
+    /// Model Exchange: `fmi2GetEventIndicators` into `n` values.
+    pub fn indicators(&self, n: usize) -> (fmi2Status, Vec<f64>) {
+        let mut z = vec![f64::NAN; n];
+        // SAFETY: `z` is a live buffer of the length passed.
+        let s = unsafe { (self.fmu.f.get_event_indicators)(self.c, z.as_mut_ptr(), n) };
+        (s, z)
+    }
     pub fn do_step(&self, t: f64, h: f64) -> fmi2Status {
         unsafe { (self.fmu.f.do_step)(self.c, t, h, fmi2True) }
     }
@@ -425,4 +484,37 @@ pub fn direct_outputs(sim: &beveloid_gear::stepper::Simulation) -> Vec<f64> {
 /// Bitwise equality of two output vectors.
 pub fn same_bits(a: &[f64], b: &[f64]) -> bool {
     a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+}
+
+/// A classical fixed-step RK4 driven through the Model Exchange functions (the importer's
+/// solver, written here independently of the FMU's own integrators): from the instance's
+/// current time `t0` and states to `t0 + n h`, in continuous-time mode. Returns the final
+/// states, which it leaves set in the instance with the time.
+pub fn exchange_rk4(inst: &Inst, t0: f64, h: f64, n: usize) -> Vec<f64> {
+    let eval = |t: f64, x: &[f64]| {
+        assert_eq!((inst.set_time(t), inst.set_states(x)), (OK, OK));
+        let (s, dx) = inst.derivatives(x.len());
+        assert_eq!(s, OK, "{:?}", inst.log.messages());
+        dx
+    };
+    let axpy = |x: &[f64], a: f64, k: &[f64]| -> Vec<f64> {
+        x.iter().zip(k).map(|(x, k)| x + a * k).collect()
+    };
+    let (s, mut x) = inst.states(NX);
+    assert_eq!(s, OK);
+    for i in 0..n {
+        let t = t0 + i as f64 * h;
+        let k1 = eval(t, &x);
+        let k2 = eval(t + h / 2.0, &axpy(&x, h / 2.0, &k1));
+        let k3 = eval(t + h / 2.0, &axpy(&x, h / 2.0, &k2));
+        let k4 = eval(t + h, &axpy(&x, h, &k3));
+        for j in 0..x.len() {
+            x[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+        }
+    }
+    assert_eq!(
+        (inst.set_time(t0 + n as f64 * h), inst.set_states(&x)),
+        (OK, OK)
+    );
+    x
 }
