@@ -3,7 +3,8 @@
 # run, creates the pinned Python venv (scripts/python-env.sh) and runs pytest on tests/python:
 # the gear pair with fmpy (test_fmu.py, test_robustness.py), the drivetrain FMUs and the
 # motor -> gear -> propeller chain on libcosim and fmpy (test_chain.py) and the command line
-# of scripts/chain.py (test_chain_cli.py), the platforms
+# of scripts/chain.py (test_chain_cli.py), Model Exchange under fmpy's CVode against
+# Co-Simulation, with and without impacts (test_model_exchange.py), the platforms
 # (test_platforms.py: glibc 2.17 and DLL import checks, every FMU's win64 DLL under wine against
 # its linux64 library, every advertised bound accepted), the Python package `beveloid` against
 # the `beveloid` command line, locally and on Dask (test_beveloid.py), and the fmpy parameter

@@ -272,11 +272,17 @@ fn motor_model_exchange_equations_agree_with_co_simulation() {
     assert!((x[1] - 1200.0).abs() < 1e-6, "ME torque at T_rated: {x:?}");
 }
 
-/// RK4 through a model's own Model Exchange methods.
+/// RK4 through a model's own Model Exchange methods, with an importer's event handling at the
+/// step where an event indicator changes sign (no location within the step): the model's
+/// switches are updated there.
 fn rk4_model<M: FmuModel>(m: &mut M, h: f64, n: usize) -> Vec<f64> {
-    let k = beveloid_gear::fmi::variables::state_count(M::variables());
+    let vars = M::variables();
+    let k = beveloid_gear::fmi::variables::state_count(vars);
+    let nz = beveloid_gear::fmi::variables::event_indicator_count(vars);
     let mut x = vec![0.0; k];
     m.continuous_states(&mut x);
+    let mut z = vec![0.0; nz];
+    m.event_indicators(&mut z);
     let eval = |m: &mut M, t: f64, x: &[f64]| {
         m.set_time(t);
         m.set_continuous_states(x).unwrap();
@@ -296,8 +302,14 @@ fn rk4_model<M: FmuModel>(m: &mut M, h: f64, n: usize) -> Vec<f64> {
         for j in 0..k {
             x[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
         }
+        m.set_time(t + h);
+        m.set_continuous_states(&x).unwrap();
+        let mut after = vec![0.0; nz];
+        m.event_indicators(&mut after);
+        if z.iter().zip(&after).any(|(a, b)| (*a > 0.0) != (*b > 0.0)) {
+            m.update_discrete_states();
+        }
+        z = after;
     }
-    m.set_time(n as f64 * h);
-    m.set_continuous_states(&x).unwrap();
     x
 }

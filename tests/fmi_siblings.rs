@@ -168,6 +168,16 @@ unsafe fn call_every_function(f: &Functions, c: fmi2Component) -> Vec<(&'static 
     let mut bool_status = -7i32;
     let mut string_status: fmi2String = 8usize as fmi2String;
     let cat = [c"logAll".as_ptr()];
+    let untouched = fmi2EventInfo {
+        newDiscreteStatesNeeded: -7,
+        terminateSimulation: -7,
+        nominalsOfContinuousStatesChanged: -7,
+        valuesOfContinuousStatesChanged: -7,
+        nextEventTimeDefined: -7,
+        nextEventTime: f64::MAX,
+    };
+    let mut event_info = untouched;
+    let (mut enter_event, mut terminate) = (-7i32, -7i32);
     let results = vec![
         (
             "fmi2SetDebugLogging",
@@ -271,6 +281,40 @@ unsafe fn call_every_function(f: &Functions, c: fmi2Component) -> Vec<(&'static 
             "fmi2GetStringStatus",
             (f.get_string_status)(c, fmi2PendingStatus, &mut string_status),
         ),
+        ("fmi2EnterEventMode", (f.enter_event_mode)(c)),
+        (
+            "fmi2NewDiscreteStates",
+            (f.new_discrete_states)(c, &mut event_info),
+        ),
+        (
+            "fmi2EnterContinuousTimeMode",
+            (f.enter_continuous_time_mode)(c),
+        ),
+        (
+            "fmi2CompletedIntegratorStep",
+            (f.completed_integrator_step)(c, fmi2True, &mut enter_event, &mut terminate),
+        ),
+        ("fmi2SetTime", (f.set_time)(c, 1.0)),
+        (
+            "fmi2SetContinuousStates",
+            (f.set_continuous_states)(c, reals.as_ptr(), 1),
+        ),
+        (
+            "fmi2GetDerivatives",
+            (f.get_derivatives)(c, out_real.as_mut_ptr(), 1),
+        ),
+        (
+            "fmi2GetEventIndicators",
+            (f.get_event_indicators)(c, out_real.as_mut_ptr(), 1),
+        ),
+        (
+            "fmi2GetContinuousStates",
+            (f.get_continuous_states)(c, out_real.as_mut_ptr(), 1),
+        ),
+        (
+            "fmi2GetNominalsOfContinuousStates",
+            (f.get_nominals)(c, out_real.as_mut_ptr(), 1),
+        ),
         ("fmi2Terminate", (f.terminate)(c)),
         ("fmi2Reset", (f.reset)(c)),
         ("fmi2FreeInstance", {
@@ -298,6 +342,12 @@ unsafe fn call_every_function(f: &Functions, c: fmi2Component) -> Vec<(&'static 
         "a status was written"
     );
     assert_eq!(string_status as usize, 8, "a status was written");
+    assert_eq!(
+        format!("{event_info:?}"),
+        format!("{untouched:?}"),
+        "an event info was written"
+    );
+    assert_eq!((enter_event, terminate), (-7, -7), "a flag was written");
     results
 }
 
@@ -319,7 +369,7 @@ fn every_function_refuses_a_live_instance_of_each_sibling_fmu() {
             // another FMU's, on purpose: the layer must refuse it) and pointer arguments are live
             // locals.
             let results = unsafe { call_every_function(&attacker.fmu.f, inst.c) };
-            assert_eq!(results.len(), 31);
+            assert_eq!(results.len(), 41);
             for (function, status) in results {
                 if function != "fmi2FreeInstance" {
                     assert_eq!(

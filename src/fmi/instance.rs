@@ -250,7 +250,11 @@ impl<M: FmuModel> Instance<M> {
     /// `fmi2ExitInitializationMode`: builds the model (a parameter error keeps the instance in
     /// initialization mode so that the parameters can be corrected).
     pub fn exit_initialization_mode(&mut self) -> FmiResult {
-        self.ensure_model()?;
+        let exchange = self.interface == Interface::ModelExchange;
+        let model = self.ensure_model()?;
+        if exchange {
+            model.update_discrete_states();
+        }
         self.session.mode = match self.interface {
             Interface::CoSimulation => Mode::StepComplete,
             Interface::ModelExchange => Mode::EventMode,
@@ -694,10 +698,13 @@ impl<M: FmuModel> Instance<M> {
         Ok(Status::Ok)
     }
 
-    /// `fmi2NewDiscreteStates`: the model has no discrete states and no time events, so the
-    /// event iteration converges at once (every flag false, no next event time).
+    /// `fmi2NewDiscreteStates`: the model re-evaluates its switches
+    /// ([`FmuModel::update_discrete_states`]); they depend on the continuous states only and
+    /// there are no time events, so the event iteration converges at once (every flag false,
+    /// no next event time).
     pub fn new_discrete_states(&mut self) -> FmiResult<EventInfo> {
-        self.require(Interface::ModelExchange)?;
+        self.exchange_model()?.update_discrete_states();
+        self.outputs = None;
         Ok(EventInfo::default())
     }
 

@@ -202,4 +202,9 @@ pub trait FmuModel: Sized + 'static {
     /// number of [`Access::EventIndicator`](variables::Access::EventIndicator) entries); the
     /// right-hand side is smooth while none changes sign. Default: none.
     fn event_indicators(&self, _z: &mut [f64]) {}
+    /// Model Exchange, event mode (`fmi2ExitInitializationMode`, `fmi2NewDiscreteStates`):
+    /// re-evaluates the relations the event indicators guard. In continuous-time mode they
+    /// stay frozen, so the right-hand side is smooth between events and a switch is taken once,
+    /// at its event, instead of chattering. Default: nothing to update.
+    fn update_discrete_states(&mut self) {}
 }

@@ -488,8 +488,9 @@ pub fn same_bits(a: &[f64], b: &[f64]) -> bool {
 
 /// A classical fixed-step RK4 driven through the Model Exchange functions (the importer's
 /// solver, written here independently of the FMU's own integrators): from the instance's
-/// current time `t0` and states to `t0 + n h`, in continuous-time mode. Returns the final
-/// states, which it leaves set in the instance with the time.
+/// current time `t0` and states to `t0 + n h`, in continuous-time mode, with an event
+/// iteration after each step where an event indicator changed sign (not located within the
+/// step). Returns the final states, which it leaves set in the instance with the time.
 pub fn exchange_rk4(inst: &Inst, t0: f64, h: f64, n: usize) -> Vec<f64> {
     let eval = |t: f64, x: &[f64]| {
         assert_eq!((inst.set_time(t), inst.set_states(x)), (OK, OK));

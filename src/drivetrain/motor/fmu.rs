@@ -55,6 +55,9 @@ pub struct MotorFmu {
     params: MotorFmuParams,
     state: MotorState,
     time: f64,
+    /// Model Exchange: the conditional-integration relation ([`MotorState::integrates`]) as
+    /// evaluated at the last event, frozen in continuous-time mode.
+    integrating: bool,
 }
 
 static INFO: ModelInfo = ModelInfo {
@@ -83,8 +86,8 @@ static INFO: ModelInfo = ModelInfo {
 
 const MAGIC: &[u8; 8] = b"BVMOTOR\0";
 /// Version 2: the state no longer carries a second copy of the motor's parameters; 3: the
-/// CRC-64 frame checksum.
-const FORMAT_VERSION: u32 = 3;
+/// CRC-64 frame checksum; 4: the frozen Model Exchange relation.
+const FORMAT_VERSION: u32 = 4;
 
 impl MotorFmu {
     /// The controller and torque-response state.
@@ -118,8 +121,11 @@ impl FmuModel for MotorFmu {
         _stop_time: Option<f64>,
     ) -> Result<Self, String> {
         check_all(Self::variables(), &params).map_err(|e| e.to_string())?;
+        let state = MotorState::holding(&params.motor, params.initial_torque);
+        let motor = &params.motor;
         Ok(Self {
-            state: MotorState::holding(&params.motor, params.initial_torque),
+            integrating: state.integrates(motor, motor.speed_setpoint, params.shaft_speed),
+            state,
             params,
             time: start_time,
         })
@@ -191,10 +197,19 @@ impl FmuModel for MotorFmu {
         Ok(())
     }
 
-    /// [`MotorState::rates`] with the current inputs.
+    /// [`MotorState::rates`] with the current inputs and the frozen relation.
     fn derivatives(&self, dx: &mut [f64]) {
         let (motor, omega) = (&self.params.motor, self.params.shaft_speed);
-        dx.copy_from_slice(&self.state.rates(motor, motor.speed_setpoint, omega));
+        let rates = self
+            .state
+            .rates(motor, motor.speed_setpoint, omega, self.integrating);
+        dx.copy_from_slice(&rates);
+    }
+
+    /// Re-evaluates the conditional-integration relation at the event.
+    fn update_discrete_states(&mut self) {
+        let (motor, omega) = (&self.params.motor, self.params.shaft_speed);
+        self.integrating = self.state.integrates(motor, motor.speed_setpoint, omega);
     }
 
     /// [`MotorState::limit_margins`] with the current inputs.

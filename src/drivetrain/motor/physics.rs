@@ -90,14 +90,23 @@ impl MotorState {
         p.kp * (setpoint - omega) + p.ki * self.integral
     }
 
-    /// The continuous-time equations of [`MotorState::step`] (Model Exchange): d∫e/dt = e
-    /// unless the command u is beyond the limit and e drives it further (conditional
-    /// integration), dT/dt = (clamp(u, ±T_limit) − T)/τ. Returns [d∫e/dt (rad/s), dT/dt (N·m/s)].
-    pub fn rates(&self, p: &MotorParams, setpoint: f64, omega: f64) -> [f64; 2] {
+    /// The conditional-integration relation of [`MotorState::step`]: the controller integrates
+    /// unless the command u is beyond the limit and the error e drives it further.
+    pub fn integrates(&self, p: &MotorParams, setpoint: f64, omega: f64) -> bool {
+        let e = setpoint - omega;
+        let u = self.command(p, setpoint, omega);
+        u.abs() <= p.torque_limit(omega) || u.signum() != e.signum()
+    }
+
+    /// The continuous-time equations of [`MotorState::step`] (Model Exchange), with the
+    /// relation [`MotorState::integrates`] given (frozen between events, as FMI's
+    /// continuous-time mode requires: evaluated afresh it would chatter on the limit):
+    /// d∫e/dt = e while integrating, else 0; dT/dt = (clamp(u, ±T_limit) − T)/τ.
+    /// Returns [d∫e/dt (rad/s), dT/dt (N·m/s)].
+    pub fn rates(&self, p: &MotorParams, setpoint: f64, omega: f64, integrating: bool) -> [f64; 2] {
         let e = setpoint - omega;
         let limit = p.torque_limit(omega);
         let u = self.command(p, setpoint, omega);
-        let integrating = u.abs() <= limit || u.signum() != e.signum();
         [
             if integrating { e } else { 0.0 },
             (u.clamp(-limit, limit) - self.torque) / p.time_constant,
