@@ -9,7 +9,8 @@
 //! friction coefficient.
 //!
 //! [`fmi`] is the model-free FMI 2.0 Co-Simulation layer (C ABI, state machine, variable-table
-//! types, model description, packer), generic over [`fmi::FmuModel`]. Each FMU is one folder
+//! types, model description, packer), generic over [`fmi::FmuModel`]; [`fmi3`] the FMI 3.0 one
+//! over the same trait and the same instance state machine. Each FMU is one folder
 //! with its variable table, its `FmuModel` and its generated model description: the gear pair in
 //! [`stepper`] ([`stepper::fmu`], [`stepper::variables`]), the motor, propeller and shaft that sit
 //! around it in co-simulation chains in [`drivetrain`]. [`analysis`] (feature `analysis`) holds
@@ -28,6 +29,7 @@ pub mod analysis;
 pub mod drivetrain;
 pub mod dynamics;
 pub mod fmi;
+pub mod fmi3;
 pub mod framing;
 pub mod friction;
 pub mod geometry;

@@ -1,6 +1,7 @@
-//! The crate's layering, checked on the source: the FMI layer (`src/fmi/`) is model-free — it
-//! imports nothing of the crate but itself and the byte framing — and no physics module imports
-//! the FMI layer, a model's FMU adapter or the analysis tools. The models (`src/stepper/`, the
+//! The crate's layering, checked on the source: the FMI layers (`src/fmi/`, FMI 2.0, and
+//! `src/fmi3/`, FMI 3.0 over it) are model-free — they import nothing of the crate but
+//! themselves and the byte framing (and FMI 3.0 the FMI 2.0 layer, never the other way round) —
+//! and no physics module imports an FMI layer, a model's FMU adapter or the analysis tools. The models (`src/stepper/`, the
 //! gear pair; `src/drivetrain/*/`) sit on both.
 
 use std::path::{Path, PathBuf};
@@ -58,9 +59,32 @@ fn the_fmi_layer_imports_no_model() {
 }
 
 #[test]
+fn the_fmi3_layer_imports_no_model() {
+    // Besides itself: the FMI 2.0 layer it is built on, the byte framing, the macros.
+    let allowed = [
+        "fmi",
+        "fmi3",
+        "framing",
+        "export_fmi2",
+        "export_fmi3",
+        "fmu_guid",
+        "plain_state_snapshots",
+    ];
+    let bad: Vec<_> = crate_paths(&src("fmi3"))
+        .into_iter()
+        .filter(|(_, _, m)| !allowed.contains(&m.as_str()))
+        .collect();
+    assert!(bad.is_empty(), "src/fmi3 names other modules: {bad:?}");
+    // It does use the FMI 2.0 layer (the check reads something).
+    assert!(crate_paths(&src("fmi3")).iter().any(|(_, _, m)| m == "fmi"));
+}
+
+#[test]
 fn no_physics_module_imports_the_fmi_layer_or_a_model() {
     let above = [
         "fmi",
+        "fmi3",
+        "export_fmi3",
         "stepper",
         "drivetrain",
         "analysis",

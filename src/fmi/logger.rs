@@ -1,9 +1,19 @@
 //! The instance's logger: the importer's callback, the log categories declared in
-//! `modelDescription.xml`, and `fmi2SetDebugLogging`.
+//! `modelDescription.xml`, and `fmi2SetDebugLogging` (`fmi3SetDebugLogging`).
+//!
+//! The callback is FMI 2.0's (variadic, with the instance name and a printf format, to which
+//! the message is passed as the argument of `"%s"`) or FMI 3.0's (the finished message, no
+//! instance name); the categories, their filtering and the messages are the same for both.
 
 use super::status::Status;
 use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment};
-use std::ffi::CString;
+use std::ffi::{c_char, c_int, c_void, CString};
+
+/// FMI 3.0's `fmi3LogMessageCallback` (environment, status, category, message), spelled out
+/// so that this layer does not name the FMI 3.0 one (the same type as
+/// `fmi3::types::fmi3LogMessageCallback`).
+pub type LogMessageCallback =
+    Option<unsafe extern "C" fn(*mut c_void, c_int, *const c_char, *const c_char)>;
 
 /// Log categories (`<LogCategories>` of the model description).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -74,9 +84,20 @@ impl Category {
     }
 }
 
+/// The importer's logger callback, of either standard.
+#[derive(Clone, Copy)]
+enum Callback {
+    /// No logger was given.
+    None,
+    /// `fmi2CallbackLogger`.
+    Fmi2(fmi2CallbackLogger),
+    /// `fmi3LogMessageCallback` (never NULL here).
+    Fmi3(unsafe extern "C" fn(*mut c_void, c_int, *const c_char, *const c_char)),
+}
+
 /// Sends messages to the importer's logger callback, filtered by category.
 pub struct Logger {
-    callback: Option<fmi2CallbackLogger>,
+    callback: Callback,
     env: fmi2ComponentEnvironment,
     instance_name: CString,
     enabled: [bool; CATEGORIES.len()],
@@ -97,7 +118,24 @@ impl Logger {
         logging_on: bool,
     ) -> Self {
         Self {
-            callback,
+            callback: callback.map_or(Callback::None, Callback::Fmi2),
+            env,
+            instance_name: c_string(instance_name),
+            enabled: [logging_on; CATEGORIES.len()],
+        }
+    }
+
+    /// A logger for one FMI 3.0 instance: `fmi3LogMessageCallback` (which takes no instance
+    /// name; the name is kept for the messages that quote it) and the `instanceEnvironment`
+    /// passed back to it; `logging_on` as in [`Logger::new`].
+    pub fn new_fmi3(
+        callback: LogMessageCallback,
+        env: fmi2ComponentEnvironment,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Self {
+        Self {
+            callback: callback.map_or(Callback::None, Callback::Fmi3),
             env,
             instance_name: c_string(instance_name),
             enabled: [logging_on; CATEGORIES.len()],
@@ -148,22 +186,28 @@ impl Logger {
         if !self.enabled(category) {
             return;
         }
-        let Some(callback) = self.callback else {
-            return;
-        };
         let category = c_string(category.name());
         let message = c_string(message);
-        // SAFETY: the importer's logger, called with valid NUL-terminated strings; the message
-        // is passed as the argument of a "%s" format so that '%' in it is not interpreted.
-        unsafe {
-            callback(
-                self.env,
-                self.instance_name.as_ptr(),
-                status.code(),
-                category.as_ptr(),
-                c"%s".as_ptr(),
-                message.as_ptr(),
-            );
+        match self.callback {
+            Callback::None => {}
+            // SAFETY: the importer's logger, called with valid NUL-terminated strings; the
+            // message is passed as the argument of a "%s" format so that '%' in it is not
+            // interpreted.
+            Callback::Fmi2(callback) => unsafe {
+                callback(
+                    self.env,
+                    self.instance_name.as_ptr(),
+                    status.code(),
+                    category.as_ptr(),
+                    c"%s".as_ptr(),
+                    message.as_ptr(),
+                );
+            },
+            // SAFETY: the importer's fmi3LogMessageCallback, called with valid NUL-terminated
+            // strings (FMI 3.0 passes the message as it is: no format).
+            Callback::Fmi3(callback) => unsafe {
+                callback(self.env, status.code(), category.as_ptr(), message.as_ptr());
+            },
         }
     }
 

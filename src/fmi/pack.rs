@@ -104,19 +104,31 @@ pub fn pack_platforms<M: FmuModel>(
         }
         libraries.push((name, data));
     }
+    let xml = model_description::packed_model_description::<M>();
+    write_archive(out_dir, id, &xml, &docs::index_html::<M>(), &libraries)
+}
+
+/// Writes `<out_dir>/<id>.fmu` (through a temporary file, renamed when complete): the model
+/// description, `documentation/index.html` and the libraries (archive path, bytes), in that
+/// order, with fixed timestamps. Shared by the FMI 2.0 and FMI 3.0 packers.
+pub fn write_archive(
+    out_dir: &Path,
+    id: &str,
+    xml: &str,
+    html: &str,
+    libraries: &[(String, Vec<u8>)],
+) -> io::Result<PathBuf> {
     std::fs::create_dir_all(out_dir)?;
     let path = out_dir.join(format!("{id}.fmu"));
     // Written under a temporary name and renamed: an interrupted pack leaves no half FMU.
     let partial = out_dir.join(format!(".{id}.fmu.partial"));
     let mut zip = ZipWriter::new(std::fs::File::create(&partial)?);
     let opts = SimpleFileOptions::default().compression_method(CompressionMethod::Deflated);
-    let xml = model_description::packed_model_description::<M>();
-    let html = docs::index_html::<M>();
     let mut entries: Vec<(String, &[u8], u32)> = vec![
         ("modelDescription.xml".into(), xml.as_bytes(), 0o644),
         ("documentation/index.html".into(), html.as_bytes(), 0o644),
     ];
-    for (name, data) in &libraries {
+    for (name, data) in libraries {
         entries.push((name.clone(), data, 0o755));
     }
     for (name, data, mode) in entries {
