@@ -1,0 +1,72 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="FlexibleShaft" instantiationToken="{0648c7b2-f251-6483-55d3-927bb122875e}" description="Torsionally flexible shaft: spring-damper from the driving flange (speed in, torque out) to a lumped inertia at the driven end (torque in, speed out)" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured">
+  <ModelExchange modelIdentifier="flexible_shaft" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
+  <CoSimulation modelIdentifier="flexible_shaft" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
+  <UnitDefinitions>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Mode changes, initialization, reset, FMU state save/restore"/>
+    <Category name="logStatusWarning" description="Messages with status fmi3Warning"/>
+    <Category name="logStatusDiscard" description="Messages with status fmi3Discard (failed steps)"/>
+    <Category name="logStatusError" description="Messages with status fmi3Error (always reported)"/>
+    <Category name="logStatusFatal" description="Messages with status fmi3Fatal (always reported)"/>
+    <Category name="logAll" description="Everything, including a trace of every FMI call"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="1" tolerance="1e-7" stepSize="1e-4"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="13" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="shaft.stiffness" valueReference="0" description="Torsional stiffness k between flange a and the driven-end inertia" causality="parameter" variability="fixed" initial="exact" unit="N.m/rad" min="5e-324" max="1e10" start="2e4"/>
+    <Float64 name="shaft.damping" valueReference="1" description="Torsional damping c in parallel with k" causality="parameter" variability="fixed" initial="exact" unit="N.m.s/rad" min="0" max="1e7" start="20"/>
+    <Float64 name="shaft.inertia" valueReference="2" description="Inertia J lumped at the driven end b (propeller, entrained water, shaft)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="5e-324" max="1e5" start="0.5"/>
+    <Float64 name="shaft.initial_speed" valueReference="3" description="Driven-end speed omega_b at the start time" causality="parameter" variability="fixed" initial="exact" unit="rad/s" displayUnit="rpm" min="-1e4" max="1e4" start="167.55160819145564"/>
+    <Float64 name="shaft.initial_torque" valueReference="4" description="Spring torque k phi at the start time (initial twist = this / k)" causality="parameter" variability="fixed" initial="exact" unit="N.m" min="-1e7" max="1e7" start="0"/>
+    <Float64 name="flange_a.speed" valueReference="5" description="Speed omega_a of the driving flange (connect the gear&apos;s gear.speed)" causality="input" variability="continuous" unit="rad/s" displayUnit="rpm" min="-1e4" max="1e4" start="167.55160819145564"/>
+    <Float64 name="flange_b.torque" valueReference="6" description="Load torque T_b on the driven end, opposing its rotation (connect the propeller&apos;s shaft.torque)" causality="input" variability="continuous" unit="N.m" min="-1e7" max="1e7" start="0"/>
+    <Float64 name="flange_a.torque" valueReference="7" description="Torque k phi + c (omega_a - omega_b) at flange a, opposing the driving side&apos;s rotation (connect to the gear&apos;s load.torque)" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="flange_b.speed" valueReference="8" description="Driven-end speed omega_b (connect to the propeller&apos;s shaft.speed)" causality="output" variability="continuous" unit="rad/s" displayUnit="rpm" nominal="100"/>
+    <Float64 name="shaft.twist" valueReference="9" description="Twist phi = theta_a - theta_b" causality="output" variability="continuous" unit="rad" displayUnit="deg" nominal="0.01"/>
+    <Float64 name="shaft.spring_torque" valueReference="10" description="Spring torque k phi" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="der(shaft.twist)" valueReference="11" description="d phi/dt = omega_a - omega_b (continuous state 0: shaft.twist)" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="9"/>
+    <Float64 name="der(flange_b.speed)" valueReference="12" description="d omega_b/dt = (k phi + c (omega_a - omega_b) - T_b)/J (continuous state 1: flange_b.speed)" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="8"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="7" dependencies="5 8 9"/>
+    <Output valueReference="8" dependencies="8 9"/>
+    <Output valueReference="9" dependencies="8 9"/>
+    <Output valueReference="10" dependencies="8 9"/>
+    <ContinuousStateDerivative valueReference="11" dependencies="5 8"/>
+    <ContinuousStateDerivative valueReference="12" dependencies="5 6 8 9"/>
+    <InitialUnknown valueReference="7" dependencies="0 1 2 3 4 5"/>
+    <InitialUnknown valueReference="8" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="9" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="10" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="11" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="12" dependencies="0 1 2 3 4 5 6"/>
+  </ModelStructure>
+</fmiModelDescription>
