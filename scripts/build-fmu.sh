@@ -13,7 +13,13 @@
 #   out/drive_motor.fmu        the drive motor (workspace member fmus/drive_motor)
 #   out/flexible_shaft.fmu     a flexible shaft (workspace member fmus/flexible_shaft)
 #
-#   scripts/build-fmu.sh          # prints the path of each .fmu, the gear pair's first
+# and the same four as FMI 3.0 FMUs in out/fmi3/ (out/fmi3/beveloid_gear.fmu, ...): the same
+# libraries (each exports the fmi2* and the fmi3* functions; nothing is compiled twice), packed a
+# second time with the FMI 3.0 modelDescription.xml, under the FMI 3.0 platform tuples
+# binaries/x86_64-linux/ and binaries/x86_64-windows/.
+#
+#   scripts/build-fmu.sh          # prints the path of each .fmu, the gear pair's first (FMI 2.0,
+#                                 # then FMI 3.0)
 #
 # It also builds the host's release libraries (target/release), which the Rust-side tests and
 # the leak check use. The cross tools (Rust target, mingw-w64, zig) are installed by
@@ -39,21 +45,25 @@ gear=(-p beveloid-gear-fmu --lib --no-default-features --features export)
 cargo build --release --lib --bin pack_fmu >&2
 cargo build --release "${members[@]}" >&2
 if [ "$platforms" = host ]; then
-    exec "$target/release/pack_fmu" --all "$target/release" out
+    "$target/release/pack_fmu" --all "$target/release" out
+    exec "$target/release/pack_fmu" --fmi3 --all "$target/release" out/fmi3
 fi
 
 PATH="$(scripts/build-tools.sh):$PATH"
 binaries=()
+binaries3=()
 for platform in $platforms; do
     case "$platform" in
         linux64)
             triple=x86_64-unknown-linux-gnu
+            tuple=x86_64-linux
             echo "build-fmu: linux64 (glibc 2.17) with cargo zigbuild" >&2
             cargo zigbuild --release --target "$triple.2.17" "${gear[@]}" >&2
             cargo zigbuild --release --target "$triple.2.17" "${members[@]}" >&2
             ;;
         win64)
             triple=x86_64-pc-windows-gnu
+            tuple=x86_64-windows
             echo "build-fmu: win64 with mingw-w64" >&2
             cargo build --release --target "$triple" "${gear[@]}" >&2
             cargo build --release --target "$triple" "${members[@]}" >&2
@@ -61,5 +71,7 @@ for platform in $platforms; do
         *) echo "build-fmu: unknown platform $platform (linux64, win64, host)" >&2; exit 2 ;;
     esac
     binaries+=(--binaries "$platform=$target/$triple/release")
+    binaries3+=(--binaries "$tuple=$target/$triple/release")
 done
 "$target/release/pack_fmu" --all "${binaries[@]}" out
+"$target/release/pack_fmu" --fmi3 --all "${binaries3[@]}" out/fmi3

@@ -17,12 +17,14 @@ target="${CARGO_TARGET_DIR:-target}"
 fmus="$(scripts/build-fmu.sh)"
 # objdump for the import tables, mingw-w64 for the Windows test master, wine to run it.
 PATH="$(scripts/build-tools.sh --test):$PATH"
-fmu="$(printf '%s\n' "$fmus" | grep '/beveloid_gear\.fmu$')"
+fmu="$(printf '%s\n' "$fmus" | grep -v '/fmi3/' | grep '/beveloid_gear\.fmu$')"
 cargo build --release --example reference_run --bin beveloid >&2
 py="$(scripts/python-env.sh)"
 export BEVELOID_FMU="$fmu"
 # The drivetrain FMUs (marine_propeller, drive_motor) next to it, for the chain tests.
 export BEVELOID_FMU_DIR="$(dirname "$fmu")"
+# The FMI 3.0 FMUs (the same libraries packed with the FMI 3.0 model description).
+export BEVELOID_FMU3_DIR="$BEVELOID_FMU_DIR/fmi3"
 export BEVELOID_REFERENCE_RUN="$target/release/examples/reference_run"
 export BEVELOID_CLI="$target/release/beveloid"
 status=0

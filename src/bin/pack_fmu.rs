@@ -9,6 +9,11 @@
 //!   `--binaries linux64=target/x86_64-unknown-linux-gnu/release
 //!    --binaries win64=target/x86_64-pc-windows-gnu/release out`.
 //!
+//! - `pack_fmu --fmi3 --all --binaries <platform tuple>=<cargo profile folder>... <output
+//!   folder>` packs every FMU as FMI 3.0 from the same libraries (`x86_64-linux`,
+//!   `x86_64-windows`, `aarch64-linux`), e.g. `--binaries x86_64-linux=target/release out/fmi3`;
+//!   `pack_fmu --fmi3 --all <cargo profile folder> <output folder>` with the host's library.
+//!
 //! The packed model description carries `generationDateAndTime` from `SOURCE_DATE_EPOCH`.
 //! Prints the path of each `.fmu` written.
 
@@ -17,6 +22,7 @@ use beveloid_gear::drivetrain::propeller::PropellerFmu;
 use beveloid_gear::drivetrain::shaft::ShaftFmu;
 use beveloid_gear::fmi::pack::{self, Platform};
 use beveloid_gear::fmi::FmuModel;
+use beveloid_gear::fmi3::pack as pack3;
 use beveloid_gear::stepper::fmu::GearFmu;
 use std::io;
 use std::path::{Path, PathBuf};
@@ -31,6 +37,62 @@ const FMUS: [(&str, Packer); 4] = [
     ("flexible_shaft", pack::pack_platforms::<ShaftFmu>),
 ];
 
+/// Every FMU of the project as FMI 3.0: modelIdentifier and its packer.
+type Packer3 = fn(&[(pack3::Platform, PathBuf)], &Path) -> io::Result<PathBuf>;
+const FMUS3: [(&str, Packer3); 4] = [
+    ("beveloid_gear", pack3::pack_platforms::<GearFmu>),
+    ("marine_propeller", pack3::pack_platforms::<PropellerFmu>),
+    ("drive_motor", pack3::pack_platforms::<MotorFmu>),
+    ("flexible_shaft", pack3::pack_platforms::<ShaftFmu>),
+];
+
+/// `pack_fmu --fmi3 --all ...`: every FMU as FMI 3.0.
+fn main3(args: &[String]) -> ExitCode {
+    let Some(host) = pack3::host_platform() else {
+        eprintln!("pack_fmu: FMI 3.0 names no platform tuple known here for this host");
+        return ExitCode::FAILURE;
+    };
+    let folders: Vec<(pack3::Platform, PathBuf)> = match args {
+        [flag, dir, _] if flag == "--all" && !dir.starts_with("--") => {
+            vec![(host, PathBuf::from(dir))]
+        }
+        [flag, rest @ .., _] if flag == "--all" && !rest.is_empty() => {
+            let mut folders = Vec::new();
+            for pair in rest.chunks(2) {
+                let [opt, spec] = pair else { return usage() };
+                let Some((tuple, dir)) = spec.split_once('=') else {
+                    return usage();
+                };
+                let Some(platform) = pack3::Platform::by_tuple(tuple) else {
+                    eprintln!("pack_fmu: unknown FMI 3.0 platform {tuple}");
+                    return usage();
+                };
+                if opt != "--binaries" {
+                    return usage();
+                }
+                folders.push((platform, PathBuf::from(dir)));
+            }
+            folders
+        }
+        _ => return usage(),
+    };
+    let out_dir = Path::new(args.last().map(String::as_str).unwrap_or("out/fmi3"));
+    for (id, pack) in FMUS3 {
+        let binaries: Vec<_> = folders
+            .iter()
+            .map(|(p, dir)| (*p, dir.join(p.cargo_library(id))))
+            .collect();
+        match pack(&binaries, out_dir) {
+            Ok(path) => println!("{}", path.display()),
+            Err(e) => {
+                eprintln!("pack_fmu: {e}");
+                return ExitCode::FAILURE;
+            }
+        }
+    }
+    ExitCode::SUCCESS
+}
+
 fn packer(id: &str) -> Option<Packer> {
     FMUS.iter().find(|(name, _)| *name == id).map(|(_, p)| *p)
 }
@@ -40,8 +102,10 @@ fn usage() -> ExitCode {
     eprintln!(
         "usage: pack_fmu [--model <id>] <lib<id>.so> <output folder>\n       \
          pack_fmu --all <cargo profile folder> <output folder>\n       \
-         pack_fmu --all --binaries <platform>=<cargo profile folder>... <output folder>\n\
-         (ids: {}; platforms: linux64, win64, darwin64)",
+         pack_fmu --all --binaries <platform>=<cargo profile folder>... <output folder>\n       \
+         pack_fmu --fmi3 --all [--binaries <platform tuple>=]<cargo profile folder>... <output folder>\n\
+         (ids: {}; platforms: linux64, win64, darwin64; FMI 3.0 tuples: x86_64-linux, \
+         x86_64-windows, aarch64-linux, x86_64-darwin)",
         ids.join(", ")
     );
     ExitCode::from(2)
@@ -58,6 +122,9 @@ fn main() -> ExitCode {
         ])
         .all(|((id, _), info_id)| *id == info_id));
     let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.first().is_some_and(|a| a == "--fmi3") {
+        return main3(&args[1..]);
+    }
     let Some(host) = pack::host_platform() else {
         eprintln!("pack_fmu: FMI 2.0 names no platform folder for this host");
         return ExitCode::FAILURE;
