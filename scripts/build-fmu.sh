@@ -16,7 +16,9 @@
 # and the same four as FMI 3.0 FMUs in out/fmi3/ (out/fmi3/beveloid_gear.fmu, ...): the same
 # libraries (each exports the fmi2* and the fmi3* functions; nothing is compiled twice), packed a
 # second time with the FMI 3.0 modelDescription.xml, under the FMI 3.0 platform tuples
-# binaries/x86_64-linux/ and binaries/x86_64-windows/.
+# binaries/x86_64-linux/ and binaries/x86_64-windows/, and with binaries/aarch64-linux/ (64-bit
+# ARM Linux, glibc >= 2.17, cargo zigbuild; FMI 2.0 names no folder for it, so only the FMI 3.0
+# FMUs carry it). FMU3_EXTRA_PLATFORMS="" leaves aarch64 out (default "aarch64").
 #
 #   scripts/build-fmu.sh          # prints the path of each .fmu, the gear pair's first (FMI 2.0,
 #                                 # then FMI 3.0)
@@ -35,6 +37,7 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 target="${CARGO_TARGET_DIR:-target}"
 platforms="${FMU_PLATFORMS:-linux64 win64}"
+extra3="${FMU3_EXTRA_PLATFORMS-aarch64}"
 if [ -z "${SOURCE_DATE_EPOCH:-}" ]; then
     SOURCE_DATE_EPOCH="$(git log -1 --format=%ct 2>/dev/null || echo 0)"
 fi
@@ -72,6 +75,18 @@ for platform in $platforms; do
     esac
     binaries+=(--binaries "$platform=$target/$triple/release")
     binaries3+=(--binaries "$tuple=$target/$triple/release")
+done
+for platform in $extra3; do
+    case "$platform" in
+        aarch64)
+            triple=aarch64-unknown-linux-gnu
+            echo "build-fmu: aarch64-linux (glibc 2.17) with cargo zigbuild, for FMI 3.0" >&2
+            cargo zigbuild --release --target "$triple.2.17" "${gear[@]}" >&2
+            cargo zigbuild --release --target "$triple.2.17" "${members[@]}" >&2
+            binaries3+=(--binaries "aarch64-linux=$target/$triple/release")
+            ;;
+        *) echo "build-fmu: unknown FMI 3.0 platform $platform (aarch64)" >&2; exit 2 ;;
+    esac
 done
 "$target/release/pack_fmu" --all "${binaries[@]}" out
 "$target/release/pack_fmu" --fmi3 --all "${binaries3[@]}" out/fmi3

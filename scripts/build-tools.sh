@@ -47,6 +47,17 @@ if [ "${1:-}" = --test ] && ! command -v wine >/dev/null 2>&1; then
     apt_install wine wine64
 fi
 
+# aarch64 Linux, for the FMI 3.0 FMUs (binaries/aarch64-linux; FMI 2.0 names no folder for
+# it): the Rust target (linked by cargo zigbuild like linux64), and for the tests qemu-user with
+# Debian's aarch64 glibc to run the library (tests/python/test_fmi3.py).
+if ! rustup target list --installed 2>/dev/null | grep -qx aarch64-unknown-linux-gnu; then
+    log "rustup target add aarch64-unknown-linux-gnu"
+    rustup target add aarch64-unknown-linux-gnu >&2 || die "rustup target add aarch64-unknown-linux-gnu failed"
+fi
+if [ "${1:-}" = --test ] && { ! command -v qemu-aarch64 >/dev/null 2>&1 || [ ! -e /usr/aarch64-linux-gnu/lib/ld-linux-aarch64.so.1 ]; }; then
+    apt_install qemu-user libc6-arm64-cross
+fi
+
 stamp="$venv/.requirements-build.stamp"
 want="$(sha256sum "$req" | cut -d' ' -f1)"
 if [ ! -x "$venv/bin/cargo-zigbuild" ] || [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then

@@ -8,14 +8,16 @@
 # (test_platforms.py: glibc 2.17 and DLL import checks, every FMU's win64 DLL under wine against
 # its linux64 library, every advertised bound accepted), the Python package `beveloid` against
 # the `beveloid` command line, locally and on Dask (test_beveloid.py), and the fmpy parameter
-# variation on Dask (test_fmpy_dask.py); then the valgrind leak
+# variation on Dask (test_fmpy_dask.py), the FMI 3.0 FMUs out/fmi3/*.fmu (test_fmi3.py: fmpy
+# CS and ME against FMI 2.0, aarch64-linux under qemu-user); then the valgrind leak
 # check of the gear library (scripts/leak-check.sh). Extra arguments go to pytest. Exit status:
 # pytest's (where "no tests collected", 5, is a failure too), else the leak check's.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 target="${CARGO_TARGET_DIR:-target}"
 fmus="$(scripts/build-fmu.sh)"
-# objdump for the import tables, mingw-w64 for the Windows test master, wine to run it.
+# objdump for the import tables, mingw-w64 for the Windows test master, wine to run it,
+# qemu-user and the aarch64 glibc for the FMI 3.0 aarch64-linux binaries.
 PATH="$(scripts/build-tools.sh --test):$PATH"
 fmu="$(printf '%s\n' "$fmus" | grep -v '/fmi3/' | grep '/beveloid_gear\.fmu$')"
 cargo build --release --example reference_run --bin beveloid >&2

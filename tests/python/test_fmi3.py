@@ -3,7 +3,11 @@ runs these alone).
 
 - fmpy's validate_fmu finds nothing in any of them; each carries binaries/x86_64-linux and
   binaries/x86_64-windows, byte for byte the libraries of the FMI 2.0 FMU (one binary exports
-  both function sets), and the committed modelDescription3.xml;
+  both function sets), binaries/aarch64-linux, and the committed modelDescription3.xml;
+- the aarch64-linux libraries need no glibc symbol above 2.17 and run for real: a C master
+  (tests/c_master/fmi3_master.c) cross-built with zig runs each under qemu-user with Debian's
+  aarch64 glibc, and gives the same bytes as the same master built for x86_64 on the x86_64
+  library (the cases of test_platforms.py's Windows agreement);
 - fmpy simulates the gear pair's cheap harmonic model through FMI 3.0 Co-Simulation, and the
   result is the FMI 2.0 Co-Simulation result to round-off (the same bits: one instance state
   machine under both); through FMI 3.0 Model Exchange (fmpy's CVode) it agrees with
@@ -19,6 +23,7 @@ runs these alone).
 
 import os
 import re
+import shutil
 import subprocess
 import sys
 import zipfile
@@ -30,6 +35,8 @@ from fmpy import read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
+from test_platforms import GLIBC_LIBRARIES, WINDOWS_AGREEMENT, glibc_versions, master_args, \
+    run_master
 from test_robustness import BAD_INPUTS, CHEAP, Capture
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -60,7 +67,8 @@ def test_fmi3_validate_and_contents(model):
     assert md.instantiationToken == read_model_description(path(model, 2)).guid
     with zipfile.ZipFile(path(model)) as z3, zipfile.ZipFile(path(model, 2)) as z2:
         binaries = sorted(n for n in z3.namelist() if n.startswith("binaries/"))
-        assert binaries == [f"binaries/x86_64-linux/{model}.so",
+        assert binaries == [f"binaries/aarch64-linux/{model}.so",
+                            f"binaries/x86_64-linux/{model}.so",
                             f"binaries/x86_64-windows/{model}.dll"]
         assert z3.read(f"binaries/x86_64-linux/{model}.so") == \
             z2.read(f"binaries/linux64/{model}.so")
@@ -69,6 +77,56 @@ def test_fmi3_validate_and_contents(model):
         packed = z3.read("modelDescription.xml").decode()
     committed = (ROOT / "src" / FOLDERS[model] / "modelDescription3.xml").read_text()
     assert re.sub(r' generationDateAndTime="[^"]*"', "", packed) == committed
+
+
+@pytest.fixture(scope="module")
+def aarch64(tmp_path_factory):
+    """Each FMU's aarch64 and x86_64 libraries, and the FMI 3.0 master built for both."""
+    d = tmp_path_factory.mktemp("aarch64")
+    for model in MODELS:
+        with zipfile.ZipFile(path(model)) as z:
+            for tuple_ in ("aarch64-linux", "x86_64-linux"):
+                (d / f"{model}-{tuple_}.so").write_bytes(
+                    z.read(f"binaries/{tuple_}/{model}.so"))
+    flags = ["-std=c11", "-O2", "-Wall", "-Wextra", "-Werror", "-I", str(ROOT / "fmi_headers")]
+    src = str(ROOT / "tests" / "c_master" / "fmi3_master.c")
+    subprocess.run(["cc", *flags, "-o", str(d / "master"), src, "-ldl"], check=True)
+    zigbuild = shutil.which("cargo-zigbuild")
+    if zigbuild is None:
+        pytest.fail("cargo-zigbuild (and its zig) is missing: scripts/build-tools.sh installs it")
+    zig_python = str(Path(zigbuild).parent / "python")
+    subprocess.run([zig_python, "-m", "ziglang", "cc", "-target", "aarch64-linux-gnu.2.17",
+                    *flags, "-o", str(d / "master-aarch64"), src, "-ldl"], check=True)
+    return d
+
+
+SYSROOT = "/usr/aarch64-linux-gnu"
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_aarch64_libraries_need_glibc_2_17_at_most(aarch64, model):
+    versions, needed = glibc_versions(aarch64 / f"{model}-aarch64-linux.so")
+    assert versions and max(versions) <= (2, 17), versions
+    assert set(needed) <= GLIBC_LIBRARIES | {"ld-linux-aarch64.so.1"}, needed
+
+
+@pytest.mark.parametrize("model,sets,stop,steps,outputs,rtol", WINDOWS_AGREEMENT,
+                         ids=["gear-default", "gear-cheap", "gear-cheap-drivetrain", "propeller",
+                              "motor", "shaft"])
+def test_aarch64_under_qemu_gives_the_x86_64_bits(aarch64, model, sets, stop, steps, outputs,
+                                                 rtol):
+    qemu = shutil.which("qemu-aarch64")
+    if qemu is None or not Path(SYSROOT, "lib", "ld-linux-aarch64.so.1").exists():
+        pytest.fail("qemu-user or Debian's libc6-arm64-cross is missing "
+                    "(scripts/build-tools.sh --test installs them)")
+    args = master_args(model, stop, steps, 10, sets, outputs)
+    x86 = run_master([str(aarch64 / "master"), str(aarch64 / f"{model}-x86_64-linux.so"), *args])
+    arm = run_master([qemu, "-L", SYSROOT, str(aarch64 / "master-aarch64"),
+                      str(aarch64 / f"{model}-aarch64-linux.so"), *args])
+    assert x86.shape == arm.shape == (steps // 10 + 1, len(outputs) + 1)
+    assert np.abs(x86[:, 1:]).max() > 0
+    # Pure-Rust libm and uncontracted IEEE arithmetic: the same bits on both architectures.
+    assert x86.tobytes() == arm.tobytes()
 
 
 def assert_same(a, b, names, rtol=0.0):
