@@ -1,6 +1,7 @@
 //! Core-dynamics benchmark: simulated seconds per CPU second and right-hand-side evaluations per
 //! simulated second, for the default case and its harmonic-stiffness variant. Set BENCH_PERIODS
-//! to change the run length (mesh periods).
+//! to change the run length (mesh periods), BENCH_CASE to run only the cases whose label
+//! contains it (e.g. `BENCH_CASE=full` for a profile of the full model).
 
 use beveloid_gear::params::Params;
 use beveloid_gear::params::{SolverMethod, StiffnessModel};
@@ -12,6 +13,11 @@ mod cpu_time;
 use cpu_time::cpu_seconds;
 
 fn bench(label: &str, params: Params, periods: f64) {
+    if let Ok(case) = std::env::var("BENCH_CASE") {
+        if !label.contains(case.as_str()) {
+            return;
+        }
+    }
     let mesh_period = std::f64::consts::TAU / (params.operating.speed * params.pinion.teeth as f64);
     let start = Instant::now();
     let mut sim = Simulation::new(params).expect("valid parameters");

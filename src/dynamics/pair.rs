@@ -7,7 +7,7 @@ use super::{
 };
 use crate::friction::ContactKinematics;
 use crate::geometry::DirectionCosines;
-use crate::mesh::{MeshExcitation, MeshSample, MAX_PAIRS};
+use crate::mesh::{Cell, MeshExcitation, MeshSample, TabulatedMesh, MAX_PAIRS};
 use crate::params::{DriveMode, GearParams, Params};
 use crate::solver::OdeSystem;
 use std::f64::consts::TAU;
@@ -68,6 +68,21 @@ pub struct MeshState {
     pub friction_moment_gear: f64,
     /// Absolute speeds ω_p, ω_g (rad/s).
     pub speeds: [f64; 2],
+}
+
+/// The part of [`MeshState`] the right-hand side reads (everything but the sample and μ_i).
+#[derive(Debug, Clone, Copy)]
+struct MeshCore {
+    phase: f64,
+    delta: f64,
+    delta_rate: f64,
+    deflection: f64,
+    force: f64,
+    contact: i32,
+    friction_force: f64,
+    friction_moment_pinion: f64,
+    friction_moment_gear: f64,
+    speeds: [f64; 2],
 }
 
 fn transverse_pressure_angle(params: &Params, gear: &GearParams) -> f64 {
@@ -239,8 +254,30 @@ impl GearPair {
 
     /// Evaluates the mesh at (t, y): deflection, force, contact and friction.
     pub fn mesh_state(&self, t: f64, y: &State) -> MeshState {
+        let mut mu = [0.0; MAX_PAIRS];
+        let c = self.mesh_core(t, y, &mut mu);
+        MeshState {
+            sample: self.mesh.sample(c.phase),
+            phase: c.phase,
+            delta: c.delta,
+            delta_rate: c.delta_rate,
+            deflection: c.deflection,
+            force: c.force,
+            contact: c.contact,
+            mu,
+            friction_force: c.friction_force,
+            friction_moment_pinion: c.friction_moment_pinion,
+            friction_moment_gear: c.friction_moment_gear,
+            speeds: c.speeds,
+        }
+    }
+
+    /// The mesh at (t, y) as the right-hand side needs it (no copy of the mesh sample): the
+    /// same values as [`GearPair::mesh_state`], μ_i written into `mu`.
+    #[inline]
+    fn mesh_core(&self, t: f64, y: &State, mu: &mut [f64; MAX_PAIRS]) -> MeshCore {
         let (phase, phase_rate) = self.phase(t, y);
-        let sample = self.mesh.sample(phase);
+        let (sample, cell) = self.mesh.scalars(phase);
         let (q, qd) = y.split_at(NDOF);
         let mut vq = 0.0;
         let mut vqd = 0.0;
@@ -265,46 +302,56 @@ impl GearPair {
         };
         let force = sample.stiffness * elastic + damping;
         let speeds = self.speeds(y);
-        let mut state = MeshState {
-            sample,
+        let mut core = MeshCore {
             phase,
             delta,
             delta_rate,
             deflection: elastic,
             force,
             contact,
-            mu: [0.0; MAX_PAIRS],
             friction_force: 0.0,
             friction_moment_pinion: 0.0,
             friction_moment_gear: 0.0,
             speeds,
         };
         if self.friction != FrictionLaw::None {
-            self.add_friction(&mut state);
+            if let (MeshExcitation::Tabulated(table), Some(cell)) = (&self.mesh, cell) {
+                self.add_friction(table, cell, &mut core, mu);
+            }
         }
-        state
+        core
     }
 
     /// Friction of every pair in contact: μ_i from the law, λ_i = sign(V_g − V_p) so that friction
     /// always opposes sliding (it dissipates), forces and moments summed.
-    fn add_friction(&self, s: &mut MeshState) {
+    #[inline]
+    fn add_friction(
+        &self,
+        table: &TabulatedMesh,
+        cell: Cell,
+        s: &mut MeshCore,
+        mu_out: &mut [f64; MAX_PAIRS],
+    ) {
         let [wp, wg] = s.speeds;
-        for i in 0..s.sample.pairs_in_contact {
-            let pair = s.sample.pairs[i];
-            let load = (pair.share * s.force).abs();
+        let force = s.force;
+        let mut i = 0;
+        table.for_each_pair(cell, |_, pair| {
+            let k = i;
+            i += 1;
+            let load = (pair.share * force).abs();
             if load <= 0.0 || pair.length <= 0.0 {
-                continue;
+                return;
             }
-            let contact = ContactKinematics::from_rotation(
+            let (vp, vg) = (wp * pair.rho_pinion, wg * pair.rho_gear);
+            let mu = self.friction.mu(&ContactKinematics::from_rotation(
                 wp,
                 pair.rho_pinion,
                 wg,
                 pair.rho_gear,
                 load / pair.length,
-            );
-            let mu = self.friction.mu(&contact);
-            s.mu[i] = mu;
-            let sliding = contact.rolling_speed_gear - contact.rolling_speed_pinion;
+            ));
+            mu_out[k] = mu;
+            let sliding = vg - vp;
             let lambda = if sliding > 0.0 {
                 1.0
             } else if sliding < 0.0 {
@@ -316,7 +363,7 @@ impl GearPair {
             s.friction_force += f;
             s.friction_moment_pinion += f * pair.rho_pinion;
             s.friction_moment_gear -= f * pair.rho_gear;
-        }
+        });
     }
 
     /// Static equilibrium guess: mesh deflected by F/k̄ beyond the threshold of the loaded flank
@@ -447,7 +494,7 @@ impl OdeSystem<4> for TorsionalPair<'_> {
         full[THETA_G] = y[1];
         full[NDOF + THETA_P] = y[2];
         full[NDOF + THETA_G] = y[3];
-        let m = pair.mesh_state(t, &full);
+        let m = pair.mesh_core(t, &full, &mut [0.0; MAX_PAIRS]);
         let tp = pair.drive_torque(t, &full);
         let torsion = |i: usize, q: f64, qd: f64| {
             -pair.normal[i] * m.force - pair.support_k[i] * q - pair.support_c[i] * qd
@@ -472,7 +519,7 @@ impl OdeSystem<4> for TorsionalPair<'_> {
 
 impl OdeSystem<{ super::NSTATE }> for GearPair {
     fn rhs(&self, t: f64, y: &State, dy: &mut State) {
-        let m = self.mesh_state(t, y);
+        let m = self.mesh_core(t, y, &mut [0.0; MAX_PAIRS]);
         let (q, qd) = y.split_at(NDOF);
         let tp = self.drive_torque(t, y);
         let mut f = [0.0; NDOF];

@@ -1,7 +1,7 @@
 //! Harmonic mesh excitation: k(φ) = k_m(1 − Σ_j k_j cos(2πjφ + φ_j)), e(φ) = e_a sin(2πφ + φ_e),
 //! constant half backlash b₀ (Kahraman & Singh's model).
 
-use super::MeshSample;
+use super::{MeshSample, MeshScalars};
 use std::f64::consts::TAU;
 
 /// Harmonic stiffness and transmission error with a fixed backlash. Built by
@@ -132,16 +132,21 @@ impl HarmonicMesh {
     /// Samples the harmonic mesh at phase φ (mesh cycles).
     #[inline]
     pub fn sample(&self, phase: f64) -> MeshSample {
+        MeshSample::from_scalars(self.scalars(phase))
+    }
+
+    /// The scalars of [`HarmonicMesh::sample`] (the harmonic mesh carries no tooth pairs).
+    #[inline]
+    pub fn scalars(&self, phase: f64) -> MeshScalars {
         let angle = Angle::of_phase(phase);
         let (ste, ste_slope) = self.ste_at(&angle);
-        MeshSample {
+        MeshScalars {
             stiffness: self.stiffness_at(&angle),
             ste,
             ste_slope,
             backlash: self.backlash,
             drive_clearance: self.backlash,
             roughness_ste: 0.0,
-            ..MeshSample::default()
         }
     }
 }

@@ -26,7 +26,7 @@ mod harmonic;
 mod table;
 
 pub use harmonic::HarmonicMesh;
-pub use table::{pair_spec, Evaluation, TabulatedMesh};
+pub use table::{pair_spec, Cell, Evaluation, TabulatedMesh};
 
 /// Largest number of tooth-pair slots carried per sample.
 pub const MAX_PAIRS: usize = crate::stiffness::MAX_PAIRS;
@@ -84,6 +84,72 @@ impl Default for MeshSample {
 }
 
 impl MeshSample {
+    /// The scalar part of the sample (everything but the tooth pairs).
+    #[inline]
+    pub fn scalars(&self) -> MeshScalars {
+        MeshScalars {
+            stiffness: self.stiffness,
+            ste: self.ste,
+            ste_slope: self.ste_slope,
+            backlash: self.backlash,
+            drive_clearance: self.drive_clearance,
+            roughness_ste: self.roughness_ste,
+        }
+    }
+
+    /// A sample with the scalars `s` and no tooth pairs.
+    #[inline]
+    pub fn from_scalars(s: MeshScalars) -> Self {
+        Self {
+            stiffness: s.stiffness,
+            ste: s.ste,
+            ste_slope: s.ste_slope,
+            backlash: s.backlash,
+            drive_clearance: s.drive_clearance,
+            roughness_ste: s.roughness_ste,
+            ..Self::default()
+        }
+    }
+
+    /// Drive threshold δ_d = b_d (m): drive contact for δ > δ_d.
+    #[inline]
+    pub fn drive_threshold(&self) -> f64 {
+        self.scalars().drive_threshold()
+    }
+
+    /// Coast threshold δ_c = −(b_c + e_r) (m): coast contact for δ < δ_c.
+    #[inline]
+    pub fn coast_threshold(&self) -> f64 {
+        self.scalars().coast_threshold()
+    }
+
+    /// Elastic mesh deflection f(δ) (m) that the stiffness multiplies: δ − δ_d above the drive
+    /// threshold, δ − δ_c below the coast threshold, 0 in the dead zone between.
+    #[inline]
+    pub fn deflection(&self, delta: f64) -> f64 {
+        self.scalars().deflection(delta)
+    }
+}
+
+/// The scalar part of a [`MeshSample`]: what the equations of motion need from the mesh at one
+/// phase besides the tooth pairs (a small value, cheap to pass in the right-hand side).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct MeshScalars {
+    /// Mesh stiffness k (N/m).
+    pub stiffness: f64,
+    /// Static transmission error e (m).
+    pub ste: f64,
+    /// de/dφ, slope of the STE per mesh cycle (m).
+    pub ste_slope: f64,
+    /// Coast-side clearance b_c (m).
+    pub backlash: f64,
+    /// Drive-side clearance b_d (m).
+    pub drive_clearance: f64,
+    /// Drive flanks' roughness part e_r of `ste` (m).
+    pub roughness_ste: f64,
+}
+
+impl MeshScalars {
     /// Drive threshold δ_d = b_d (m): drive contact for δ > δ_d.
     #[inline]
     pub fn drive_threshold(&self) -> f64 {
@@ -96,8 +162,7 @@ impl MeshSample {
         -(self.backlash + self.roughness_ste)
     }
 
-    /// Elastic mesh deflection f(δ) (m) that the stiffness multiplies: δ − δ_d above the drive
-    /// threshold, δ − δ_c below the coast threshold, 0 in the dead zone between.
+    /// Elastic mesh deflection f(δ) (m), as [`MeshSample::deflection`].
     #[inline]
     pub fn deflection(&self, delta: f64) -> f64 {
         let (d, c) = (self.drive_threshold(), self.coast_threshold());
@@ -128,6 +193,20 @@ impl MeshExcitation {
         match self {
             MeshExcitation::Harmonic(h) => h.sample(phase),
             MeshExcitation::Tabulated(t) => t.sample(phase),
+        }
+    }
+
+    /// The scalar part of [`MeshExcitation::sample`] at phase φ (the same bits), with the table
+    /// cell of φ for the tooth pairs ([`TabulatedMesh::for_each_pair`]; None for the harmonic
+    /// mesh, which carries no pairs).
+    #[inline]
+    pub fn scalars(&self, phase: f64) -> (MeshScalars, Option<Cell>) {
+        match self {
+            MeshExcitation::Harmonic(h) => (h.scalars(phase), None),
+            MeshExcitation::Tabulated(t) => {
+                let cell = t.cell(phase);
+                (t.scalars(phase, cell), Some(cell))
+            }
         }
     }
 

@@ -15,7 +15,7 @@
 //! that interpolant's derivative, so ė is continuous and consistent with e; the stiffness, the
 //! backlash and the pair data are interpolated linearly.
 
-use super::{HarmonicMesh, MeshSample, PairSample, MAX_PAIRS};
+use super::{HarmonicMesh, MeshSample, MeshScalars, PairSample};
 use crate::geometry::{GearSpec, PairSpec};
 use crate::params::{ContactModel, GearParams, Params, StiffnessModel};
 use crate::stiffness::{MeshCycleTable, StiffnessEvaluation};
@@ -56,6 +56,16 @@ impl Flanks {
 /// Columns of a row: k_n, e_f, b, then (share, s, ρ_p, ρ_g, ℓ) per slot.
 const FIXED: usize = 3;
 const PER_PAIR: usize = 5;
+
+/// A phase's place in the table: the cell (grid interval) `index` and the fraction `t` ∈ [0, 1]
+/// of the way through it (dimensionless).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Cell {
+    /// Grid interval i (the phase lies between grid points i and i + 1).
+    pub index: usize,
+    /// Fraction t of the interval (-).
+    pub t: f64,
+}
 
 /// The tabulated mesh of one parameter set.
 #[derive(Debug, Clone)]
@@ -293,11 +303,32 @@ impl TabulatedMesh {
 
     /// Samples the mesh at phase φ (mesh cycles, any real).
     pub fn sample(&self, phase: f64) -> MeshSample {
-        let (harmonic_ste, harmonic_slope) = self.harmonic.ste(phase);
+        let cell = self.cell(phase);
+        let mut out = MeshSample::from_scalars(self.scalars(phase, cell));
+        self.for_each_pair(cell, |_, pair| {
+            out.pairs[out.pairs_in_contact] = pair;
+            out.pairs_in_contact += 1;
+        });
+        out
+    }
+
+    /// The table cell of phase φ (mesh cycles, any real).
+    #[inline]
+    pub fn cell(&self, phase: f64) -> Cell {
         let f = phase - phase.floor();
         let x = f * self.resolution as f64;
-        let i = (x as usize).min(self.resolution - 1);
-        let t = x - i as f64;
+        let index = (x as usize).min(self.resolution - 1);
+        Cell {
+            index,
+            t: x - index as f64,
+        }
+    }
+
+    /// The scalars of [`TabulatedMesh::sample`] at phase φ in its cell (the same bits).
+    #[inline]
+    pub fn scalars(&self, phase: f64, cell: Cell) -> MeshScalars {
+        let (harmonic_ste, harmonic_slope) = self.harmonic.ste(phase);
+        let Cell { index: i, t } = cell;
         let a = &self.rows[i * self.stride..(i + 1) * self.stride];
         let b = &self.rows[(i + 1) * self.stride..(i + 2) * self.stride];
         let lerp = |q: usize| a[q] + t * (b[q] - a[q]);
@@ -316,7 +347,7 @@ impl TabulatedMesh {
         let ste_slope = ((6.0 * t2 - 6.0 * t) * (e0 - e1)) / h
             + (3.0 * t2 - 4.0 * t + 1.0) * m0
             + (3.0 * t2 - 2.0 * t) * m1;
-        let mut out = MeshSample {
+        MeshScalars {
             stiffness: if self.harmonic_stiffness {
                 self.harmonic.stiffness(phase)
             } else {
@@ -327,23 +358,52 @@ impl TabulatedMesh {
             backlash: lerp(2),
             drive_clearance: self.drive_clearance,
             roughness_ste: ste,
-            pairs: [PairSample::default(); MAX_PAIRS],
-            pairs_in_contact: 0,
-        };
+        }
+    }
+
+    /// Calls `f(slot, pair)` for every tooth pair in contact (share > 0) in the cell, in the
+    /// order of [`TabulatedMesh::sample`]'s pairs (the same bits); `slot` is the pair's column
+    /// in the table (see [`TabulatedMesh::grid_pair`]).
+    #[inline]
+    pub fn for_each_pair(&self, cell: Cell, mut f: impl FnMut(usize, PairSample)) {
+        let Cell { index: i, t } = cell;
+        let a = &self.rows[i * self.stride..(i + 1) * self.stride];
+        let b = &self.rows[(i + 1) * self.stride..(i + 2) * self.stride];
+        let lerp = |q: usize| a[q] + t * (b[q] - a[q]);
         for j in 0..self.slots {
             let q = FIXED + PER_PAIR * j;
             let share = lerp(q);
             if share > 0.0 {
-                out.pairs[out.pairs_in_contact] = PairSample {
-                    share,
-                    position: lerp(q + 1),
-                    rho_pinion: lerp(q + 2),
-                    rho_gear: lerp(q + 3),
-                    length: lerp(q + 4),
-                };
-                out.pairs_in_contact += 1;
+                f(
+                    j,
+                    PairSample {
+                        share,
+                        position: lerp(q + 1),
+                        rho_pinion: lerp(q + 2),
+                        rho_gear: lerp(q + 3),
+                        length: lerp(q + 4),
+                    },
+                );
             }
         }
-        out
+    }
+
+    /// Number of tooth-pair columns (slots) of the table.
+    pub fn slots(&self) -> usize {
+        self.slots
+    }
+
+    /// The tabulated data of pair slot `slot` at grid point `row` (0..=resolution; the last row
+    /// is φ = 1⁻), share 0 where the slot is not in contact.
+    pub fn grid_pair(&self, row: usize, slot: usize) -> PairSample {
+        let q = row * self.stride + FIXED + PER_PAIR * slot;
+        let r = &self.rows[q..q + PER_PAIR];
+        PairSample {
+            share: r[0],
+            position: r[1],
+            rho_pinion: r[2],
+            rho_gear: r[3],
+            length: r[4],
+        }
     }
 }
