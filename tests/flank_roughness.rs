@@ -43,8 +43,12 @@ fn fingerprint(p: Params) -> (u64, usize) {
 /// the previous formulation), in steady drive contact and in an impacting case that reaches the
 /// coast flanks. Re-recorded since with the dead-zone formulation unchanged: when the physics
 /// moved from the platform's C math library to the pure-Rust `libm` (the same bits on every
-/// platform), and when the harmonic STE became one sincos of the reduced phase (last-bit
-/// changes; the impacting case then has 15 instead of 14 coast-contact samples).
+/// platform), when the harmonic STE became one sincos of the reduced phase (last-bit
+/// changes; the impacting case then has 15 instead of 14 coast-contact samples), and when the
+/// right-hand side took the friction law in its tabulated split form (issue 16: μ changes by
+/// at most 6e-8 relative, the friction force by 4e-11 of the mesh force,
+/// `benches/friction_accuracy.rs`; the impacting case, which amplifies last-bit changes, then
+/// has 13 coast-contact samples).
 #[test]
 fn smooth_flanks_are_unchanged_bit_for_bit() {
     let mut steady = Params::default();
@@ -55,8 +59,8 @@ fn smooth_flanks_are_unchanged_bit_for_bit() {
     impacting.operating.load_torque = 62.5;
     let a = fingerprint(steady);
     let b = fingerprint(impacting);
-    assert_eq!(a, (3122786807653798966, 0));
-    assert_eq!(b, (395702240480221316, 15));
+    assert_eq!(a, (3439884230346265521, 0));
+    assert_eq!(b, (9651490962016634859, 13));
 }
 
 /// V·q of the current state: the relative displacement along the mesh normal (m).

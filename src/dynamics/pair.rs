@@ -5,7 +5,7 @@ use super::{
     BodyOutputs, FrictionLaw, Inputs, MeshOutputs, Outputs, State, NDOF, NSTATE, THETA_G, THETA_P,
     TRANSLATIONS,
 };
-use crate::friction::ContactKinematics;
+use crate::friction::{ContactKinematics, ContactTerms, XuKahraman};
 use crate::geometry::DirectionCosines;
 use crate::mesh::{Cell, MeshExcitation, MeshSample, TabulatedMesh, MAX_PAIRS};
 use crate::params::{DriveMode, GearParams, Params};
@@ -38,6 +38,50 @@ pub struct GearPair {
     rigid_mode: (f64, f64),
     /// 1 / (u_p² J_p + u_g² J_g), the inverse modal inertia of the rigid-body mode.
     rigid_mode_inv_mass: f64,
+    /// The friction law's load- and speed-independent terms per mesh-table point and pair slot.
+    friction_table: Option<FrictionTable>,
+}
+
+/// [`ContactTerms`] of every grid point and pair slot of a tabulated mesh, for the law they were
+/// computed with (another law in [`GearPair::friction`] is evaluated directly).
+#[derive(Debug, Clone)]
+struct FrictionTable {
+    law: XuKahraman,
+    slots: usize,
+    /// (resolution + 1) rows of `slots` terms, as the mesh table's rows.
+    terms: Vec<ContactTerms>,
+}
+
+impl FrictionTable {
+    fn new(mesh: &MeshExcitation, friction: &FrictionLaw) -> Option<Self> {
+        let (MeshExcitation::Tabulated(table), FrictionLaw::XuKahraman(law)) = (mesh, friction)
+        else {
+            return None;
+        };
+        let slots = table.slots();
+        let terms = (0..=table.resolution())
+            .flat_map(|row| (0..slots).map(move |slot| table.grid_pair(row, slot)))
+            .map(|p| {
+                if p.share > 0.0 && p.length > 0.0 {
+                    law.contact_terms(p.share / p.length, p.rho_pinion, p.rho_gear)
+                } else {
+                    ContactTerms::NONE
+                }
+            })
+            .collect();
+        Some(Self {
+            law: law.clone(),
+            slots,
+            terms,
+        })
+    }
+
+    /// The terms of pair slot `slot` in `cell`, interpolated linearly like the mesh table.
+    #[inline]
+    fn at(&self, cell: Cell, slot: usize) -> ContactTerms {
+        let a = cell.index * self.slots + slot;
+        ContactTerms::lerp(&self.terms[a], &self.terms[a + self.slots], cell.t)
+    }
 }
 
 /// The mesh at one instant: sample, deflection, force and friction.
@@ -167,6 +211,7 @@ impl GearPair {
         let m_eq = 1.0 / (arm_p * arm_p / p.inertia + arm_g * arm_g / g.inertia);
         let mesh_damping = 2.0 * params.mesh.damping_ratio * (mesh.mean_stiffness() * m_eq).sqrt();
         Self {
+            friction_table: FrictionTable::new(&mesh, &friction),
             mesh,
             friction,
             inputs: Inputs {
@@ -190,6 +235,14 @@ impl GearPair {
             rigid_mode_inv_mass: 1.0
                 / (normal[THETA_G].powi(2) * p.inertia + normal[THETA_P].powi(2) * g.inertia),
         }
+    }
+
+    /// The same pair with the friction law evaluated in full at every contact (the reference
+    /// for the tabulated split form the right-hand side uses by default, see
+    /// [`crate::friction::XuKahraman::mu_split`]).
+    pub fn with_exact_friction(mut self) -> Self {
+        self.friction_table = None;
+        self
     }
 
     /// Mesh damping coefficient c_m (N·s/m).
@@ -334,8 +387,16 @@ impl GearPair {
     ) {
         let [wp, wg] = s.speeds;
         let force = s.force;
+        // The split form of the law (tabulated contact terms, shared force terms) where the
+        // table belongs to the law in use.
+        let split = match (&self.friction, &self.friction_table) {
+            (FrictionLaw::XuKahraman(law), Some(tab)) if force != 0.0 && tab.law == *law => {
+                Some((law, tab, law.force_terms(force)))
+            }
+            _ => None,
+        };
         let mut i = 0;
-        table.for_each_pair(cell, |_, pair| {
+        table.for_each_pair(cell, |slot, pair| {
             let k = i;
             i += 1;
             let load = (pair.share * force).abs();
@@ -343,13 +404,19 @@ impl GearPair {
                 return;
             }
             let (vp, vg) = (wp * pair.rho_pinion, wg * pair.rho_gear);
-            let mu = self.friction.mu(&ContactKinematics::from_rotation(
-                wp,
-                pair.rho_pinion,
-                wg,
-                pair.rho_gear,
-                load / pair.length,
-            ));
+            let fast = split
+                .as_ref()
+                .and_then(|(law, tab, f)| law.mu_split(tab.at(cell, slot), f, vp, vg));
+            let mu = match fast {
+                Some(mu) => mu,
+                None => self.friction.mu(&ContactKinematics::from_rotation(
+                    wp,
+                    pair.rho_pinion,
+                    wg,
+                    pair.rho_gear,
+                    load / pair.length,
+                )),
+            };
             mu_out[k] = mu;
             let sliding = vg - vp;
             let lambda = if sliding > 0.0 {

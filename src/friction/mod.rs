@@ -132,7 +132,7 @@ impl ContactKinematics {
 
 /// The Xu & Kahraman friction law with its constants precomputed; cheap and allocation-free to
 /// evaluate in the ODE right-hand side.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct XuKahraman {
     /// b1 + b9·exp(S[µm]) + b7·ln(ν0[cP]).
     ln_constant: f64,
@@ -145,6 +145,114 @@ pub struct XuKahraman {
     e_star: f64,
     mu_max: f64,
     validity: ValidityBox,
+    /// e^y for y = −x of the pressure–viscosity term over the x the validity box admits.
+    neg_exp: ExpTable,
+    /// e^y for y = ln μ over the 40 units of ln μ below ln μ_max (smaller μ from libm).
+    mu_exp: ExpTable,
+    /// ln μ_max, above which μ = μ_max without evaluating e^(ln μ).
+    ln_mu_max: f64,
+}
+
+/// e^x on a bounded interval as e^{x_m}·e^d: e^{x_m} tabulated (libm) at the midpoints x_m of
+/// cells of width 1/32, e^d (|d| ≤ 1/64) by its Taylor series to d⁷ (truncation below 1e-19
+/// relative: the result is libm's to a few ulp). Outside the interval, or when it would need
+/// more than [`ExpTable::MAX_CELLS`] cells (then the table is empty), libm is called.
+#[derive(Debug, Clone, PartialEq)]
+struct ExpTable {
+    lo: f64,
+    midpoints: Vec<f64>,
+}
+
+impl ExpTable {
+    const CELLS_PER_UNIT: f64 = 32.0;
+    const MAX_CELLS: f64 = 32768.0;
+
+    /// The table on [lo, hi] (dimensionless, lo ≤ hi).
+    fn new(lo: f64, hi: f64) -> Self {
+        let cells = ((hi - lo) * Self::CELLS_PER_UNIT).ceil() + 1.0;
+        if !(cells.is_finite() && cells <= Self::MAX_CELLS) {
+            return Self {
+                lo,
+                midpoints: Vec::new(),
+            };
+        }
+        let h = 1.0 / Self::CELLS_PER_UNIT;
+        let midpoints = (0..cells as usize)
+            .map(|m| libm::exp(lo + (m as f64 + 0.5) * h))
+            .collect();
+        Self { lo, midpoints }
+    }
+
+    /// e^x (dimensionless).
+    #[inline]
+    fn eval(&self, x: f64) -> f64 {
+        let n = self.midpoints.len();
+        let u = (x - self.lo) * Self::CELLS_PER_UNIT;
+        if !(u >= 0.0 && u < n as f64) {
+            return libm::exp(x);
+        }
+        let m = u as usize;
+        let d = x - (self.lo + (m as f64 + 0.5) / Self::CELLS_PER_UNIT);
+        let (d2, d4) = (d * d, (d * d) * (d * d));
+        // 1 + d + d²/2 + ... + d⁷/5040, grouped for a short dependency chain.
+        let p = ((1.0 + d) + d2 * (0.5 + d * (1.0 / 6.0)))
+            + d4 * ((1.0 / 24.0 + d * (1.0 / 120.0)) + d2 * (1.0 / 720.0 + d * (1.0 / 5040.0)));
+        self.midpoints[m] * p
+    }
+}
+
+/// The load- and speed-independent part of the regression for one tooth-pair contact, to be
+/// tabulated over the mesh cycle ([`XuKahraman::contact_terms`]). NaN fields mark a contact
+/// outside the split form (no load share, no contact length, R ≤ 0).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactTerms {
+    /// q = sqrt(a E*/(π R)), a = w/|F_m| the contact's load per length per newton of mesh force
+    /// (1/m): the Hertz pressure is P_h = sqrt(|F_m|)·q (Pa/N^½).
+    pub pressure_factor: f64,
+    /// b2·ln(q·1e-9) + b8·ln(R) with R clamped to the validity box (the regression's units:
+    /// GPa, m).
+    pub ln_geometry: f64,
+}
+
+impl ContactTerms {
+    /// Outside the split form: the caller evaluates [`XuKahraman::mu`] instead.
+    pub const NONE: ContactTerms = ContactTerms {
+        pressure_factor: f64::NAN,
+        ln_geometry: f64::NAN,
+    };
+
+    /// Linear interpolation a + t(b − a) of both terms (t dimensionless).
+    #[inline]
+    pub fn lerp(a: &ContactTerms, b: &ContactTerms, t: f64) -> ContactTerms {
+        ContactTerms {
+            pressure_factor: a.pressure_factor + t * (b.pressure_factor - a.pressure_factor),
+            ln_geometry: a.ln_geometry + t * (b.ln_geometry - a.ln_geometry),
+        }
+    }
+}
+
+/// The mesh-force part of the regression shared by every pair of one evaluation
+/// ([`XuKahraman::force_terms`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ForceTerms {
+    /// sqrt(|F_m|) (N^½).
+    pub sqrt_force: f64,
+    /// (b2/2)·ln|F_m| (ln N).
+    pub ln_force: f64,
+}
+
+/// Two laws are equal when their constants are: the e^{−x} table is a function of them, so it is
+/// not compared (which keeps the comparison cheap enough for the right-hand side).
+impl PartialEq for XuKahraman {
+    fn eq(&self, other: &Self) -> bool {
+        self.ln_constant == other.ln_constant
+            && self.roughness_term == other.roughness_term
+            && self.log10_viscosity == other.log10_viscosity
+            && self.e_star_over_pi == other.e_star_over_pi
+            && self.e_star == other.e_star
+            && self.mu_max == other.mu_max
+            && self.validity == other.validity
+    }
 }
 
 fn invalid(name: &str, value: f64, allowed: &str) -> String {
@@ -185,14 +293,21 @@ impl XuKahraman {
             + (1.0 - spec.poisson_ratio_gear.powi(2)) / spec.young_modulus_gear;
         let e_star = 1.0 / compliance;
         let roughness_term = b[8] * libm::exp(s * 1e6);
+        let log10_viscosity = libm::log10(nu0_cp);
+        // x = |SR|·P_h·log10(ν0) within the box: between 0 and SR_max·P_max·log10(ν0).
+        let x_end =
+            spec.validity.slide_to_roll_max * spec.validity.pressure_max * 1e-9 * log10_viscosity;
         Ok(Self {
             ln_constant: b[0] + roughness_term + b[6] * libm::log(nu0_cp),
             roughness_term,
-            log10_viscosity: libm::log10(nu0_cp),
+            log10_viscosity,
             e_star_over_pi: e_star / std::f64::consts::PI,
             e_star,
             mu_max,
             validity: spec.validity,
+            neg_exp: ExpTable::new(-x_end.max(0.0), -x_end.min(0.0)),
+            mu_exp: ExpTable::new(libm::log(mu_max) - 40.0, libm::log(mu_max)),
+            ln_mu_max: libm::log(mu_max),
         })
     }
 
@@ -239,6 +354,76 @@ impl XuKahraman {
             Some(ln_mu) => libm::exp(ln_mu).min(self.mu_max),
             None => 0.0,
         }
+    }
+
+    /// The load- and speed-independent terms of a contact with load share per contact length
+    /// a = share/ℓ (1/m) and involute radii of curvature ρ_p, ρ_g (m), for tabulation over the
+    /// mesh cycle; [`ContactTerms::NONE`] where the split form does not apply (a ≤ 0, R ≤ 0).
+    pub fn contact_terms(&self, share_per_length: f64, rho_p: f64, rho_g: f64) -> ContactTerms {
+        let r = ContactKinematics::from_rotation(0.0, rho_p, 0.0, rho_g, 0.0).effective_radius();
+        if !(share_per_length > 0.0 && share_per_length.is_finite() && r > 0.0) {
+            return ContactTerms::NONE;
+        }
+        let b = XU_KAHRAMAN_B;
+        let q = (share_per_length * self.e_star_over_pi / r).sqrt();
+        let r_clamped = r.clamp(self.validity.radius_min, self.validity.radius_max);
+        ContactTerms {
+            pressure_factor: q,
+            ln_geometry: b[1] * libm::log(q * 1e-9) + b[7] * libm::log(r_clamped),
+        }
+    }
+
+    /// The mesh-force terms of one evaluation for |F_m| > 0 (N).
+    #[inline]
+    pub fn force_terms(&self, force: f64) -> ForceTerms {
+        let f = force.abs();
+        ForceTerms {
+            sqrt_force: f.sqrt(),
+            ln_force: 0.5 * XU_KAHRAMAN_B[1] * libm::log(f),
+        }
+    }
+
+    /// μ (dimensionless, in [0, μ_max]) of a contact from its tabulated terms, the mesh-force
+    /// terms and the rolling speeds V_p, V_g (m/s): the regression of [`XuKahraman::mu`] with
+    /// ln P_h = ½ln|F_m| + ln q, and ln R from the table. None where an input of the regression
+    /// would be clamped by the validity box or the terms are [`ContactTerms::NONE`]: the caller
+    /// evaluates [`XuKahraman::mu`] there.
+    #[inline]
+    pub fn mu_split(
+        &self,
+        c: ContactTerms,
+        f: &ForceTerms,
+        rolling_speed_pinion: f64,
+        rolling_speed_gear: f64,
+    ) -> Option<f64> {
+        let v = &self.validity;
+        let ph = f.sqrt_force * c.pressure_factor;
+        if !(ph > 0.0 && ph >= v.pressure_min && ph <= v.pressure_max) || c.ln_geometry.is_nan() {
+            return None;
+        }
+        let slide = rolling_speed_pinion - rolling_speed_gear;
+        if slide == 0.0 {
+            return Some(0.0);
+        }
+        let ve = 0.5 * (rolling_speed_pinion + rolling_speed_gear);
+        let sr = (slide / ve).abs();
+        let ve = ve.abs();
+        if !(sr <= v.slide_to_roll_max
+            && ve >= v.entrainment_speed_min
+            && ve <= v.entrainment_speed_max)
+        {
+            return None;
+        }
+        let b = XU_KAHRAMAN_B;
+        let x = sr * (ph * 1e-9) * self.log10_viscosity;
+        let ln_mu = (self.ln_constant + c.ln_geometry + f.ln_force)
+            + (b[2] * libm::log(sr) + b[5] * libm::log(ve))
+            + (b[3] * x + b[4] * self.neg_exp.eval(-x));
+        // Beyond ln μ_max (with a margin far above the table's error) μ is at the bound.
+        if ln_mu > self.ln_mu_max + 1e-12 {
+            return Some(self.mu_max);
+        }
+        Some(self.mu_exp.eval(ln_mu).min(self.mu_max))
     }
 
     /// The composite roughness S* (m) at and above which the regression reaches the bound μ_max

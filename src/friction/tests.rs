@@ -287,3 +287,74 @@ fn roughness_saturation_is_where_the_regression_meets_the_bound() {
     let tight = XuKahraman::new(&spec).unwrap();
     assert_eq!(tight.saturating_roughness(ph, sr, ve, r), Some(0.0));
 }
+
+/// The split form (tabulated contact terms, shared force terms) is the regression of `mu` at
+/// round-off: over a grid of loads, radii and rolling speeds inside the validity box the two
+/// agree to 1e-13 relative; where an input would be clamped the split form declines (None).
+#[test]
+fn split_form_equals_the_law_inside_the_box() {
+    for s_um in [0.0, 0.2, 1.4, 2.0] {
+        let k = law(s_um * UM);
+        let (mut compared, mut declined) = (0, 0);
+        for force in [10.0, 1e3, 3e4, 1e5] {
+            let f = k.force_terms(force);
+            for share in [0.05, 0.5, 1.0] {
+                for length in [5e-3, 3e-2] {
+                    for (rho_p, rho_g) in [(4e-3, 30e-3), (12e-3, 14e-3), (0.5e-3, 20e-3)] {
+                        let c = k.contact_terms(share / length, rho_p, rho_g);
+                        for (wp, wg) in [(262.0, 167.0), (262.0, 220.0), (5.0, 3.0), (262.0, 0.0)] {
+                            let w = share * force / length;
+                            let kin = ContactKinematics::from_rotation(wp, rho_p, wg, rho_g, w);
+                            let exact = k.mu(&kin);
+                            let (vp, vg) = (kin.rolling_speed_pinion, kin.rolling_speed_gear);
+                            match k.mu_split(c, &f, vp, vg) {
+                                Some(mu) => {
+                                    compared += 1;
+                                    assert!(
+                                        (mu - exact).abs() <= 1e-13 * exact,
+                                        "{mu} vs {exact} at {kin:?}"
+                                    );
+                                }
+                                None => declined += 1,
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        assert!(compared > 100 && declined > 10, "{compared} {declined}");
+    }
+    // No share, no length or a contact at a base circle: no terms, the law decides.
+    let k = law(0.3 * UM);
+    for c in [
+        k.contact_terms(0.0, 0.01, 0.02),
+        k.contact_terms(10.0, 0.0, 0.02),
+        k.contact_terms(f64::INFINITY, 0.01, 0.02),
+    ] {
+        assert_eq!(c.pressure_factor.to_bits(), f64::NAN.to_bits());
+        assert_eq!(k.mu_split(c, &k.force_terms(1e3), 2.0, 1.0), None);
+    }
+    // At the pitch point the split form gives the law's 0.
+    let c = k.contact_terms(20.0, 0.02, 0.03125);
+    assert_eq!(k.mu_split(c, &k.force_terms(1e3), 5.0, 5.0), Some(0.0));
+}
+
+/// The tabulated e^x agrees with libm's to a few ulp inside its interval (and the part of a cell
+/// beyond its end) and is libm's outside.
+#[test]
+fn exp_table_is_libm_to_a_few_ulp() {
+    let t = ExpTable::new(-7.0, 2.0);
+    let mut worst = 0.0f64;
+    for i in 0..=200_000 {
+        let x = -7.5 + 10.0 * i as f64 / 200_000.0;
+        let (a, b) = (t.eval(x), libm::exp(x));
+        worst = worst.max((a - b).abs() / b);
+        if !(-7.0..2.1).contains(&x) {
+            assert_eq!(a, b, "{x}");
+        }
+    }
+    assert!(worst <= 4.0 * f64::EPSILON, "{worst:e}");
+    // An interval too wide for a table falls back to libm everywhere.
+    let wide = ExpTable::new(-1e9, 1e9);
+    assert_eq!(wide.eval(0.3), libm::exp(0.3));
+}
