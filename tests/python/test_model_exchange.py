@@ -7,7 +7,8 @@ the same FMU's Co-Simulation (its own adaptive solver) — run by scripts/test-f
   tolerances asked;
 - the Kahraman-Singh setting (torsional only): without impacts ME agrees with CS; with impacts
   (light load, lightly damped) the event indicators let CVode locate every contact change, so ME
-  reproduces the impact sequence of CS (same count, same instants) and the motion;
+  reproduces the impact sequence of CS (same count, same instants) and the motion, through
+  FMI 2.0 and FMI 3.0 (out/fmi3);
 - the drivetrain FMUs: shaft (exact CS step) and propeller agree to round-off level, the motor
   within its CS sub-step discretization.
 """
@@ -23,25 +24,26 @@ from fmpy.validation import validate_fmu
 
 ROOT = Path(__file__).resolve().parents[2]
 FMU_DIR = Path(os.environ.get("BEVELOID_FMU_DIR", ROOT / "out"))
+FMU3_DIR = Path(os.environ.get("BEVELOID_FMU3_DIR", FMU_DIR / "fmi3"))
 GEAR = FMU_DIR / "beveloid_gear.fmu"
 STATES = {"beveloid_gear": 16, "drive_motor": 2, "flexible_shaft": 2, "marine_propeller": 0}
 INDICATORS = {"beveloid_gear": 2, "drive_motor": 2, "flexible_shaft": 0, "marine_propeller": 0}
 CHEAP = {"mesh.stiffness_model": 2, "model.roughness": False, "model.friction": False}
 
 
-def path(stem):
-    p = FMU_DIR / f"{stem}.fmu"
+def path(stem, version=2):
+    p = (FMU_DIR if version == 2 else FMU3_DIR) / f"{stem}.fmu"
     if not p.exists():
         pytest.fail(f"{p} is missing: run scripts/build-fmu.sh (or scripts/test-fmu.sh)")
     return str(p)
 
 
-def both(stem, stop, interval, names, start_values, rtol_me, cs_extra=None):
-    """The same experiment through Co-Simulation and Model Exchange (CVode)."""
-    cs = simulate_fmu(path(stem), fmi_type="CoSimulation", stop_time=stop,
+def both(stem, stop, interval, names, start_values, rtol_me, cs_extra=None, version=2):
+    """The same experiment through Co-Simulation and Model Exchange (CVode), FMI 2.0 or 3.0."""
+    cs = simulate_fmu(path(stem, version), fmi_type="CoSimulation", stop_time=stop,
                       output_interval=interval, output=names,
                       start_values={**start_values, **(cs_extra or {})})
-    me = simulate_fmu(path(stem), fmi_type="ModelExchange", solver="CVode", stop_time=stop,
+    me = simulate_fmu(path(stem, version), fmi_type="ModelExchange", solver="CVode", stop_time=stop,
                       output_interval=interval, output=names, start_values=start_values,
                       relative_tolerance=rtol_me, record_events=True)
     return cs, me
@@ -135,18 +137,20 @@ def contact_changes(result):
     return result["time"][k], c[k]
 
 
-def test_event_indicators_let_model_exchange_reproduce_the_impact_sequence():
+@pytest.mark.parametrize("version", [2, 3])
+def test_event_indicators_let_model_exchange_reproduce_the_impact_sequence(version):
     sets, period = kahraman_singh(dict(zeta=0.05, k1=0.2, omega=0.8, f_mean=0.1, f_alt=0.1))
     interval = period / 64
     cs, me = both("beveloid_gear", 60 * period, interval, ["mesh.dte", "mesh.contact"], sets,
-                  rtol_me=1e-9, cs_extra=TIGHT)
+                  rtol_me=1e-9, cs_extra=TIGHT, version=version)
     cs_times, cs_states = contact_changes(cs)
     assert len(cs_times) > 50, "the teeth separate and impact, many times"
     # fmpy records a row before and after each event: one event per located contact change.
     events = len(me) - len(np.unique(me["time"]))
     rows = at_output_times(me, cs["time"])
     me_times, me_states = contact_changes(rows)
-    print(f"{len(cs_times)} contact changes in CS, {events} state events located by CVode")
+    print(f"FMI {version}.0: {len(cs_times)} contact changes in CS, {events} state events "
+          "located by CVode")
     assert events == len(cs_times)
     assert np.array_equal(me_states, cs_states)
     assert np.max(np.abs(me_times - cs_times)) <= interval * (1 + 1e-9)
