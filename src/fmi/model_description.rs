@@ -277,7 +277,9 @@ fn write_document<M: FmuModel>(
     Ok(())
 }
 
-fn write_units(w: &mut Writer<Vec<u8>>, units: &[Unit]) -> io::Result<()> {
+/// `<UnitDefinitions>`: each unit with its SI base-unit exponents and display units (the same
+/// element in FMI 2.0 and 3.0).
+pub(crate) fn write_units(w: &mut Writer<Vec<u8>>, units: &[Unit]) -> io::Result<()> {
     const BASE: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
     w.create_element("UnitDefinitions")
         .write_inner_content(|w| {

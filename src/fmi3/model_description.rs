@@ -18,8 +18,8 @@
 use super::instance::time_vr;
 use crate::fmi::logger::CATEGORIES;
 use crate::fmi::model_description::{
-    causality, format_real, start_value, variability, xml_date_time, AUTHOR, COPYRIGHT, LICENSE,
-    VERSION,
+    causality, format_real, start_value, variability, write_units, xml_date_time, AUTHOR,
+    COPYRIGHT, LICENSE, VERSION,
 };
 use crate::fmi::variables::{Access, Causality, Depends, Unit, VarType, Variable};
 use crate::fmi::FmuModel;
@@ -163,41 +163,6 @@ fn write_document<M: FmuModel>(w: &mut Writer<Vec<u8>>, generated: Option<&str>)
                     Ok(())
                 })?;
             write_structure(w, vars)
-        })?;
-    Ok(())
-}
-
-fn write_units(w: &mut Writer<Vec<u8>>, units: &[Unit]) -> io::Result<()> {
-    const BASE: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
-    w.create_element("UnitDefinitions")
-        .write_inner_content(|w| {
-            for &unit in units {
-                w.create_element("Unit")
-                    .with_attribute(("name", unit.name()))
-                    .write_inner_content(|w| {
-                        let exps: Vec<(&str, String)> = BASE
-                            .iter()
-                            .zip(unit.base_exponents())
-                            .filter(|(_, e)| *e != 0)
-                            .map(|(b, e)| (*b, e.to_string()))
-                            .collect();
-                        w.create_element("BaseUnit")
-                            .with_attributes(exps.iter().map(|(b, e)| (*b, e.as_str())))
-                            .write_empty()?;
-                        for d in unit.display_units() {
-                            let mut el = w
-                                .create_element("DisplayUnit")
-                                .with_attribute(("name", d.name))
-                                .with_attribute(("factor", format_real(d.factor).as_str()));
-                            if d.offset != 0.0 {
-                                el = el.with_attribute(("offset", format_real(d.offset).as_str()));
-                            }
-                            el.write_empty()?;
-                        }
-                        Ok(())
-                    })?;
-            }
-            Ok(())
         })?;
     Ok(())
 }
