@@ -19,13 +19,21 @@ from .results import load_result
 PACKAGE_PARENT = Path(__file__).resolve().parents[1]
 
 
-def run_libcosim(ssp: Path, chain: Chain, record=None, runup=None, initial=None) -> dict:
+def run_libcosim(ssp: Path, chain: Chain, record=None, runup=None, initial=None,
+                 runup_calls="direct") -> dict:
     """Runs the .ssp on libcosim's fixed-step (Jacobi) master with step ``chain.step`` until
     ``chain.stop``. ``initial`` ({(component, variable): value}) are start values set over the
     SSP's parameter bindings. ``runup(t) -> (setpoint rad/s, ship speed m/s)``, if given, is
     applied with an override manipulator every ``runup.every`` seconds. Returns the recorded
     series (key "component.variable", plus "time") and timing: wall seconds, libcosim's real-time
-    factor."""
+    factor.
+
+    ``runup_calls``: how the override values are handed to libcosim. ``"direct"`` calls
+    ``cosim_manipulator_slave_set_real`` through a ctypes function object and arrays built once;
+    ``"libcosimpy"`` through ``CosimManipulator.slave_real_values``, which builds new ctypes
+    array types and re-wraps the C function on every call (in the run-up, 50 us steps with both
+    values set every step, that costs about 17 us of CPU per step more). Both hand libcosim the
+    same values at the same steps, so the results are the same bits."""
     from libcosimpy.CosimEnums import CosimVariableType
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
@@ -74,16 +82,29 @@ def run_libcosim(ssp: Path, chain: Chain, record=None, runup=None, initial=None)
             raise RuntimeError(f"libcosim step failed: {execution.status().error_code}")
     else:
         every = max(1, int(round(runup.every / chain.step)))
+        motor, propeller = index["motor"], index["propeller"]
+        setpoint_ref = refs[("motor", "speed.setpoint")]
+        ship_ref = refs[("propeller", "ship.speed")]
+        if runup_calls == "direct":
+            set_setpoint = _real_setter(manipulator, motor, setpoint_ref)
+            set_ship = _real_setter(manipulator, propeller, ship_ref)
+        elif runup_calls == "libcosimpy":
+            def set_setpoint(x):
+                return manipulator.slave_real_values(motor, [setpoint_ref], [x])
+
+            def set_ship(x):
+                return manipulator.slave_real_values(propeller, [ship_ref], [x])
+        else:
+            raise ValueError(f"runup_calls: {runup_calls!r}")
+        step = execution.step
         done = 0
         while done < n:
             t = done * chain.step
             setpoint, ship = runup(t)
-            manipulator.slave_real_values(index["motor"], [refs[("motor", "speed.setpoint")]],
-                                          [setpoint])
-            manipulator.slave_real_values(index["propeller"], [refs[("propeller", "ship.speed")]],
-                                          [ship])
+            if not (set_setpoint(setpoint) and set_ship(ship)):
+                raise RuntimeError(f"libcosim refused an override at t = {t}")
             k = min(every, n - done)
-            if not execution.step(k):
+            if not step(k):
                 raise RuntimeError(f"libcosim step failed at t = {t}")
             done += k
     wall = time.perf_counter() - t1
@@ -111,6 +132,29 @@ def run_libcosim(ssp: Path, chain: Chain, record=None, runup=None, initial=None)
         "steps": n,
     }
     return result
+
+
+def _real_setter(manipulator, slave: int, ref: int):
+    """A function x -> bool that overrides one real variable of ``slave`` with x through
+    ``manipulator`` (libcosim's ``cosim_manipulator_slave_set_real``), with the C function
+    object and its arrays built once. A function object of its own (``lib[name]`` is not the
+    cached attribute that libcosimpy re-types on every call)."""
+    from ctypes import POINTER, c_double, c_int, c_size_t, c_uint32
+
+    from libcosimpy._internal import libcosimc
+
+    ptr = manipulator.ptr()
+    func = libcosimc()["cosim_manipulator_slave_set_real"]
+    func.restype = c_int
+    func.argtypes = [type(ptr), c_int, POINTER(c_uint32), c_size_t, POINTER(c_double)]
+    refs = (c_uint32 * 1)(ref)
+    value = (c_double * 1)()
+
+    def set_value(x: float) -> bool:
+        value[0] = x
+        return func(ptr, slave, refs, 1, value) == 0
+
+    return set_value
 
 
 def initial_values(chain: Chain, setpoint: bool, full_gear: bool) -> dict:

@@ -10,6 +10,8 @@
   T_motor = Q(omega_g) N_p/N_g) within 1 %; the fmpy Jacobi loop reproduces libcosim's
   fixed-step run; Gauss-Seidel differs only in the transient; halving the communication step
   changes the steady state by < 0.05 %; the same with the flexible shaft in the chain;
+- the run-up's overrides handed to libcosim directly through ctypes give the same bits as
+  through libcosimpy's wrappers;
 - scripts/run-up.py writes its figure.
 """
 
@@ -334,6 +336,42 @@ def test_run_up_script_writes_the_figure(tmp_path):
     summary = json.loads(proc.stdout.strip().splitlines()[-1])
     assert png.stat().st_size > 20_000
     assert abs(summary["final_pinion_rpm"] / 3500.0 - 1) < 0.01, summary
+
+
+class _Ramp:
+    """Set-point 2500 -> 2600 rpm over 0.1 s from t = 0.02 s, ship speed along (10 -> 10.4
+    m/s), set every ``every`` seconds: the interface ``run_libcosim(runup=...)`` takes."""
+
+    def __init__(self, every):
+        self.every = every
+
+    def __call__(self, t):
+        x = min(max((t - 0.02) / 0.1, 0.0), 1.0)
+        return (2500.0 + 100.0 * x) * ch.RPM, 10.0 + 0.4 * x
+
+
+@pytest.mark.parametrize("every", [1e-4, 5e-4])
+def test_run_up_overrides_direct_equal_libcosimpy(every, tmp_path):
+    """The run-up's set-point and ship speed handed to libcosim's override manipulator through
+    ctypes objects built once (``runup_calls="direct"``, the default) give the same bits as
+    through libcosimpy's ``slave_real_values`` (rebuilt every call): 1500 steps of a ramp,
+    set every step and every 5th, every recorded signal equal."""
+    c = ch.Chain(step=1e-4, stop=0.15)
+    ssp = ch.write_ssp(c, tmp_path / "ramp.ssp")
+    record = c.record() + [("motor", "speed.setpoint"), ("propeller", "ship.speed")]
+    runs = {how: ch.run_libcosim(ssp, c, record=record, runup=_Ramp(every), runup_calls=how)
+            for how in ("direct", "libcosimpy")}
+    a, b = runs["direct"], runs["libcosimpy"]
+    assert a.keys() == b.keys()
+    for key in a:
+        if key != "timing":
+            assert np.array_equal(a[key], b[key]), key
+    # The ramp did reach the chain: the set-point ends at 2600 rpm, the pinion follows.
+    assert a["motor.speed.setpoint"][-1] == pytest.approx(2600 * ch.RPM, rel=1e-12)
+    assert a["propeller.ship.speed"][-1] == pytest.approx(10.4, rel=1e-12)
+    assert a["gear.pinion.speed"][-1] > 2550 * ch.RPM
+    with pytest.raises(ValueError):
+        ch.run_libcosim(ssp, c, runup=_Ramp(every), runup_calls="other")
 
 
 @pytest.mark.parametrize("order", ["libcosim", "fmpy"])
