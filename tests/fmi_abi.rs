@@ -391,11 +391,9 @@ fn logger_honours_logging_on_and_categories() {
 
     let loud = fmu.instance("loud", true);
     assert_eq!(loud.enter(), OK);
-    assert!(loud
-        .log
-        .messages()
-        .iter()
-        .any(|m| m.category == "logAll" && m.text.contains("fmi2EnterInitializationMode")));
+    assert!(loud.log.messages().iter().any(|m| m.category == "logAll"
+        && m.status == OK
+        && m.text == "fmi2EnterInitializationMode called in state instantiated"));
     assert_eq!(loud.set_real("drive.torque", f64::NAN), ERROR);
     assert!(loud.logged(&["fmi2SetReal: drive.torque = NaN: must be finite"]));
 }

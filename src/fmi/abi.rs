@@ -49,8 +49,7 @@ pub(super) unsafe fn call<M: FmuModel>(
     let ptr = c as *mut Instance<M>;
     let result = catch_unwind(AssertUnwindSafe(|| {
         let inst = &mut *ptr;
-        inst.logger
-            .trace(|| format!("{function} called in state {}", inst.mode().name()));
+        inst.logger.trace_call(function, inst.mode().name());
         inst.check_mode(allowed)?;
         body(inst)
     }));

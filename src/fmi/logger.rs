@@ -7,7 +7,7 @@
 
 use super::status::Status;
 use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment};
-use std::ffi::{c_char, c_int, c_void, CString};
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
 
 /// FMI 3.0's `fmi3LogMessageCallback` (environment, status, category, message), spelled out
 /// so that this layer does not name the FMI 3.0 one (the same type as
@@ -82,7 +82,22 @@ impl Category {
     pub fn name(self) -> &'static str {
         CATEGORIES[self as usize].1
     }
+
+    /// The XML name as a C string (passed to the logger callback without an allocation).
+    pub fn c_name(self) -> &'static CStr {
+        match self {
+            Category::Events => c"logEvents",
+            Category::StatusWarning => c"logStatusWarning",
+            Category::StatusDiscard => c"logStatusDiscard",
+            Category::StatusError => c"logStatusError",
+            Category::StatusFatal => c"logStatusFatal",
+            Category::All => c"logAll",
+        }
+    }
 }
+
+/// Room for a call trace ("fmi2SetReal called in state stepComplete") built on the stack.
+const TRACE_BUFFER: usize = 128;
 
 /// The importer's logger callback, of either standard.
 #[derive(Clone, Copy)]
@@ -105,7 +120,11 @@ pub struct Logger {
 
 /// A C string without interior NULs (replaced by spaces).
 pub fn c_string(s: &str) -> CString {
-    CString::new(s.replace('\0', " ")).unwrap_or_default()
+    if s.contains('\0') {
+        CString::new(s.replace('\0', " ")).unwrap_or_default()
+    } else {
+        CString::new(s).unwrap_or_default()
+    }
 }
 
 impl Logger {
@@ -186,8 +205,12 @@ impl Logger {
         if !self.enabled(category) {
             return;
         }
-        let category = c_string(category.name());
-        let message = c_string(message);
+        self.send(status, category, &c_string(message));
+    }
+
+    /// Calls the importer's callback with a finished message.
+    fn send(&self, status: Status, category: Category, message: &CStr) {
+        let category = category.c_name();
         match self.callback {
             Callback::None => {}
             // SAFETY: the importer's logger, called with valid NUL-terminated strings; the
@@ -222,6 +245,36 @@ impl Logger {
     pub fn trace(&self, message: impl FnOnce() -> String) {
         if self.enabled(Category::All) {
             self.log(Status::Ok, Category::All, &message());
+        }
+    }
+
+    /// Logs the call trace "`function` called in state `state`" when `logAll` is enabled:
+    /// built on the stack, without an allocation (importers such as libcosim instantiate with
+    /// `loggingOn`, so this runs for every FMI call of a co-simulation).
+    pub fn trace_call(&self, function: &str, state: &str) {
+        if !self.enabled(Category::All) {
+            return;
+        }
+        const MIDDLE: &[u8] = b" called in state ";
+        let parts = [function.as_bytes(), MIDDLE, state.as_bytes()];
+        let len: usize = parts.iter().map(|p| p.len()).sum();
+        if len >= TRACE_BUFFER || parts.iter().any(|p| p.contains(&0)) {
+            self.log(
+                Status::Ok,
+                Category::All,
+                &format!("{function} called in state {state}"),
+            );
+            return;
+        }
+        let mut buffer = [0u8; TRACE_BUFFER];
+        let mut at = 0;
+        for part in parts {
+            buffer[at..at + part.len()].copy_from_slice(part);
+            at += part.len();
+        }
+        // The byte after the message is still 0 (len < TRACE_BUFFER) and the parts hold none.
+        if let Ok(message) = CStr::from_bytes_until_nul(&buffer) {
+            self.send(Status::Ok, Category::All, message);
         }
     }
 }

@@ -59,8 +59,7 @@ pub unsafe fn call<M: FmuModel>(
     let inst = &mut (*(c as *mut Instance3<M>)).inner as *mut Instance<M>;
     let result = catch_unwind(AssertUnwindSafe(|| {
         let inst = &mut *inst;
-        inst.logger
-            .trace(|| format!("{function} called in state {}", mode::name(inst.mode())));
+        inst.logger.trace_call(function, mode::name(inst.mode()));
         check_mode(inst, allowed)?;
         body(inst)
     }));
