@@ -25,8 +25,8 @@ def run_libcosim(ssp: Path, chain: Chain, record=None, runup=None, initial=None,
     ``chain.stop``. ``initial`` ({(component, variable): value}) are start values set over the
     SSP's parameter bindings. ``runup(t) -> (setpoint rad/s, ship speed m/s)``, if given, is
     applied with an override manipulator every ``runup.every`` seconds. Returns the recorded
-    series (key "component.variable", plus "time") and timing: wall seconds, libcosim's real-time
-    factor.
+    series (key "component.variable", plus "time") and timing: wall and CPU seconds of the run
+    (CPU: the whole process, libcosim's worker threads included), libcosim's real-time factor.
 
     ``runup_calls``: how the override values are handed to libcosim. ``"direct"`` calls
     ``cosim_manipulator_slave_set_real`` through a ctypes function object and arrays built once;
@@ -75,7 +75,7 @@ def run_libcosim(ssp: Path, chain: Chain, record=None, runup=None, initial=None,
         manipulator = CosimManipulator.create_override()
         execution.add_manipulator(manipulator)
     t_setup = time.perf_counter() - t0
-    t1 = time.perf_counter()
+    t1, c1 = time.perf_counter(), time.process_time()
     if runup is None:
         ok = execution.step(n)
         if not ok:
@@ -107,7 +107,7 @@ def run_libcosim(ssp: Path, chain: Chain, record=None, runup=None, initial=None,
             if not step(k):
                 raise RuntimeError(f"libcosim step failed at t = {t}")
             done += k
-    wall = time.perf_counter() - t1
+    wall, cpu = time.perf_counter() - t1, time.process_time() - c1
     status = execution.status()
     result = {}
     times = None
@@ -125,6 +125,7 @@ def run_libcosim(ssp: Path, chain: Chain, record=None, runup=None, initial=None,
     result["timing"] = {
         "engine": "libcosim",
         "wall_s": wall,
+        "cpu_s": cpu,
         "setup_s": t_setup,
         "simulated_s": status.current_time * 1e-9,
         "real_time_factor": status.real_time_factor,
