@@ -48,7 +48,11 @@ fn fingerprint(p: Params) -> (u64, usize) {
 /// right-hand side took the friction law in its tabulated split form (issue 16: μ changes by
 /// at most 6e-8 relative, the friction force by 4e-11 of the mesh force,
 /// `benches/friction_accuracy.rs`; the impacting case, which amplifies last-bit changes, then
-/// has 13 coast-contact samples).
+/// has 13 coast-contact samples), and when the step-size controller took its powers as one
+/// exp of logarithms (issue 16: step sizes change at rounding level; against an rtol 1e-10 run
+/// the steady case's DTE is 2.5e-10 m off before and after, the two differ by 3.1e-11 m; the
+/// impacting case is as far from that reference as before, now with 12 coast-contact samples,
+/// the reference has 14).
 #[test]
 fn smooth_flanks_are_unchanged_bit_for_bit() {
     let mut steady = Params::default();
@@ -59,8 +63,8 @@ fn smooth_flanks_are_unchanged_bit_for_bit() {
     impacting.operating.load_torque = 62.5;
     let a = fingerprint(steady);
     let b = fingerprint(impacting);
-    assert_eq!(a, (3439884230346265521, 0));
-    assert_eq!(b, (9651490962016634859, 13));
+    assert_eq!(a, (9053566980298941183, 0));
+    assert_eq!(b, (4924674673200259516, 12));
 }
 
 /// V·q of the current state: the relative displacement along the mesh normal (m).

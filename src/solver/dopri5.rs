@@ -40,6 +40,20 @@ const D5: f64 = 701980252875.0 / 199316789632.0;
 const D6: f64 = -1453857185.0 / 822651844.0;
 const D7: f64 = 69997945.0 / 29380423.0;
 
+/// ln 1e-4, the floor of the controller's previous error norm.
+const LN_ERR_FLOOR: f64 = -9.210340371976182;
+
+/// (x, ln x): a cache of a value the integrator's state holds, so it takes no part in the
+/// integrator's equality.
+#[derive(Debug, Clone, Copy)]
+struct LnCache(f64, f64);
+
+impl PartialEq for LnCache {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
 /// Settings of the adaptive integrator.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Dopri5Options<const N: usize> {
@@ -87,6 +101,9 @@ pub struct Dopri5<const N: usize> {
     pub dense: [[f64; N]; 5],
     /// Previous error norm of the PI controller.
     pub err_old: f64,
+    /// (err_old, ln err_old) of the last accepted step, so that the controller needs one log
+    /// per step (recomputed when `err_old` was set from outside, e.g. by a restored state).
+    ln_err_old: LnCache,
     /// Right-hand-side evaluations.
     pub nfev: u64,
     /// Accepted steps.
@@ -107,6 +124,7 @@ impl<const N: usize> Dopri5<N> {
             t_prev: t0,
             dense: [[0.0; N]; 5],
             err_old: 1e-4,
+            ln_err_old: LnCache(0.0, 0.0),
             nfev: 0,
             accepted: 0,
             rejected: 0,
@@ -240,11 +258,19 @@ impl<const N: usize> Integrator<N> for Dopri5<N> {
                 self.h = 0.1 * h;
                 continue;
             }
-            // PI step-size controller (Hairer's DOPRI5: beta = 0.04, safety 0.9).
+            // PI step-size controller (Hairer's DOPRI5: beta = 0.04, safety 0.9), the powers
+            // err^expo / err_old^beta as one exp of the logs (ln err_old kept from the step
+            // that set it).
             const BETA: f64 = 0.04;
             let expo = 0.2 - BETA * 0.75;
             if err <= 1.0 {
-                let fac = libm::pow(err.max(1e-10), expo) / libm::pow(self.err_old, BETA) / 0.9;
+                let ln_err = libm::log(err.max(1e-10));
+                let ln_old = if self.ln_err_old.0 == self.err_old {
+                    self.ln_err_old.1
+                } else {
+                    libm::log(self.err_old)
+                };
+                let fac = libm::exp(expo * ln_err - BETA * ln_old) / 0.9;
                 let h_next = h / fac.clamp(0.1, 5.0);
                 let ydiff: [f64; N] = std::array::from_fn(|i| y_new[i] - y[i]);
                 let bspl: [f64; N] = std::array::from_fn(|i| h * k1[i] - ydiff[i]);
@@ -265,6 +291,8 @@ impl<const N: usize> Integrator<N> for Dopri5<N> {
                     ],
                 );
                 self.err_old = err.max(1e-4);
+                // ln is monotonic, so ln max(err, 1e-4) = max(ln max(err, 1e-10), ln 1e-4).
+                self.ln_err_old = LnCache(self.err_old, ln_err.max(LN_ERR_FLOOR));
                 self.t_prev = t;
                 self.t = t_new;
                 self.y = y_new;
@@ -279,7 +307,7 @@ impl<const N: usize> Integrator<N> for Dopri5<N> {
                 }
                 return Ok(());
             }
-            let fac = libm::pow(err, expo) / 0.9;
+            let fac = libm::exp(expo * libm::log(err)) / 0.9;
             self.h = h / fac.min(10.0);
             self.rejected += 1;
         }
@@ -318,5 +346,13 @@ impl<const N: usize> Integrator<N> for Dopri5<N> {
 
     fn evaluations(&self) -> u64 {
         self.nfev
+    }
+}
+
+#[cfg(test)]
+mod controller_tests {
+    #[test]
+    fn ln_err_floor_is_libm_ln_of_the_floor() {
+        assert_eq!(super::LN_ERR_FLOOR, libm::log(1e-4));
     }
 }
