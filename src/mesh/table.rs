@@ -11,9 +11,10 @@
 //! profile coordinate is the roll distance u = s − s_A(z) from the start of the path of contact.
 //!
 //! Every tooth carries the same flank profiles, so the roughness excitation is periodic in the mesh
-//! cycle. The STE is a cubic Hermite (Catmull–Rom) interpolant of the grid values and its slope is
-//! that interpolant's derivative, so ė is continuous and consistent with e; the stiffness, the
-//! backlash and the pair data are interpolated linearly.
+//! cycle. The STE is the periodic cubic spline of the grid values (a cubic Hermite interpolant
+//! with the spline's slopes) and its slope is that interpolant's derivative, so e is C² and ė is
+//! continuous, without kinks, and consistent with e; the stiffness, the backlash and the pair
+//! data are interpolated linearly.
 
 use super::{HarmonicMesh, MeshSample, MeshScalars, PairSample};
 use crate::geometry::{GearSpec, PairSpec};
@@ -75,7 +76,7 @@ pub struct TabulatedMesh {
     stride: usize,
     /// (resolution + 1) rows; the last is φ = 1⁻ with the ending cycle's slot labels.
     rows: Vec<f64>,
-    /// Catmull–Rom slopes de_f/dφ of the fractal STE at the grid points (m per cycle).
+    /// Periodic cubic spline slopes de_f/dφ of the fractal STE at the grid points (m per cycle).
     ste_slopes: Vec<f64>,
     /// Harmonic STE (always) and harmonic stiffness (when it replaces the tabulated one).
     harmonic: HarmonicMesh,
@@ -133,6 +134,32 @@ fn surfaces(params: &Params, sampling_length: f64) -> Result<ToothSurfaces, Stri
         Phases::Seeded(s.seed)
     };
     ToothSurfaces::new(&spec(&params.pinion), &spec(&params.gear), phases)
+}
+
+/// The slopes m_i (per cycle) of the periodic cubic spline through the values e(i) at the `n`
+/// grid points of one cycle: m_(i-1) + 4 m_i + m_(i+1) = 3n (e(i+1) - e(i-1)), indices modulo n.
+/// With these slopes the cubic Hermite interpolant is C² (its derivative has no kink at the grid
+/// points, which the Catmull–Rom slopes (e(i+1) - e(i-1)) n/2 leave: in the mesh damping force
+/// they broke the solver's order once its steps came down to a grid cell, e.g. at rtol 1e-10).
+/// Solved by Gauss–Seidel sweeps from the Catmull–Rom slopes (the system is diagonally dominant,
+/// each sweep shrinks the error by 4 or more) until a sweep changes nothing.
+fn periodic_spline_slopes(e: &impl Fn(usize) -> f64, n: usize) -> Vec<f64> {
+    let rhs: Vec<f64> = (0..n)
+        .map(|i| 3.0 * (e(i + 1) - e(i + n - 1)) * n as f64)
+        .collect();
+    let mut m: Vec<f64> = rhs.iter().map(|r| r / 6.0).collect();
+    for _ in 0..200 {
+        let mut change = 0.0f64;
+        for i in 0..n {
+            let next = (rhs[i] - m[(i + n - 1) % n] - m[(i + 1) % n]) / 4.0;
+            change = change.max((next - m[i]).abs());
+            m[i] = next;
+        }
+        if change == 0.0 {
+            break;
+        }
+    }
+    m
 }
 
 impl TabulatedMesh {
@@ -263,9 +290,7 @@ impl TabulatedMesh {
             }
         }
         let ste_at = |i: usize| rows[(i % resolution) * stride + 1];
-        let ste_slopes = (0..resolution)
-            .map(|i| 0.5 * (ste_at(i + 1) - ste_at(i + resolution - 1)) * resolution as f64)
-            .collect();
+        let ste_slopes = periodic_spline_slopes(&ste_at, resolution);
         let harmonic_stiffness = params.mesh.stiffness_model == StiffnessModel::Harmonic;
         let mean_stiffness = if harmonic_stiffness {
             harmonic.k_mean
@@ -405,5 +430,36 @@ impl TabulatedMesh {
             rho_gear: r[3],
             length: r[4],
         }
+    }
+}
+
+#[cfg(test)]
+mod spline_tests {
+    use super::periodic_spline_slopes;
+    use std::f64::consts::TAU;
+
+    /// The slopes solve the spline's equations to rounding, and on a smooth periodic function
+    /// they are its derivative to O(h⁴), where the Catmull–Rom slopes are O(h²) off.
+    #[test]
+    fn periodic_spline_slopes_solve_the_spline_equations() {
+        let n = 256;
+        let e = |i: usize| libm::sin(TAU * 3.0 * (i % n) as f64 / n as f64) + 0.2;
+        let m = periodic_spline_slopes(&e, n);
+        let (mut residual, mut spline_err, mut cr_err) = (0.0f64, 0.0f64, 0.0f64);
+        for i in 0..n {
+            let r = m[(i + n - 1) % n] + 4.0 * m[i] + m[(i + 1) % n]
+                - 3.0 * (e(i + 1) - e(i + n - 1)) * n as f64;
+            residual = residual.max(r.abs());
+            let exact = TAU * 3.0 * libm::cos(TAU * 3.0 * i as f64 / n as f64);
+            spline_err = spline_err.max((m[i] - exact).abs());
+            let cr = 0.5 * (e(i + 1) - e(i + n - 1)) * n as f64;
+            cr_err = cr_err.max((cr - exact).abs());
+        }
+        assert!(residual < 1e-9, "residual {residual}");
+        assert!(
+            spline_err < 1e-5 * TAU * 3.0,
+            "spline slope error {spline_err}"
+        );
+        assert!(cr_err > 100.0 * spline_err, "{cr_err} vs {spline_err}");
     }
 }
