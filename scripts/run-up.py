@@ -21,6 +21,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 import time
 from pathlib import Path
@@ -208,6 +209,17 @@ def plot(result, runup: RunUp, c: ch.Chain, path: Path, signal="gear.gear.bearin
     return res
 
 
+def one_cpu() -> None:
+    """Keeps this process and the threads it starts from now on (libcosim's workers) on one
+    CPU, where the operating system allows it. libcosim hands every 50 us step of the four
+    FMUs to its worker threads: on an otherwise idle machine, waking a thread on the other CPU
+    each time costs more than the step (measured: 28 000 steps in 3.0 s of wall on two CPUs,
+    1.4 s on one). The numbers are the same bits either way (the fixed-step algorithm
+    synchronizes every step)."""
+    if hasattr(os, "sched_setaffinity"):
+        os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--rpm0", type=float, default=500.0)
@@ -222,7 +234,11 @@ def main(argv=None) -> int:
     ap.add_argument("--signal", choices=sorted(SIGNALS), default="gear.gear.bearing_force_y")
     ap.add_argument("--replot", action="store_true",
                     help="only redraw the figure from the .npz of the last run")
+    ap.add_argument("--all-cpus", action="store_true",
+                    help="let libcosim's worker threads run on every CPU (default: one CPU)")
     args = ap.parse_args(argv)
+    if not args.all_cpus:
+        one_cpu()
     c, runup = make_chain(args)
     if args.replot:
         with np.load(args.out.with_suffix(".npz")) as z:

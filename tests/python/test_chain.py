@@ -323,19 +323,29 @@ def test_chain_speed_and_gear_share(libcosim_run, fmpy_run):
 
 def test_run_up_script_writes_the_figure(tmp_path):
     """scripts/run-up.py on libcosim with a short ramp (the full run is 6 s of ramp): the
-    figure is written and the chain follows the set-point to 3500 rpm."""
+    figure is written and the chain follows the set-point to 3500 rpm; libcosim's threads on
+    one CPU (the default) and on all (--all-cpus) record the same bits."""
     import subprocess
 
-    png = tmp_path / "run_up.png"
-    proc = subprocess.run(
-        [sys.executable, str(ROOT / "scripts" / "run-up.py"), "--ramp", "0.4", "--hold0", "0.05",
-         "--hold1", "0.15", "--out", str(png)],
-        capture_output=True, text=True, timeout=600,
-        env={**os.environ, "BEVELOID_FMU_DIR": str(FMU_DIR)})
-    assert proc.returncode == 0, proc.stdout + proc.stderr
-    summary = json.loads(proc.stdout.strip().splitlines()[-1])
-    assert png.stat().st_size > 20_000
-    assert abs(summary["final_pinion_rpm"] / 3500.0 - 1) < 0.01, summary
+    runs = {}
+    for label, extra in [("one_cpu", []), ("all_cpus", ["--all-cpus"])]:
+        png = tmp_path / label / "run_up.png"
+        png.parent.mkdir()
+        proc = subprocess.run(
+            [sys.executable, str(ROOT / "scripts" / "run-up.py"), "--ramp", "0.4", "--hold0",
+             "0.05", "--hold1", "0.15", "--out", str(png), *extra],
+            capture_output=True, text=True, timeout=600,
+            env={**os.environ, "BEVELOID_FMU_DIR": str(FMU_DIR)})
+        assert proc.returncode == 0, proc.stdout + proc.stderr
+        summary = json.loads(proc.stdout.strip().splitlines()[-1])
+        assert png.stat().st_size > 20_000
+        assert abs(summary["final_pinion_rpm"] / 3500.0 - 1) < 0.01, summary
+        with np.load(png.with_suffix(".npz")) as z:
+            runs[label] = {k: z[k] for k in z.files}
+    one, every = runs["one_cpu"], runs["all_cpus"]
+    assert sorted(one) == sorted(every)
+    for k in one:
+        assert np.array_equal(one[k], every[k]), k
 
 
 class _Ramp:
