@@ -10,7 +10,6 @@ use super::status::{Failure, FmiResult, Status};
 use super::types::fmi2FMUstate;
 use super::FmuModel;
 use crate::fmi::variables::{self, Access, Causality, VarType, Variable};
-use crate::framing::fnv1a;
 use std::sync::atomic::{AtomicU64, Ordering};
 
 const MAGIC: u64 = 0x464d_4932_494e_5354; // "FMI2INST"
@@ -29,7 +28,7 @@ pub struct Header {
 /// The tag of model `M`'s instances and FMU states: FNV-1a-64 of its GUID (never 0), so each
 /// FMU, and each interface version of it, has its own.
 pub fn model_tag<M: FmuModel>() -> u64 {
-    fnv1a(M::guid().as_bytes()).max(1)
+    M::tag()
 }
 
 /// Whether `ptr` points at a live instance of model `M`: non-NULL, aligned, and its [`Header`]

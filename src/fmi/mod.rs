@@ -135,6 +135,13 @@ pub trait FmuModel: Sized + 'static {
     /// [`model_description::GuidCell`] (a `OnceLock<String>` would be lost at `dlclose`);
     /// [`fmu_guid!`](crate::fmu_guid) writes this method.
     fn guid() -> &'static str;
+    /// The tag of this model's instances and FMU states, checked on every FMI call:
+    /// FNV-1a-64 of [`FmuModel::guid`], never 0. [`fmu_guid!`](crate::fmu_guid) caches it
+    /// beside the GUID (hashing the GUID on every call cost ~40 ns per `fmi2DoStep`); this
+    /// default computes it.
+    fn tag() -> u64 {
+        crate::framing::fnv1a(Self::guid().as_bytes()).max(1)
+    }
     /// Applies the tolerance of `fmi2SetupExperiment` to the parameters (default: ignored).
     fn apply_tolerance(_params: &mut Self::Params, _tolerance: f64) -> Result<(), String> {
         Ok(())

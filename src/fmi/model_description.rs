@@ -139,7 +139,8 @@ impl GuidCell {
     }
 }
 
-/// [`FmuModel::guid`] for a model, cached in a [`GuidCell`]: `fmu_guid!();` inside the impl.
+/// [`FmuModel::guid`] for a model, cached in a [`GuidCell`], and [`FmuModel::tag`] cached
+/// beside it: `fmu_guid!();` inside the impl.
 #[macro_export]
 macro_rules! fmu_guid {
     () => {
@@ -147,6 +148,10 @@ macro_rules! fmu_guid {
             static GUID: $crate::fmi::model_description::GuidCell =
                 $crate::fmi::model_description::GuidCell::new();
             GUID.get($crate::fmi::model_description::guid_of::<Self>)
+        }
+        fn tag() -> u64 {
+            static TAG: ::std::sync::OnceLock<u64> = ::std::sync::OnceLock::new();
+            *TAG.get_or_init(|| $crate::framing::fnv1a(Self::guid().as_bytes()).max(1))
         }
     };
 }
