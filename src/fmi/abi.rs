@@ -14,6 +14,7 @@
 
 #![allow(clippy::missing_safety_doc, clippy::too_many_arguments)]
 
+use super::args::guarded;
 use super::instance::{is_live, Instance};
 use super::logger::{Category, Logger};
 use super::mode::{self, Interface, Mode};
@@ -21,20 +22,14 @@ use super::status::{Failure, FmiResult, Status};
 use super::types::*;
 use super::FmuModel;
 use crate::fmi::variables::{Causality, VarType};
-use std::ffi::{c_char, CStr};
+use std::ffi::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 pub use super::abi_state::*;
 
 const ERROR: fmi2Status = Status::Error as fmi2Status;
 
-fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
-    payload
-        .downcast_ref::<&str>()
-        .map(|s| s.to_string())
-        .or_else(|| payload.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "unknown panic".into())
-}
+pub(super) use super::args::{out, slice, slice_mut, string};
 
 /// Runs `body` on the instance behind `c` if it is valid and in a state of `allowed`.
 pub(super) unsafe fn call<M: FmuModel>(
@@ -46,71 +41,8 @@ pub(super) unsafe fn call<M: FmuModel>(
     if !is_live::<M>(c) {
         return ERROR;
     }
-    let ptr = c as *mut Instance<M>;
-    let result = catch_unwind(AssertUnwindSafe(|| {
-        let inst = &mut *ptr;
-        inst.logger.trace_call(function, inst.mode().name());
-        inst.check_mode(allowed)?;
-        body(inst)
-    }));
-    let inst = &mut *ptr;
-    match result {
-        Ok(Ok(status)) => status.code(),
-        Ok(Err(failure)) => {
-            inst.report(function, &failure);
-            failure.status.code()
-        }
-        Err(payload) => {
-            inst.enter_error_mode();
-            let message = format!(
-                "internal error ({}); instance now in state error",
-                panic_message(&*payload)
-            );
-            inst.report(function, &Failure::error(message));
-            ERROR
-        }
-    }
-}
-
-/// The array behind `ptr` (`n` elements; NULL allowed only when `n` is 0).
-pub(super) unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> FmiResult<&'a [T]> {
-    if n == 0 {
-        return Ok(&[]);
-    }
-    if ptr.is_null() {
-        return Err(Failure::error(format!(
-            "{what} is NULL although its length is {n}"
-        )));
-    }
-    Ok(std::slice::from_raw_parts(ptr, n))
-}
-
-/// As [`slice`], writable.
-pub(super) unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> FmiResult<&'a mut [T]> {
-    if n == 0 {
-        return Ok(&mut []);
-    }
-    if ptr.is_null() {
-        return Err(Failure::error(format!(
-            "{what} is NULL although its length is {n}"
-        )));
-    }
-    Ok(std::slice::from_raw_parts_mut(ptr, n))
-}
-
-/// A non-NULL output pointer.
-pub(super) unsafe fn out<'a, T>(ptr: *mut T, what: &str) -> FmiResult<&'a mut T> {
-    ptr.as_mut()
-        .ok_or_else(|| Failure::error(format!("{what} is NULL")))
-}
-
-unsafe fn string<'a>(ptr: fmi2String, what: &str) -> FmiResult<&'a str> {
-    if ptr.is_null() {
-        return Err(Failure::error(format!("{what} is NULL")));
-    }
-    CStr::from_ptr(ptr)
-        .to_str()
-        .map_err(|_| Failure::error(format!("{what} is not UTF-8")))
+    let check = |inst: &Instance<M>| inst.check_mode(allowed);
+    guarded(c as *mut Instance<M>, function, Mode::name, check, body)
 }
 
 /// `fmi2GetTypesPlatform`.

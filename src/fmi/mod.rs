@@ -6,6 +6,8 @@
 //!   `fmi_headers/` by `build.rs`);
 //! - [`abi`], [`abi_me`]: the generic bodies of the C functions (common and Co-Simulation;
 //!   Model Exchange) and [`export_fmi2!`](crate::export_fmi2), which exports them for one model;
+//! - [`args`]: the checked pointer arguments and the guarded call body that the FMI 2.0 and
+//!   FMI 3.0 layers share;
 //! - [`instance`], [`mode`], [`session`], [`state`]: the instance state machine, the standard's
 //!   table of allowed calls, what an instance and a saved state share, and FMU states with their
 //!   byte form;
@@ -19,6 +21,7 @@
 pub mod abi;
 pub mod abi_me;
 mod abi_state;
+pub mod args;
 pub mod docs;
 mod export_macro;
 pub mod instance;

@@ -26,24 +26,17 @@ use super::instance::{is_live, time_vr, Instance3};
 use super::mode;
 use super::types::*;
 use crate::fmi::abi as abi2;
+use crate::fmi::args::{guarded, out, slice, slice_mut, string};
 use crate::fmi::instance::Instance;
 use crate::fmi::logger::{Category, Logger};
 use crate::fmi::mode::Interface as Kind;
 use crate::fmi::status::{Failure, FmiResult, Status};
 use crate::fmi::variables::{self, Causality, VarType};
 use crate::fmi::FmuModel;
-use std::ffi::{c_char, CStr};
+use std::ffi::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 const ERROR: fmi3Status = fmi3Error;
-
-fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
-    payload
-        .downcast_ref::<&str>()
-        .map(|s| s.to_string())
-        .or_else(|| payload.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "unknown panic".into())
-}
 
 /// Runs `body` on the instance behind `c` if it is a live FMI 3.0 instance of `M` in a state
 /// of `allowed` (a mask of [`super::mode`]).
@@ -57,29 +50,8 @@ pub unsafe fn call<M: FmuModel>(
         return ERROR;
     }
     let inst = &mut (*(c as *mut Instance3<M>)).inner as *mut Instance<M>;
-    let result = catch_unwind(AssertUnwindSafe(|| {
-        let inst = &mut *inst;
-        inst.logger.trace_call(function, mode::name(inst.mode()));
-        check_mode(inst, allowed)?;
-        body(inst)
-    }));
-    let inst = &mut *inst;
-    match result {
-        Ok(Ok(status)) => status.code(),
-        Ok(Err(failure)) => {
-            inst.report(function, &failure);
-            failure.status.code()
-        }
-        Err(payload) => {
-            inst.enter_error_mode();
-            let message = format!(
-                "internal error ({}); instance now in state error",
-                panic_message(&*payload)
-            );
-            inst.report(function, &Failure::error(message));
-            ERROR
-        }
-    }
+    let check = |inst: &Instance<M>| check_mode(inst, allowed);
+    guarded(inst, function, mode::name, check, body)
 }
 
 /// Refuses the call unless the instance's state is in `allowed`, with the FMI 3.0 names.
@@ -103,47 +75,6 @@ pub unsafe fn refuse<M: FmuModel>(
     call::<M>(c, function, mode::SET_DEBUG_LOGGING, |_| {
         Err(Failure::error(reason))
     })
-}
-
-/// The array behind `ptr` (`n` elements; NULL allowed only when `n` is 0).
-unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> FmiResult<&'a [T]> {
-    if n == 0 {
-        return Ok(&[]);
-    }
-    if ptr.is_null() {
-        return Err(Failure::error(format!(
-            "{what} is NULL although its length is {n}"
-        )));
-    }
-    Ok(std::slice::from_raw_parts(ptr, n))
-}
-
-/// As [`slice`], writable.
-unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> FmiResult<&'a mut [T]> {
-    if n == 0 {
-        return Ok(&mut []);
-    }
-    if ptr.is_null() {
-        return Err(Failure::error(format!(
-            "{what} is NULL although its length is {n}"
-        )));
-    }
-    Ok(std::slice::from_raw_parts_mut(ptr, n))
-}
-
-/// A non-NULL output pointer.
-unsafe fn out<'a, T>(ptr: *mut T, what: &str) -> FmiResult<&'a mut T> {
-    ptr.as_mut()
-        .ok_or_else(|| Failure::error(format!("{what} is NULL")))
-}
-
-unsafe fn string<'a>(ptr: fmi3String, what: &str) -> FmiResult<&'a str> {
-    if ptr.is_null() {
-        return Err(Failure::error(format!("{what} is NULL")));
-    }
-    CStr::from_ptr(ptr)
-        .to_str()
-        .map_err(|_| Failure::error(format!("{what} is not UTF-8")))
 }
 
 /// `nValues` must equal `nValueReferences`: every variable of this FMU is a scalar.
