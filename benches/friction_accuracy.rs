@@ -136,8 +136,8 @@ fn main() {
         p.pinion.ra = ra;
         p.gear.ra = ra;
         let sys = Simulation::new(p.clone()).unwrap().system().clone();
-        let exact =
-            GearPair::new(&p, mesh::build(&p).unwrap(), sys.friction.clone()).with_exact_friction();
+        let exact = GearPair::new(&p, mesh::build(&p).unwrap(), sys.friction().clone())
+            .with_exact_friction();
         let (rtol, atol) = (p.solver.rel_tol, p.solver.abs_tol);
         let split = run(&p, &sys, Some(&exact), rtol, atol, periods);
         let full = run(&p, &exact, None, rtol, atol, periods);

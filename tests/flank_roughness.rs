@@ -197,7 +197,7 @@ fn rough_flanks_reach_the_elastic_deflection_above_the_mesh_modes() {
     let p = Params::default();
     let sim = Simulation::new(p.clone()).unwrap();
     let sys = sim.system();
-    let f_mode = (sys.mesh.mean_stiffness() / sys.equivalent_mass()).sqrt() / TAU;
+    let f_mode = (sys.mesh().mean_stiffness() / sys.equivalent_mass()).sqrt() / TAU;
     let cutoff = 3.0 * f_mode;
     let rate = per_cycle as f64 / mesh_period(&p);
     let diff = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x - y).collect::<Vec<_>>();

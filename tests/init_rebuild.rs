@@ -132,7 +132,7 @@ fn other_value(var: &variables::Variable, default: f64) -> Option<f64> {
 fn same_mesh(a: &Simulation, b: &Simulation) -> bool {
     (0..=100).all(|i| {
         let phase = i as f64 / 100.0;
-        a.system().mesh.sample(phase) == b.system().mesh.sample(phase)
+        a.system().mesh().sample(phase) == b.system().mesh().sample(phase)
     })
 }
 

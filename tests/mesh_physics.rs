@@ -53,7 +53,7 @@ fn friction_always_dissipates_and_respects_its_bound() {
     let law = match Simulation::new(p.clone())
         .unwrap()
         .system()
-        .friction
+        .friction()
         .clone()
     {
         beveloid_gear::dynamics::FrictionLaw::None => panic!("friction must be on by default"),
@@ -105,7 +105,7 @@ fn friction_always_dissipates_and_respects_its_bound() {
 /// the difference of the right-hand sides with and without friction, times the masses.
 fn friction_translation_power(sys: &GearPair, y: &State) -> f64 {
     let mut frictionless = sys.clone();
-    frictionless.friction = beveloid_gear::dynamics::FrictionLaw::None;
+    frictionless.set_friction(beveloid_gear::dynamics::FrictionLaw::None);
     let (mut a, mut b) = ([0.0; NSTATE], [0.0; NSTATE]);
     beveloid_gear::solver::OdeSystem::rhs(sys, 0.0, y, &mut a);
     beveloid_gear::solver::OdeSystem::rhs(&frictionless, 0.0, y, &mut b);

@@ -15,10 +15,11 @@ use std::f64::consts::TAU;
 /// The gear pair's equations of motion, ready to be integrated.
 #[derive(Debug, Clone)]
 pub struct GearPair {
-    /// Mesh excitation k(φ), e(φ), b(φ) and contact data.
-    pub mesh: MeshExcitation,
+    /// Mesh excitation k(φ), e(φ), b(φ) and contact data (private, as the friction law: the
+    /// friction table below belongs to both).
+    mesh: MeshExcitation,
     /// Flank friction law.
-    pub friction: FrictionLaw,
+    friction: FrictionLaw,
     /// External torques (inputs).
     pub inputs: Inputs,
     inv_mass: [f64; NDOF],
@@ -38,12 +39,13 @@ pub struct GearPair {
     rigid_mode: (f64, f64),
     /// 1 / (u_p² J_p + u_g² J_g), the inverse modal inertia of the rigid-body mode.
     rigid_mode_inv_mass: f64,
-    /// The friction law's load- and speed-independent terms per mesh-table point and pair slot.
+    /// The friction law's load- and speed-independent terms per mesh-table point and pair slot,
+    /// always of [`GearPair::friction`] (none: the law is evaluated in full).
     friction_table: Option<FrictionTable>,
 }
 
 /// [`ContactTerms`] of every grid point and pair slot of a tabulated mesh, for the law they were
-/// computed with (another law in [`GearPair::friction`] is evaluated directly).
+/// computed with.
 #[derive(Debug, Clone)]
 struct FrictionTable {
     law: XuKahraman,
@@ -245,6 +247,29 @@ impl GearPair {
         self
     }
 
+    /// Mesh excitation k(φ), e(φ), b(φ) and contact data.
+    pub fn mesh(&self) -> &MeshExcitation {
+        &self.mesh
+    }
+
+    /// Moves the mesh excitation out (e.g. into a rebuilt pair), leaving `placeholder` and no
+    /// friction table (the law is then evaluated in full).
+    pub fn take_mesh(&mut self, placeholder: MeshExcitation) -> MeshExcitation {
+        self.friction_table = None;
+        std::mem::replace(&mut self.mesh, placeholder)
+    }
+
+    /// Flank friction law.
+    pub fn friction(&self) -> &FrictionLaw {
+        &self.friction
+    }
+
+    /// Replaces the flank friction law (its tabulated split form rebuilt for the new law).
+    pub fn set_friction(&mut self, friction: FrictionLaw) {
+        self.friction_table = FrictionTable::new(&self.mesh, &friction);
+        self.friction = friction;
+    }
+
     /// Mesh damping coefficient c_m (N·s/m).
     pub fn mesh_damping(&self) -> f64 {
         self.mesh_damping
@@ -387,12 +412,10 @@ impl GearPair {
     ) {
         let [wp, wg] = s.speeds;
         let force = s.force;
-        // The split form of the law (tabulated contact terms, shared force terms) where the
-        // table belongs to the law in use.
-        let split = match (&self.friction, &self.friction_table) {
-            (FrictionLaw::XuKahraman(law), Some(tab)) if force != 0.0 && tab.law == *law => {
-                Some((law, tab, law.force_terms(force)))
-            }
+        // The split form of the law (tabulated contact terms, shared force terms) where it is
+        // tabulated (the table is always of the law in use).
+        let split = match &self.friction_table {
+            Some(tab) if force != 0.0 => Some((tab, tab.law.force_terms(force))),
             _ => None,
         };
         let mut i = 0;
@@ -406,7 +429,7 @@ impl GearPair {
             let (vp, vg) = (wp * pair.rho_pinion, wg * pair.rho_gear);
             let fast = split
                 .as_ref()
-                .and_then(|(law, tab, f)| law.mu_split(tab.at(cell, slot), f, vp, vg));
+                .and_then(|(tab, f)| tab.law.mu_split(tab.at(cell, slot), f, vp, vg));
             let mu = match fast {
                 Some(mu) => mu,
                 None => self.friction.mu(&ContactKinematics::from_rotation(

@@ -291,7 +291,7 @@ impl Simulation {
         let friction = friction_law(&params).map_err(SimError::Model)?;
         // Nothing fails from here on: the mesh moves to the new system.
         let placeholder = MeshExcitation::Harmonic(HarmonicMesh::from_params(&params));
-        let mesh = std::mem::replace(&mut self.system.mesh, placeholder);
+        let mesh = self.system.take_mesh(placeholder);
         let system = GearPair::new(&params, mesh, friction);
         *self = Self::start(params, system, t0, self.mesh_builds);
         Ok(())
@@ -565,7 +565,7 @@ impl Simulation {
         } else if !same_model(&snap.params, &self.params) {
             // Other parameters, the same mesh: no table build.
             let friction = friction_law(&snap.params).map_err(SimError::Model)?;
-            GearPair::new(&snap.params, self.system.mesh.clone(), friction)
+            GearPair::new(&snap.params, self.system.mesh().clone(), friction)
         } else {
             let mut s = self.system.clone();
             s.inputs = Inputs {
