@@ -4,6 +4,7 @@ use crate::friction::{ContactKinematics, XuKahraman};
 
 /// How the flank friction coefficient μ is obtained for a tooth pair.
 #[derive(Debug, Clone, PartialEq)]
+#[allow(clippy::large_enum_variant)] // one per gear pair, read in every right-hand side: kept inline
 pub enum FrictionLaw {
     /// Frictionless flanks.
     None,

@@ -13,8 +13,10 @@
 //! half-width is a = sqrt(4 w R/(π E*)) and P_h = 2w/(π a); with the plane-strain modulus
 //! E' = 2E* of EHL texts the same pressure reads sqrt(w E'/(2π R)). No factor is lost either way.
 
+mod tables;
 mod validity;
 
+use tables::{ExpTable, LnTable};
 pub use validity::ValidityBox;
 
 /// Regression coefficients b1..b9 of Xu & Kahraman (docs/model.md §6 table), dimensionless in the
@@ -151,54 +153,8 @@ pub struct XuKahraman {
     mu_exp: ExpTable,
     /// ln μ_max, above which μ = μ_max without evaluating e^(ln μ).
     ln_mu_max: f64,
-}
-
-/// e^x on a bounded interval as e^{x_m}·e^d: e^{x_m} tabulated (libm) at the midpoints x_m of
-/// cells of width 1/32, e^d (|d| ≤ 1/64) by its Taylor series to d⁷ (truncation below 1e-19
-/// relative: the result is libm's to a few ulp). Outside the interval, or when it would need
-/// more than [`ExpTable::MAX_CELLS`] cells (then the table is empty), libm is called.
-#[derive(Debug, Clone, PartialEq)]
-struct ExpTable {
-    lo: f64,
-    midpoints: Vec<f64>,
-}
-
-impl ExpTable {
-    const CELLS_PER_UNIT: f64 = 32.0;
-    const MAX_CELLS: f64 = 32768.0;
-
-    /// The table on [lo, hi] (dimensionless, lo ≤ hi).
-    fn new(lo: f64, hi: f64) -> Self {
-        let cells = ((hi - lo) * Self::CELLS_PER_UNIT).ceil() + 1.0;
-        if !(cells.is_finite() && cells <= Self::MAX_CELLS) {
-            return Self {
-                lo,
-                midpoints: Vec::new(),
-            };
-        }
-        let h = 1.0 / Self::CELLS_PER_UNIT;
-        let midpoints = (0..cells as usize)
-            .map(|m| libm::exp(lo + (m as f64 + 0.5) * h))
-            .collect();
-        Self { lo, midpoints }
-    }
-
-    /// e^x (dimensionless).
-    #[inline]
-    fn eval(&self, x: f64) -> f64 {
-        let n = self.midpoints.len();
-        let u = (x - self.lo) * Self::CELLS_PER_UNIT;
-        if !(u >= 0.0 && u < n as f64) {
-            return libm::exp(x);
-        }
-        let m = u as usize;
-        let d = x - (self.lo + (m as f64 + 0.5) / Self::CELLS_PER_UNIT);
-        let (d2, d4) = (d * d, (d * d) * (d * d));
-        // 1 + d + d²/2 + ... + d⁷/5040, grouped for a short dependency chain.
-        let p = ((1.0 + d) + d2 * (0.5 + d * (1.0 / 6.0)))
-            + d4 * ((1.0 / 24.0 + d * (1.0 / 120.0)) + d2 * (1.0 / 720.0 + d * (1.0 / 5040.0)));
-        self.midpoints[m] * p
-    }
+    /// ln x of the split form's |F_m|, |SR| and V_e.
+    ln: LnTable,
 }
 
 /// The load- and speed-independent part of the regression for one tooth-pair contact, to be
@@ -241,7 +197,7 @@ pub struct ForceTerms {
     pub ln_force: f64,
 }
 
-/// Two laws are equal when their constants are: the e^{−x} table is a function of them, so it is
+/// Two laws are equal when their constants are: the e^x and ln tables are functions of them, so they are
 /// not compared (which keeps the comparison cheap enough for the right-hand side).
 impl PartialEq for XuKahraman {
     fn eq(&self, other: &Self) -> bool {
@@ -308,6 +264,7 @@ impl XuKahraman {
             neg_exp: ExpTable::new(-x_end.max(0.0), -x_end.min(0.0)),
             mu_exp: ExpTable::new(libm::log(mu_max) - 40.0, libm::log(mu_max)),
             ln_mu_max: libm::log(mu_max),
+            ln: LnTable::new(),
         })
     }
 
@@ -379,7 +336,7 @@ impl XuKahraman {
         let f = force.abs();
         ForceTerms {
             sqrt_force: f.sqrt(),
-            ln_force: 0.5 * XU_KAHRAMAN_B[1] * libm::log(f),
+            ln_force: 0.5 * XU_KAHRAMAN_B[1] * self.ln.eval(f),
         }
     }
 
@@ -417,7 +374,7 @@ impl XuKahraman {
         let b = XU_KAHRAMAN_B;
         let x = sr * (ph * 1e-9) * self.log10_viscosity;
         let ln_mu = (self.ln_constant + c.ln_geometry + f.ln_force)
-            + (b[2] * libm::log(sr) + b[5] * libm::log(ve))
+            + (b[2] * self.ln.eval(sr) + b[5] * self.ln.eval(ve))
             + (b[3] * x + b[4] * self.neg_exp.eval(-x));
         // Beyond ln μ_max (with a margin far above the table's error) μ is at the bound.
         if ln_mu > self.ln_mu_max + 1e-12 {

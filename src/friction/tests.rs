@@ -358,3 +358,35 @@ fn exp_table_is_libm_to_a_few_ulp() {
     let wide = ExpTable::new(-1e9, 1e9);
     assert_eq!(wide.eval(0.3), libm::exp(0.3));
 }
+
+/// The tabulated ln x agrees with libm's to a few 1e-16 absolute (a few ulp of the friction law's
+/// ln μ) from 1e-12 to 1e12, across the cell and octave boundaries, and is libm's where it falls
+/// back (zero, subnormal, negative, non-finite).
+#[test]
+fn ln_table_is_libm_to_a_few_ulp() {
+    let t = LnTable::new();
+    let mut worst = 0.0f64;
+    for i in 0..=400_000 {
+        let x = libm::exp(-27.6 + 55.2 * i as f64 / 400_000.0);
+        for x in [
+            x,
+            libm::nextafter(x, 0.0),
+            libm::nextafter(x, f64::INFINITY),
+        ] {
+            let (a, b) = (t.eval(x), libm::log(x));
+            worst = worst.max((a - b).abs() / b.abs().max(1.0));
+        }
+    }
+    for k in -40..=40 {
+        for m in 0..=128 {
+            let x = libm::ldexp(1.0 + m as f64 / 128.0, k);
+            let (a, b) = (t.eval(x), libm::log(x));
+            worst = worst.max((a - b).abs() / b.abs().max(1.0));
+        }
+    }
+    assert!(worst <= 3.0 * f64::EPSILON, "{worst:e}");
+    for x in [0.0, -0.0, 1e-310, -1.0, f64::INFINITY, f64::NAN] {
+        let (a, b) = (t.eval(x), libm::log(x));
+        assert!(a == b || (a.is_nan() && b.is_nan()), "{x:e}: {a} vs {b}");
+    }
+}

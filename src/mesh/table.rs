@@ -11,10 +11,12 @@
 //! profile coordinate is the roll distance u = s − s_A(z) from the start of the path of contact.
 //!
 //! Every tooth carries the same flank profiles, so the roughness excitation is periodic in the mesh
-//! cycle. The STE is the periodic cubic spline of the grid values (a cubic Hermite interpolant
-//! with the spline's slopes) and its slope is that interpolant's derivative, so e is C² and ė is
-//! continuous, without kinks, and consistent with e; the stiffness, the backlash and the pair
-//! data are interpolated linearly.
+//! cycle. The fractal STE is the periodic cubic spline of the grid values (a cubic Hermite
+//! interpolant with the spline's slopes) and its slope is that interpolant's derivative, so e is
+//! C² and ė is continuous, without kinks, and consistent with e; the harmonic STE is added on the
+//! same grid as its cubic Hermite interpolant with exact slopes (within ~1e-20 m of the sinusoid,
+//! no sincos per evaluation); the stiffness, the backlash and the pair data are interpolated
+//! linearly.
 
 use super::{HarmonicMesh, MeshSample, MeshScalars, PairSample};
 use crate::geometry::{GearSpec, PairSpec};
@@ -72,13 +74,17 @@ pub struct Cell {
 #[derive(Debug, Clone)]
 pub struct TabulatedMesh {
     resolution: usize,
+    /// The resolution n as f64, for the right-hand side.
+    resolution_f64: f64,
     slots: usize,
     stride: usize,
     /// (resolution + 1) rows; the last is φ = 1⁻ with the ending cycle's slot labels.
     rows: Vec<f64>,
-    /// Periodic cubic spline slopes de_f/dφ of the fractal STE at the grid points (m per cycle).
-    ste_slopes: Vec<f64>,
-    /// Harmonic STE (always) and harmonic stiffness (when it replaces the tabulated one).
+    /// Per cell, the cubic in the cell fraction t of the fractal STE e_r and of the whole STE
+    /// e = e_r + e_h ([`SteCubics`]).
+    ste_cubics: Vec<SteCubics>,
+    /// Harmonic stiffness and STE (when the harmonic series replaces the tabulated stiffness;
+    /// otherwise its STE is in `ste_cubics`).
     harmonic: HarmonicMesh,
     harmonic_stiffness: bool,
     mean_stiffness: f64,
@@ -160,6 +166,54 @@ fn periodic_spline_slopes(e: &impl Fn(usize) -> f64, n: usize) -> Vec<f64> {
         }
     }
     m
+}
+
+/// The STE on one cell as cubics in the cell fraction t ∈ [0, 1], c₀ + t(c₁ + t(c₂ + t c₃)) (m):
+/// the cubic Hermite interpolant of the grid values with the periodic spline's slopes for the
+/// fractal part e_r and, for the whole STE, that plus the harmonic e_h's with its exact slopes
+/// (e_h to ~1e-20 m at 4096 points per cycle, so that the right-hand side needs no sincos). With
+/// the harmonic stiffness model e_h is left out of `whole` and evaluated exactly, as the harmonic
+/// mesh does (the two models then agree bit for bit without roughness).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct SteCubics {
+    roughness: [f64; 4],
+    whole: [f64; 4],
+}
+
+/// The cubic in t of the Hermite interpolant from (e₀, m₀) to (e₁, m₁), slopes per cycle, on a
+/// cell of h cycles.
+fn hermite_cubic(e0: f64, e1: f64, m0: f64, m1: f64, h: f64) -> [f64; 4] {
+    let (d0, d1) = (h * m0, h * m1);
+    [
+        e0,
+        d0,
+        3.0 * (e1 - e0) - (2.0 * d0 + d1),
+        2.0 * (e0 - e1) + (d0 + d1),
+    ]
+}
+
+/// [`SteCubics`] of every cell from the table rows (fractal STE in column 1, the closing row
+/// included), the fractal spline's slopes and the harmonic STE to include.
+fn ste_cubics(
+    rows: &[f64],
+    stride: usize,
+    slopes: &[f64],
+    harmonic: Option<&HarmonicMesh>,
+) -> Vec<SteCubics> {
+    let n = slopes.len();
+    let h = 1.0 / n as f64;
+    let harmonic_at = |i: usize| harmonic.map_or((0.0, 0.0), |m| m.ste((i % n) as f64 / n as f64));
+    (0..n)
+        .map(|i| {
+            let (e0, e1) = (rows[i * stride + 1], rows[(i + 1) * stride + 1]);
+            let (m0, m1) = (slopes[i], slopes[(i + 1) % n]);
+            let ((h0, g0), (h1, g1)) = (harmonic_at(i), harmonic_at(i + 1));
+            SteCubics {
+                roughness: hermite_cubic(e0, e1, m0, m1, h),
+                whole: hermite_cubic(e0 + h0, e1 + h1, m0 + g0, m1 + g1, h),
+            }
+        })
+        .collect()
 }
 
 impl TabulatedMesh {
@@ -290,8 +344,13 @@ impl TabulatedMesh {
             }
         }
         let ste_at = |i: usize| rows[(i % resolution) * stride + 1];
-        let ste_slopes = periodic_spline_slopes(&ste_at, resolution);
         let harmonic_stiffness = params.mesh.stiffness_model == StiffnessModel::Harmonic;
+        let ste_cubics = ste_cubics(
+            &rows,
+            stride,
+            &periodic_spline_slopes(&ste_at, resolution),
+            (!harmonic_stiffness).then_some(&harmonic),
+        );
         let mean_stiffness = if harmonic_stiffness {
             harmonic.k_mean
         } else {
@@ -299,10 +358,11 @@ impl TabulatedMesh {
         };
         Ok(Self {
             resolution,
+            resolution_f64: resolution as f64,
             slots,
             stride,
             rows,
-            ste_slopes,
+            ste_cubics,
             harmonic,
             harmonic_stiffness,
             mean_stiffness,
@@ -340,49 +400,58 @@ impl TabulatedMesh {
     /// The table cell of phase φ (mesh cycles, any real).
     #[inline]
     pub fn cell(&self, phase: f64) -> Cell {
-        let f = phase - phase.floor();
-        let x = f * self.resolution as f64;
-        let index = (x as usize).min(self.resolution - 1);
+        // φ − ⌊φ⌋ without a floor call (baseline x86-64 has no rounding instruction): the
+        // fraction after truncation, exact below 2⁵², and one added where φ < 0 (the same bits).
+        let f = if phase.abs() < 4.0e15 {
+            let fraction = phase - (phase as i64) as f64;
+            if fraction < 0.0 {
+                fraction + 1.0
+            } else {
+                fraction
+            }
+        } else {
+            phase - phase.floor()
+        };
+        let x = f * self.resolution_f64;
+        // x ∈ [0, n] (NaN gives 0 and a NaN t): signed conversions, cheaper than unsigned ones.
+        let index = ((x as i64).max(0) as usize).min(self.resolution - 1);
         Cell {
             index,
-            t: x - index as f64,
+            t: x - index as i64 as f64,
         }
     }
 
     /// The scalars of [`TabulatedMesh::sample`] at phase φ in its cell (the same bits).
     #[inline]
     pub fn scalars(&self, phase: f64, cell: Cell) -> MeshScalars {
-        let (harmonic_ste, harmonic_slope) = self.harmonic.ste(phase);
         let Cell { index: i, t } = cell;
         let a = &self.rows[i * self.stride..(i + 1) * self.stride];
         let b = &self.rows[(i + 1) * self.stride..(i + 2) * self.stride];
         let lerp = |q: usize| a[q] + t * (b[q] - a[q]);
-        // Cubic Hermite on the cell with slopes m0, m1 (per cycle); h = 1/resolution.
-        let h = 1.0 / self.resolution as f64;
-        let (e0, e1) = (a[1], b[1]);
-        let (m0, m1) = (
-            self.ste_slopes[i],
-            self.ste_slopes[(i + 1) % self.resolution],
-        );
-        let (t2, t3) = (t * t, t * t * t);
-        let ste = (2.0 * t3 - 3.0 * t2 + 1.0) * e0
-            + (t3 - 2.0 * t2 + t) * h * m0
-            + (-2.0 * t3 + 3.0 * t2) * e1
-            + (t3 - t2) * h * m1;
-        let ste_slope = ((6.0 * t2 - 6.0 * t) * (e0 - e1)) / h
-            + (3.0 * t2 - 4.0 * t + 1.0) * m0
-            + (3.0 * t2 - 2.0 * t) * m1;
+        let SteCubics {
+            roughness: r,
+            whole: e,
+        } = &self.ste_cubics[i];
+        let roughness_ste = r[0] + t * (r[1] + t * (r[2] + t * r[3]));
+        let mut ste = e[0] + t * (e[1] + t * (e[2] + t * e[3]));
+        // de/dφ = (de/dt)/h.
+        let mut ste_slope = (e[1] + t * (2.0 * e[2] + t * (3.0 * e[3]))) * self.resolution_f64;
+        if self.harmonic_stiffness {
+            let (harmonic_ste, harmonic_slope) = self.harmonic.ste(phase);
+            ste += harmonic_ste;
+            ste_slope += harmonic_slope;
+        }
         MeshScalars {
             stiffness: if self.harmonic_stiffness {
                 self.harmonic.stiffness(phase)
             } else {
                 lerp(0)
             },
-            ste: ste + harmonic_ste,
-            ste_slope: ste_slope + harmonic_slope,
+            ste,
+            ste_slope,
             backlash: lerp(2),
             drive_clearance: self.drive_clearance,
-            roughness_ste: ste,
+            roughness_ste,
         }
     }
 
