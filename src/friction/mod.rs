@@ -197,8 +197,8 @@ pub struct ForceTerms {
     pub ln_force: f64,
 }
 
-/// Two laws are equal when their constants are: the e^x and ln tables are functions of them, so they are
-/// not compared (which keeps the comparison cheap enough for the right-hand side).
+/// Two laws are equal when their constants are: the e^x and ln tables are functions of them, so
+/// they are not compared.
 impl PartialEq for XuKahraman {
     fn eq(&self, other: &Self) -> bool {
         self.ln_constant == other.ln_constant
