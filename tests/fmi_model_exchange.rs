@@ -313,3 +313,87 @@ fn rk4_model<M: FmuModel>(m: &mut M, h: f64, n: usize) -> Vec<f64> {
     }
     x
 }
+
+/// One answer of the absurd-input test: OK with finite numbers, or fmi2Error with a logged
+/// reason; anything else (a non-finite number reported as OK, another status) fails.
+fn finite_or_refused(inst: &Inst, what: &str, status: fmi2Status, values: &[f64]) -> bool {
+    match status {
+        OK => {
+            assert!(
+                values.iter().all(|v| v.is_finite()),
+                "{what}: OK with non-finite values {values:?}"
+            );
+            true
+        }
+        ERROR => {
+            assert!(
+                !inst.log.messages().is_empty(),
+                "{what}: fmi2Error without a log message"
+            );
+            false
+        }
+        s => panic!("{what}: status {s}"),
+    }
+}
+
+/// Model Exchange states and times of absurd magnitude (finite, so accepted by fmi2SetTime and
+/// fmi2SetContinuousStates) on the full default model: the derivatives, event indicators and
+/// outputs come back finite with OK or are refused with fmi2Error and a log line; no panic
+/// crosses the ABI, nothing hangs (the mesh phase loses all precision there, but no loop of the
+/// right-hand side depends on the values).
+#[test]
+fn absurd_states_and_times_give_an_answer_not_a_crash() {
+    use beveloid_gear::fmi::variables::{Causality, VarType};
+    use beveloid_gear::stepper::variables::variables;
+    let outputs: Vec<u32> = variables()
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output && v.ty == VarType::Real)
+        .map(|(i, _)| i as u32)
+        .collect();
+    let fmu = Fmu::load();
+    let cases = [
+        ("states 1e300", 0.0, 1e300),
+        ("states -1e300", 0.0, -1e300),
+        ("states 1e150", 1e-3, 1e150),
+        ("time 1e300", 1e300, 0.0),
+        ("time f64::MAX", f64::MAX, 0.0),
+        ("time 1e300, states 1e300", 1e300, 1e300),
+    ];
+    let mut refused = 0;
+    for (name, t, scale) in cases {
+        let inst = fmu.exchange_instance(name);
+        start(&inst);
+        let (_, mut x) = inst.states(NX);
+        if scale != 0.0 {
+            for (j, v) in x.iter_mut().enumerate() {
+                *v = scale * (1.0 + 0.1 * j as f64) * if j % 2 == 0 { 1.0 } else { -1.0 };
+            }
+        }
+        assert_eq!((inst.set_time(t), inst.set_states(&x)), (OK, OK), "{name}");
+        let (s, dx) = inst.derivatives(NX);
+        eprintln!(
+            "{name}: {s} {:?} {:?}",
+            &dx[..4],
+            inst.log
+                .messages()
+                .iter()
+                .map(|m| m.text.clone())
+                .collect::<Vec<_>>()
+        );
+        let answered = finite_or_refused(&inst, &format!("{name}: derivatives"), s, &dx);
+        refused += !answered as usize;
+        if !answered && t == 1e300 {
+            // The time in the message in scientific notation, not written out in 301 digits.
+            assert!(inst.logged(&["at t = 1e300 s", "outside the model's range"]));
+        }
+        if answered {
+            let (s, z) = inst.indicators(NZ);
+            finite_or_refused(&inst, &format!("{name}: indicators"), s, &z);
+            let (s, y) = inst.get_reals(&outputs);
+            finite_or_refused(&inst, &format!("{name}: outputs"), s, &y);
+        }
+    }
+    // The huge states overflow the mesh force: at least those are refused.
+    assert!(refused >= 2, "{refused} of {} cases refused", cases.len());
+}

@@ -12,6 +12,7 @@
 
 use super::abi::{call, out, slice, slice_mut};
 use super::instance::Instance;
+use super::logger::Number;
 use super::mode;
 use super::state::FmuState;
 use super::status::{Failure, FmiResult, Status};
@@ -52,7 +53,7 @@ unsafe fn store_state<M: FmuModel>(
         )));
     }
     inst.logger
-        .event(|| format!("FMU state saved at t = {} s", inst.time()));
+        .event(|| format!("FMU state saved at t = {} s", Number(inst.time())));
     Ok(Status::Ok)
 }
 

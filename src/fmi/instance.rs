@@ -2,7 +2,7 @@
 //! in safe Rust. The C functions of [`super::abi`] and [`super::abi_me`] check their pointers
 //! and call these methods.
 
-use super::logger::{Category, Logger};
+use super::logger::{Category, Logger, Number};
 use super::mode::{Interface, Mode};
 pub use super::session::{Experiment, Session};
 use super::state::FmuState;
@@ -263,7 +263,7 @@ impl<M: FmuModel> Instance<M> {
         self.logger.event(|| {
             format!(
                 "initialized at t = {} s, now in {}",
-                self.session.time,
+                Number(self.session.time),
                 self.session.mode.name()
             )
         });
@@ -274,7 +274,7 @@ impl<M: FmuModel> Instance<M> {
     pub fn terminate(&mut self) -> FmiResult {
         self.session.mode = Mode::Terminated;
         self.logger
-            .event(|| format!("terminated at t = {} s", self.session.time));
+            .event(|| format!("terminated at t = {} s", Number(self.session.time)));
         Ok(Status::Ok)
     }
 
@@ -498,9 +498,10 @@ impl<M: FmuModel> Instance<M> {
         let tol = time_tolerance(h, t, self.session.time);
         if (t - self.session.time).abs() > tol {
             return Err(Failure::error(format!(
-                "currentCommunicationPoint = {t} s differs from the FMU's time {} s by more \
+                "currentCommunicationPoint = {} s differs from the FMU's time {} s by more \
                  than the tolerance {tol:e} s",
-                self.session.time
+                Number(t),
+                Number(self.session.time)
             )));
         }
         let mut t_end = (t + h).max(self.session.time);
@@ -548,8 +549,10 @@ impl<M: FmuModel> Instance<M> {
                     }
                 };
                 Err(Failure::discard(format!(
-                    "the step from {t} s to {t_end} s failed at t = {} s: {e}; {next}",
-                    self.session.time
+                    "the step from {} s to {} s failed at t = {} s: {e}; {next}",
+                    Number(t),
+                    Number(t_end),
+                    Number(self.session.time)
                 )))
             }
         }
@@ -611,7 +614,7 @@ impl<M: FmuModel> Instance<M> {
             format!(
                 "FMU state restored: {} at t = {} s",
                 self.session.mode.name(),
-                self.session.time
+                Number(self.session.time)
             )
         });
         Ok(())
@@ -693,7 +696,7 @@ impl<M: FmuModel> Instance<M> {
         self.require(Interface::ModelExchange)?;
         self.session.mode = Mode::EventMode;
         self.logger
-            .event(|| format!("entered eventMode at t = {} s", self.session.time));
+            .event(|| format!("entered eventMode at t = {} s", Number(self.session.time)));
         Ok(Status::Ok)
     }
 
@@ -773,7 +776,7 @@ impl<M: FmuModel> Instance<M> {
                  range",
                 state_name::<M>(i),
                 dx[i],
-                self.session.time
+                Number(self.session.time)
             )));
         }
         Ok(Status::Ok)

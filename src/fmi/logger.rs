@@ -118,6 +118,22 @@ pub struct Logger {
     enabled: [bool; CATEGORIES.len()],
 }
 
+/// A number as log messages show it: Rust's shortest round-trip digits (`{}`) for ordinary
+/// magnitudes, scientific notation beyond them (`{}` writes 1e300 out as 301 digits).
+#[derive(Debug, Clone, Copy)]
+pub struct Number(pub f64);
+
+impl std::fmt::Display for Number {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let a = self.0.abs();
+        if a == 0.0 || !a.is_finite() || (1e-4..1e9).contains(&a) {
+            write!(f, "{}", self.0)
+        } else {
+            write!(f, "{:e}", self.0)
+        }
+    }
+}
+
 /// A C string without interior NULs (replaced by spaces).
 pub fn c_string(s: &str) -> CString {
     if s.contains('\0') {
@@ -276,5 +292,22 @@ impl Logger {
         if let Ok(message) = CStr::from_bytes_until_nul(&buffer) {
             self.send(Status::Ok, Category::All, message);
         }
+    }
+}
+
+#[cfg(test)]
+mod number_tests {
+    use super::Number;
+
+    #[test]
+    fn ordinary_magnitudes_as_rust_writes_them_others_in_scientific_notation() {
+        let shown = |x: f64| Number(x).to_string();
+        assert_eq!(shown(0.0), "0");
+        assert_eq!(shown(0.00125), "0.00125");
+        assert_eq!(shown(-3.5e6), "-3500000");
+        assert_eq!(shown(1e300), "1e300");
+        assert_eq!(shown(2.5e-9), "2.5e-9");
+        assert_eq!(shown(f64::MAX), "1.7976931348623157e308");
+        assert_eq!(shown(f64::INFINITY), "inf");
     }
 }
