@@ -532,3 +532,35 @@ mod spline_tests {
         assert!(cr_err > 100.0 * spline_err, "{cr_err} vs {spline_err}");
     }
 }
+
+#[cfg(test)]
+mod harmonic_ste_tests {
+    use super::{HarmonicMesh, TabulatedMesh};
+    use crate::params::Params;
+
+    /// With smooth flanks the tabulated STE is the harmonic STE alone: its value within 1e-19 m
+    /// and its slope within 5e-11 of its amplitude (the interpolant's O(h³), 1.9e-11 at 4096
+    /// points per cycle) of the exact sinusoid at any phase (mid-cell
+    /// and at grid points, large phases included), and none of it counts as drive-flank
+    /// roughness (the coast threshold must not see it).
+    #[test]
+    fn the_tabulated_harmonic_ste_is_the_sinusoid() {
+        let mut params = Params::default();
+        params.model.roughness = false;
+        params.mesh.ste_phase = 0.7;
+        let harmonic = HarmonicMesh::from_params(&params);
+        let table = TabulatedMesh::build(&params, harmonic.clone()).unwrap();
+        let slope_amplitude = std::f64::consts::TAU * params.mesh.ste_amplitude;
+        let (mut worst_e, mut worst_slope) = (0.0f64, 0.0f64);
+        for i in 0..20_000 {
+            let phase = 1e4 * (i as f64 / 20_000.0) + 1e-3 * (i % 7) as f64;
+            let s = table.scalars(phase, table.cell(phase));
+            let (e, slope) = harmonic.ste(phase);
+            worst_e = worst_e.max((s.ste - e).abs());
+            worst_slope = worst_slope.max((s.ste_slope - slope).abs() / slope_amplitude);
+            assert_eq!(s.roughness_ste, 0.0);
+        }
+        assert!(worst_e <= 1e-19, "{worst_e:e} m");
+        assert!(worst_slope <= 5e-11, "{worst_slope:e}");
+    }
+}
