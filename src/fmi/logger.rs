@@ -118,15 +118,15 @@ pub struct Logger {
     enabled: [bool; CATEGORIES.len()],
 }
 
-/// A number as log messages show it: Rust's shortest round-trip digits (`{}`) for ordinary
-/// magnitudes, scientific notation beyond them (`{}` writes 1e300 out as 301 digits).
+/// A number as log messages show it: Rust's shortest round-trip digits (`{}`) from 1e-9 to
+/// below 1e15, scientific notation beyond (`{}` writes 1e300 out as 301 digits).
 #[derive(Debug, Clone, Copy)]
 pub struct Number(pub f64);
 
 impl std::fmt::Display for Number {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let a = self.0.abs();
-        if a == 0.0 || !a.is_finite() || (1e-4..1e9).contains(&a) {
+        if a == 0.0 || !a.is_finite() || (1e-9..1e15).contains(&a) {
             write!(f, "{}", self.0)
         } else {
             write!(f, "{:e}", self.0)
@@ -304,9 +304,11 @@ mod number_tests {
         let shown = |x: f64| Number(x).to_string();
         assert_eq!(shown(0.0), "0");
         assert_eq!(shown(0.00125), "0.00125");
+        assert_eq!(shown(0.00002), "0.00002");
         assert_eq!(shown(-3.5e6), "-3500000");
+        assert_eq!(shown(1e10), "10000000000");
         assert_eq!(shown(1e300), "1e300");
-        assert_eq!(shown(2.5e-9), "2.5e-9");
+        assert_eq!(shown(2.5e-12), "2.5e-12");
         assert_eq!(shown(f64::MAX), "1.7976931348623157e308");
         assert_eq!(shown(f64::INFINITY), "inf");
     }
