@@ -343,14 +343,7 @@ fn finite_or_refused(inst: &Inst, what: &str, status: fmi2Status, values: &[f64]
 /// right-hand side depends on the values).
 #[test]
 fn absurd_states_and_times_give_an_answer_not_a_crash() {
-    use beveloid_gear::fmi::variables::{Causality, VarType};
-    use beveloid_gear::stepper::variables::variables;
-    let outputs: Vec<u32> = variables()
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Output && v.ty == VarType::Real)
-        .map(|(i, _)| i as u32)
-        .collect();
+    let outputs = output_refs(beveloid_gear::fmi::variables::VarType::Real);
     let fmu = Fmu::load();
     let cases = [
         ("states 1e300", 0.0, 1e300),

@@ -5,7 +5,7 @@ use super::{
     BodyOutputs, FrictionLaw, Inputs, MeshOutputs, Outputs, State, NDOF, NSTATE, THETA_G, THETA_P,
     TRANSLATIONS,
 };
-use crate::friction::{ContactKinematics, ContactTerms, XuKahraman};
+use crate::friction::{ContactKinematics, ContactTerms};
 use crate::geometry::DirectionCosines;
 use crate::mesh::{Cell, MeshExcitation, MeshSample, TabulatedMesh, MAX_PAIRS};
 use crate::params::{DriveMode, GearParams, Params};
@@ -44,11 +44,10 @@ pub struct GearPair {
     friction_table: Option<FrictionTable>,
 }
 
-/// [`ContactTerms`] of every grid point and pair slot of a tabulated mesh, for the law they were
-/// computed with.
+/// [`ContactTerms`] of every grid point and pair slot of a tabulated mesh, for the pair's
+/// friction law (the [`GearPair`] keeps the two together).
 #[derive(Debug, Clone)]
 struct FrictionTable {
-    law: XuKahraman,
     slots: usize,
     /// (resolution + 1) rows of `slots` terms, as the mesh table's rows.
     terms: Vec<ContactTerms>,
@@ -71,11 +70,7 @@ impl FrictionTable {
                 }
             })
             .collect();
-        Some(Self {
-            law: law.clone(),
-            slots,
-            terms,
-        })
+        Some(Self { slots, terms })
     }
 
     /// The terms of pair slot `slot` in `cell`, interpolated linearly like the mesh table.
@@ -414,8 +409,10 @@ impl GearPair {
         let force = s.force;
         // The split form of the law (tabulated contact terms, shared force terms) where it is
         // tabulated (the table is always of the law in use).
-        let split = match &self.friction_table {
-            Some(tab) if force != 0.0 => Some((tab, tab.law.force_terms(force))),
+        let split = match (&self.friction, &self.friction_table) {
+            (FrictionLaw::XuKahraman(law), Some(tab)) if force != 0.0 => {
+                Some((law, tab, law.force_terms(force)))
+            }
             _ => None,
         };
         let mut i = 0;
@@ -429,7 +426,7 @@ impl GearPair {
             let (vp, vg) = (wp * pair.rho_pinion, wg * pair.rho_gear);
             let fast = split
                 .as_ref()
-                .and_then(|(tab, f)| tab.law.mu_split(tab.at(cell, slot), f, vp, vg));
+                .and_then(|(law, tab, f)| law.mu_split(tab.at(cell, slot), f, vp, vg));
             let mu = match fast {
                 Some(mu) => mu,
                 None => self.friction.mu(&ContactKinematics::from_rotation(

@@ -143,7 +143,7 @@ pub trait FmuModel: Sized + 'static {
     /// beside the GUID (hashing the GUID on every call cost ~40 ns per `fmi2DoStep`); this
     /// default computes it.
     fn tag() -> u64 {
-        crate::framing::fnv1a(Self::guid().as_bytes()).max(1)
+        model_description::tag_of::<Self>()
     }
     /// Applies the tolerance of `fmi2SetupExperiment` to the parameters (default: ignored).
     fn apply_tolerance(_params: &mut Self::Params, _tolerance: f64) -> Result<(), String> {

@@ -151,7 +151,7 @@ macro_rules! fmu_guid {
         }
         fn tag() -> u64 {
             static TAG: ::std::sync::OnceLock<u64> = ::std::sync::OnceLock::new();
-            *TAG.get_or_init(|| $crate::framing::fnv1a(Self::guid().as_bytes()).max(1))
+            *TAG.get_or_init($crate::fmi::model_description::tag_of::<Self>)
         }
     };
 }
@@ -160,6 +160,12 @@ impl Default for GuidCell {
     fn default() -> Self {
         Self::new()
     }
+}
+
+/// The tag of model `M`'s instances and FMU states ([`FmuModel::tag`]): FNV-1a-64 of its GUID,
+/// never 0.
+pub fn tag_of<M: FmuModel>() -> u64 {
+    crate::framing::fnv1a(M::guid().as_bytes()).max(1)
 }
 
 /// The GUID: FNV-1a-128 of the model description written with an empty GUID, as

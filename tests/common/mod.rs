@@ -434,6 +434,18 @@ pub fn cheap(inst: &Inst) {
     assert_eq!(inst.set_boolean("model.friction", false), OK);
 }
 
+/// The value references of the gear's outputs of type `ty`, ascending.
+pub fn output_refs(ty: beveloid_gear::fmi::variables::VarType) -> Vec<u32> {
+    use beveloid_gear::fmi::variables::Causality;
+    use beveloid_gear::stepper::variables::variables;
+    variables()
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output && v.ty == ty)
+        .map(|(i, _)| i as u32)
+        .collect()
+}
+
 /// Every output value (vr order) read through the ABI: Reals with one fmi2GetReal, Integers with
 /// one fmi2GetInteger.
 pub fn abi_outputs(inst: &Inst) -> Vec<f64> {
@@ -445,16 +457,7 @@ pub fn abi_outputs(inst: &Inst) -> Vec<f64> {
         .filter(|(_, v)| v.causality == Causality::Output)
         .map(|(i, v)| (i, v.ty))
         .collect();
-    let reals: Vec<u32> = outs
-        .iter()
-        .filter(|o| o.1 == VarType::Real)
-        .map(|o| o.0 as u32)
-        .collect();
-    let ints: Vec<u32> = outs
-        .iter()
-        .filter(|o| o.1 == VarType::Integer)
-        .map(|o| o.0 as u32)
-        .collect();
+    let (reals, ints) = (output_refs(VarType::Real), output_refs(VarType::Integer));
     let (s1, r) = inst.get_reals(&reals);
     let (s2, i) = inst.get_integers(&ints);
     assert_eq!((s1, s2), (OK, OK), "{:?}", inst.log.messages());
