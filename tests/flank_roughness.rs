@@ -56,7 +56,10 @@ fn fingerprint(p: Params) -> (u64, usize) {
 /// and the harmonic STE became part of the mesh table (issue 16: against an rtol 1e-10 run the
 /// steady case's DTE is 2.50e-10 m off, 2.49e-10 m before, old and new 2.9e-11 m apart; the
 /// impacting case as far from the reference as before, 4.8e-5 m against 3.7e-5 m, with 16
-/// coast-contact samples, the reference 14).
+/// coast-contact samples, the reference 14), and when the accepted steps' size came from
+/// Söderlind's H211PI filter instead of Hairer's PI controller (issue 16: against an rtol 1e-10
+/// run the steady case's DTE is 1.66e-10 m off, 2.49e-10 m before; the impacting case 4.9e-5 m,
+/// 5.2e-5 m before, with 13 coast-contact samples, 16 before, the reference 14).
 #[test]
 fn smooth_flanks_are_unchanged_bit_for_bit() {
     let mut steady = Params::default();
@@ -67,8 +70,8 @@ fn smooth_flanks_are_unchanged_bit_for_bit() {
     impacting.operating.load_torque = 62.5;
     let a = fingerprint(steady);
     let b = fingerprint(impacting);
-    assert_eq!(a, (7133678372681242788, 0));
-    assert_eq!(b, (17799626306998304682, 16));
+    assert_eq!(a, (16986169577951290365, 0));
+    assert_eq!(b, (5680713774152804195, 13));
 }
 
 /// V·q of the current state: the relative displacement along the mesh normal (m).

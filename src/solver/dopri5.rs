@@ -1,5 +1,5 @@
-//! Dormand–Prince 5(4) with FSAL, PI step-size control and Shampine's 4th-order dense output
-//! (the coefficients of Hairer's DOPRI5).
+//! Dormand–Prince 5(4) with FSAL, Söderlind's H211PI step-size filter and Shampine's 4th-order
+//! dense output (the coefficients of Hairer's DOPRI5).
 
 use super::{axpy, Integrator, OdeSystem, SolverError, Tolerances};
 
@@ -42,6 +42,16 @@ const D7: f64 = 69997945.0 / 29380423.0;
 
 /// ln 1e-4, the floor of the controller's previous error norm.
 const LN_ERR_FLOOR: f64 = -9.210340371976182;
+
+/// β₁ = β₂ = 1/(6k) of the H211PI filter, h_{n+1} = h_n (θ/r_n)^β₁ (θ/r_{n−1})^β₂ (Söderlind,
+/// "Digital filters in adaptive time-stepping", ACM TOMS 29, 2003), for an effective order
+/// k = 10 of the error estimate: with the fractal roughness the estimate grows far more steeply
+/// with h than the asymptotic h⁵ (halving the tolerances adds 3 % of the steps, not 15 %), and a
+/// controller tuned for k = 5 (Hairer's PI) overshoots into rejected steps (8 % at the defaults).
+const FILTER_BETA: f64 = 1.0 / 60.0;
+
+/// ln θ, θ = 0.35 the error norm the filter steers to (dimensionless).
+const LN_TARGET_ERROR: f64 = -1.0498221244986778;
 
 /// (x, ln x): a cache of a value the integrator's state holds, so it takes no part in the
 /// integrator's equality.
@@ -99,7 +109,7 @@ pub struct Dopri5<const N: usize> {
     pub t_prev: f64,
     /// Dense-output coefficients of the last accepted step.
     pub dense: [[f64; N]; 5],
-    /// Previous error norm of the PI controller.
+    /// Previous error norm r_{n−1} of the step-size filter (floored at 1e-4).
     pub err_old: f64,
     /// (err_old, ln err_old) of the last accepted step, so that the controller needs one log
     /// per step (recomputed when `err_old` was set from outside, e.g. by a restored state).
@@ -258,11 +268,9 @@ impl<const N: usize> Integrator<N> for Dopri5<N> {
                 self.h = 0.1 * h;
                 continue;
             }
-            // PI step-size controller (Hairer's DOPRI5: beta = 0.04, safety 0.9), the powers
-            // err^expo / err_old^beta as one exp of the logs (ln err_old kept from the step
+            // Step-size control on accepted steps: Söderlind's H211PI digital filter
+            // ([`FILTER_BETA`]), the powers as one exp of the logs (ln err_old kept from the step
             // that set it).
-            const BETA: f64 = 0.04;
-            let expo = 0.2 - BETA * 0.75;
             if err <= 1.0 {
                 let ln_err = libm::log(err.max(1e-10));
                 let ln_old = if self.ln_err_old.0 == self.err_old {
@@ -270,7 +278,7 @@ impl<const N: usize> Integrator<N> for Dopri5<N> {
                 } else {
                     libm::log(self.err_old)
                 };
-                let fac = libm::exp(expo * ln_err - BETA * ln_old) / 0.9;
+                let fac = libm::exp(FILTER_BETA * (ln_err + ln_old - 2.0 * LN_TARGET_ERROR));
                 let h_next = h / fac.clamp(0.1, 5.0);
                 let ydiff: [f64; N] = std::array::from_fn(|i| y_new[i] - y[i]);
                 let bspl: [f64; N] = std::array::from_fn(|i| h * k1[i] - ydiff[i]);
@@ -307,7 +315,8 @@ impl<const N: usize> Integrator<N> for Dopri5<N> {
                 }
                 return Ok(());
             }
-            let fac = libm::exp(expo * libm::log(err)) / 0.9;
+            // Hairer's DOPRI5 rule for a rejected step: err^0.17 with a safety factor 0.9.
+            let fac = libm::exp(0.17 * libm::log(err)) / 0.9;
             self.h = h / fac.min(10.0);
             self.rejected += 1;
         }
@@ -354,5 +363,10 @@ mod controller_tests {
     #[test]
     fn ln_err_floor_is_libm_ln_of_the_floor() {
         assert_eq!(super::LN_ERR_FLOOR, libm::log(1e-4));
+    }
+
+    #[test]
+    fn ln_target_error_is_libm_ln_of_the_target() {
+        assert_eq!(super::LN_TARGET_ERROR, libm::log(0.35));
     }
 }
