@@ -12,7 +12,9 @@
 //!
 //! Prints mesh periods per CPU s, right-hand-side evaluations per period, ns per evaluation,
 //! the accuracy reached (the end point of the run against the tight reference, in units of the
-//! half backlash) and the ratios. `cargo bench --bench reduced_models`; BENCH_PERIODS sets the
+//! half backlash) and the ratios; then, since one end point samples the error of the last few
+//! periods only (the damped motion forgets older errors), the Rust stepper's largest and RMS
+//! error over every communication point of the first 2000 periods against itself at rtol 1e-12. `cargo bench --bench reduced_models`; BENCH_PERIODS sets the
 //! length (default 20000 mesh periods).
 
 #[path = "../tests/common/mod.rs"]
@@ -105,6 +107,22 @@ fn stepper(p: &Params, omega_n: f64, periods: usize) -> Run {
         evaluations: Some(sim.evaluations() as f64),
         x_end: sim.outputs().mesh.dte / HALF_BACKLASH,
     }
+}
+
+/// DTE / half backlash at every communication point of `periods` mesh periods, at `rtol`.
+fn dte_series(p: &Params, omega_n: f64, periods: usize, rtol: f64) -> Vec<f64> {
+    let mut p = p.clone();
+    p.solver.rel_tol = rtol;
+    p.solver.abs_tol = rtol * HALF_BACKLASH;
+    let mut sim = Simulation::new(p).unwrap();
+    let period = TAU / OMEGA / omega_n;
+    (1..=periods * PER_PERIOD)
+        .map(|k| {
+            sim.advance_to(k as f64 * period / PER_PERIOD as f64)
+                .unwrap();
+            sim.outputs().mesh.dte / HALF_BACKLASH
+        })
+        .collect()
 }
 
 fn through_abi(fmu: &common::Fmu, p: &Params, omega_n: f64, periods: usize) -> Run {
@@ -212,4 +230,14 @@ fn main() {
             r.x_end,
         );
     }
+    let n = periods.min(2000);
+    let run = dte_series(&p, omega_n, n, RTOL);
+    let tight = dte_series(&p, omega_n, n, 1e-12);
+    let errors: Vec<f64> = run.iter().zip(&tight).map(|(a, b)| (a - b).abs()).collect();
+    let max = errors.iter().cloned().fold(0.0, f64::max);
+    let rms = (errors.iter().map(|e| e * e).sum::<f64>() / errors.len() as f64).sqrt();
+    println!(
+        "Rust stepper at every communication point of the first {n} periods against rtol 1e-12: \
+         largest |x - x_tight| {max:.3e}, RMS {rms:.3e}"
+    );
 }
