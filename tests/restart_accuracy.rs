@@ -56,14 +56,16 @@ fn restarts_at_every_communication_point_stay_within_the_tolerance() {
         .zip(&reference)
         .map(|(a, b)| (a - b).abs())
         .fold(0.0, f64::max);
-    // Measured over the 0.1 s: 2.4e-10 m, 3.6e-5 of the 6.7 µm range; restarting with the
-    // starting-step heuristic instead gave 2.1e-10 m (3.2e-5): the same global error.
+    // Measured over the 0.1 s: 2.1e-10 m, 3.2e-5 of the 6.7 µm range (2.4e-10 m with Hairer's
+    // PI step control); restarting with the starting-step heuristic instead gave 2.1e-10 m
+    // (3.2e-5, PI): the same global error.
     assert!(
         err < 1e-4 * range,
         "max |dte − dte_ref| = {err:e} m, range {range:e} m"
     );
     // A restart continues with the step size reached instead of the heuristic's first step and
-    // the steps growing it back (measured: 34 evaluations per communication step against 48).
+    // the steps growing it back (measured: 34 evaluations per communication step against 48;
+    // 34.2 with the H211PI filter).
     let per_step = evaluations as f64 / STEPS as f64;
     assert!(
         per_step < 40.0,
