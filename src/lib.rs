@@ -39,3 +39,4 @@ pub mod solver;
 pub mod stepper;
 pub mod stiffness;
 pub mod surface;
+pub mod text;

@@ -1,6 +1,7 @@
 //! The crate's layering, checked on the source: the FMI layers (`src/fmi/`, FMI 2.0, and
 //! `src/fmi3/`, FMI 3.0 over it) are model-free — they import nothing of the crate but
-//! themselves and the byte framing (and FMI 3.0 the FMI 2.0 layer, never the other way round) —
+//! themselves, the byte framing and the messages' number format (and FMI 3.0 the FMI 2.0
+//! layer, never the other way round) —
 //! and no physics module imports an FMI layer, a model's FMU adapter or the analysis tools. The models (`src/stepper/`, the
 //! gear pair; `src/drivetrain/*/`) sit on both.
 
@@ -43,10 +44,12 @@ fn src(module: &str) -> PathBuf {
 
 #[test]
 fn the_fmi_layer_imports_no_model() {
-    // Besides itself: the byte framing, and its own macros (exported at the crate root).
+    // Besides itself: the byte framing, the messages' number format, and its own macros
+    // (exported at the crate root).
     let allowed = [
         "fmi",
         "framing",
+        "text",
         "export_fmi2",
         "fmu_guid",
         "plain_state_snapshots",

@@ -9,6 +9,8 @@ use super::status::Status;
 use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment};
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 
+pub use crate::text::Number;
+
 /// FMI 3.0's `fmi3LogMessageCallback` (environment, status, category, message), spelled out
 /// so that this layer does not name the FMI 3.0 one (the same type as
 /// `fmi3::types::fmi3LogMessageCallback`).
@@ -116,22 +118,6 @@ pub struct Logger {
     env: fmi2ComponentEnvironment,
     instance_name: CString,
     enabled: [bool; CATEGORIES.len()],
-}
-
-/// A number as log messages show it: Rust's shortest round-trip digits (`{}`) from 1e-9 to
-/// below 1e15, scientific notation beyond (`{}` writes 1e300 out as 301 digits).
-#[derive(Debug, Clone, Copy)]
-pub struct Number(pub f64);
-
-impl std::fmt::Display for Number {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let a = self.0.abs();
-        if a == 0.0 || !a.is_finite() || (1e-9..1e15).contains(&a) {
-            write!(f, "{}", self.0)
-        } else {
-            write!(f, "{:e}", self.0)
-        }
-    }
 }
 
 /// A C string without interior NULs (replaced by spaces).
@@ -292,24 +278,5 @@ impl Logger {
         if let Ok(message) = CStr::from_bytes_until_nul(&buffer) {
             self.send(Status::Ok, Category::All, message);
         }
-    }
-}
-
-#[cfg(test)]
-mod number_tests {
-    use super::Number;
-
-    #[test]
-    fn ordinary_magnitudes_as_rust_writes_them_others_in_scientific_notation() {
-        let shown = |x: f64| Number(x).to_string();
-        assert_eq!(shown(0.0), "0");
-        assert_eq!(shown(0.00125), "0.00125");
-        assert_eq!(shown(0.00002), "0.00002");
-        assert_eq!(shown(-3.5e6), "-3500000");
-        assert_eq!(shown(1e10), "10000000000");
-        assert_eq!(shown(1e300), "1e300");
-        assert_eq!(shown(2.5e-12), "2.5e-12");
-        assert_eq!(shown(f64::MAX), "1.7976931348623157e308");
-        assert_eq!(shown(f64::INFINITY), "inf");
     }
 }

@@ -9,6 +9,8 @@ pub use dopri5::{Dopri5, Dopri5Options};
 pub use restricted::{Active, Restricted};
 pub use rk4::Rk4;
 
+use crate::text::Number;
+
 /// A system of first-order ODEs y' = f(t, y) with N states.
 pub trait OdeSystem<const N: usize> {
     /// Writes f(t, y) into `dy`.
@@ -46,15 +48,24 @@ impl std::fmt::Display for SolverError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             SolverError::StepSizeUnderflow { t, h } => {
-                write!(f, "step size underflow at t = {t} s (h = {h:e} s)")
+                write!(
+                    f,
+                    "step size underflow at t = {} s (h = {h:e} s)",
+                    Number(*t)
+                )
             }
             SolverError::NonFinite { t } => {
-                write!(f, "non-finite state or derivative after t = {t} s")
+                write!(
+                    f,
+                    "non-finite state or derivative after t = {} s",
+                    Number(*t)
+                )
             }
-            SolverError::Diverged { t } => write!(f, "state diverged after t = {t} s"),
+            SolverError::Diverged { t } => write!(f, "state diverged after t = {} s", Number(*t)),
             SolverError::TooManySteps { t } => write!(
                 f,
-                "too many solver steps for one call, stopped at t = {t} s"
+                "too many solver steps for one call, stopped at t = {} s",
+                Number(*t)
             ),
         }
     }

@@ -215,3 +215,19 @@ fn dopri5_step_filter_rides_broadband_forcing_with_few_rejections() {
     assert!(rejected < 0.04, "rejected share {rejected}");
     assert!(worst < 1e-6, "largest |x - x_exact| {worst:e}");
 }
+
+/// Solver errors write times as the FMI layer's log lines do: an absurd time in scientific
+/// notation, an ordinary one as Rust writes it.
+#[test]
+fn solver_errors_write_absurd_times_in_scientific_notation() {
+    let huge = SolverError::TooManySteps { t: 1e300 }.to_string();
+    assert_eq!(
+        huge,
+        "too many solver steps for one call, stopped at t = 1e300 s"
+    );
+    let plain = SolverError::StepSizeUnderflow { t: 1e10, h: 2e-6 }.to_string();
+    assert_eq!(
+        plain,
+        "step size underflow at t = 10000000000 s (h = 2e-6 s)"
+    );
+}

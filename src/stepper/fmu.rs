@@ -8,6 +8,7 @@ use crate::dynamics::{Inputs, Outputs, State};
 use crate::fmi::{DefaultExperiment, FmuModel, ModelInfo, StepError};
 use crate::params::{DriveMode, Params};
 use crate::solver::SolverError;
+use crate::text::Number;
 
 /// The crossed beveloid gear-pair FMU.
 #[derive(Debug, Clone)]
@@ -199,10 +200,10 @@ impl FmuModel for GearFmu {
                  the torques change only the mesh load (drive.holding_torque absorbs the \
                  imbalance). For speeds that follow the torques, as in a drivetrain chain, set \
                  model.drive_mode = 2. (Reported once.)",
-                inputs.drive_torque,
-                inputs.load_torque,
-                self.sim.time(),
-                speed
+                Number(inputs.drive_torque),
+                Number(inputs.load_torque),
+                Number(self.sim.time()),
+                Number(speed)
             ));
         }
         Ok(())

@@ -24,6 +24,7 @@ use crate::params::{Params, SolverMethod};
 use crate::solver::{
     Active, Dopri5, Dopri5Options, Integrator, Restricted, Rk4, SolverError, Tolerances,
 };
+use crate::text::Number;
 
 /// Why a simulation could not be created or advanced.
 #[derive(Debug, Clone, PartialEq)]
@@ -52,7 +53,9 @@ impl std::fmt::Display for SimError {
             SimError::Backwards { now, requested } => {
                 write!(
                     f,
-                    "requested time {requested} s lies before the current time {now} s"
+                    "requested time {} s lies before the current time {} s",
+                    Number(*requested),
+                    Number(*now)
                 )
             }
         }
