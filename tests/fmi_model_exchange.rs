@@ -365,15 +365,6 @@ fn absurd_states_and_times_give_an_answer_not_a_crash() {
         }
         assert_eq!((inst.set_time(t), inst.set_states(&x)), (OK, OK), "{name}");
         let (s, dx) = inst.derivatives(NX);
-        eprintln!(
-            "{name}: {s} {:?} {:?}",
-            &dx[..4],
-            inst.log
-                .messages()
-                .iter()
-                .map(|m| m.text.clone())
-                .collect::<Vec<_>>()
-        );
         let answered = finite_or_refused(&inst, &format!("{name}: derivatives"), s, &dx);
         refused += !answered as usize;
         if !answered && t == 1e300 {
