@@ -471,3 +471,58 @@ fn a_state_saved_before_initialization_carries_the_parameters() {
     assert_eq!(b.get_real("mesh.backlash0"), 70e-6);
     assert_eq!(b.get_integers(&[vr("gear.teeth")]), (OK, vec![48]));
 }
+
+/// A start time of absurd magnitude (finite, so fmi2SetupExperiment takes it): the model builds
+/// there, its outputs are finite, and a step that cannot move the time (1e300 + 1e-5 = 1e300)
+/// is a discard with a reason whose time is in scientific notation; a step that can, is taken
+/// or refused, never a crash or a hang. A stop time of 1e300 before it is refused in the same notation.
+#[test]
+fn an_absurd_start_time_gives_an_answer_not_a_crash() {
+    let fmu = Fmu::load();
+    let a = fmu.instance("absurd-start", true);
+    cheap(&a);
+    assert_eq!(
+        // SAFETY: symbols of the library loaded for this test, with the FMI 2.0 signatures
+        // (checked against fmi_headers/ at build time); the instance is live.
+        unsafe { (fmu.f.setup_experiment)(a.c, fmi2False, 0.0, 1e300, 0, 0.0) },
+        OK
+    );
+    assert_eq!((a.enter(), a.exit()), (OK, OK), "{:?}", a.log.messages());
+    let y = abi_outputs(&a);
+    assert!(y.iter().all(|v| v.is_finite()), "{y:?}");
+    a.log.clear();
+    assert_eq!(a.do_step(1e300, 1e-5), DISCARD);
+    assert!(
+        a.logged(&["the step from 1e300 s", "cannot change the time"]),
+        "{:?}",
+        a.log.messages()
+    );
+    // A step long enough to move the time, on a fresh instance at the same start.
+    let c = fmu.instance("absurd-long-step", true);
+    cheap(&c);
+    assert_eq!(
+        // SAFETY: as above.
+        unsafe { (fmu.f.setup_experiment)(c.c, fmi2False, 0.0, 1e300, 0, 0.0) },
+        OK
+    );
+    assert_eq!((c.enter(), c.exit()), (OK, OK));
+    let status = c.do_step(1e300, 1e290);
+    assert!(
+        status == OK || status == ERROR || status == DISCARD,
+        "{status}"
+    );
+    if status != OK {
+        assert!(!c.log.messages().is_empty());
+    }
+    let b = fmu.instance("absurd-stop", true);
+    assert_eq!(
+        // SAFETY: as above.
+        unsafe { (fmu.f.setup_experiment)(b.c, 0, 0.0, 1e300, fmi2True, 1e299) },
+        ERROR
+    );
+    assert!(
+        b.logged(&["stopTime = 1e299 must be finite and not before startTime = 1e300"]),
+        "{:?}",
+        b.log.messages()
+    );
+}

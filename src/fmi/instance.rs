@@ -209,20 +209,24 @@ impl<M: FmuModel> Instance<M> {
     ) -> FmiResult {
         if !start.is_finite() {
             return Err(Failure::error(format!(
-                "startTime = {start} must be finite"
+                "startTime = {} must be finite",
+                Number(start)
             )));
         }
         if let Some(stop) = stop {
             if !stop.is_finite() || stop < start {
                 return Err(Failure::error(format!(
-                    "stopTime = {stop} must be finite and not before startTime = {start}"
+                    "stopTime = {} must be finite and not before startTime = {}",
+                    Number(stop),
+                    Number(start)
                 )));
             }
         }
         if let Some(tol) = tolerance {
             if !(tol > 0.0 && tol.is_finite()) {
                 return Err(Failure::error(format!(
-                    "tolerance = {tol} must be positive and finite, allowed (0, inf)"
+                    "tolerance = {} must be positive and finite, allowed (0, inf)",
+                    Number(tol)
                 )));
             }
             M::apply_tolerance(&mut self.params, tol)
@@ -507,10 +511,11 @@ impl<M: FmuModel> Instance<M> {
         let mut t_end = (t + h).max(self.session.time);
         if t_end <= self.session.time {
             return Err(self.refuse_step(format!(
-                "the step from {t} s by communicationStepSize = {h:e} s cannot change the time: \
+                "the step from {} s by communicationStepSize = {h:e} s cannot change the time: \
                  it is below the resolution of t (the spacing of doubles there is {:e} s); \
                  fmi2Terminated is now true: a shorter step cannot advance either (terminate, \
                  or roll back with fmi2SetFMUstate and take a longer step)",
+                Number(t),
                 ulp(self.session.time)
             )));
         }
