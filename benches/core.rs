@@ -5,6 +5,12 @@
 //! accuracy is measured against the same run at rtol 1e-10, atol 1e-14 over BENCH_ACCURACY_PERIODS
 //! mesh periods (default 200; 0 skips it): the largest DTE difference at the communication points
 //! and the rejected share of the solver's steps.
+//!
+//! The full model's case can be moved off the defaults for work-against-accuracy studies
+//! (docs/benchmarks.md): BENCH_RPM (pinion speed, rpm), BENCH_SEED (surface seed), BENCH_RA_SCALE
+//! (both flanks' Ra times this), BENCH_CUTOFF (surface cut-off wavelength, m), BENCH_RTOL (rel_tol,
+//! with abs_tol = rel_tol × 1e-4 m), BENCH_ROUGHNESS=0, BENCH_FRICTION=0, BENCH_DRIVETRAIN=1; and
+//! BENCH_REFERENCE_RTOL the reference's rel_tol (default 1e-10, its abs_tol × 1e-4 m).
 
 use beveloid_gear::params::Params;
 use beveloid_gear::params::{SolverMethod, StiffnessModel};
@@ -63,7 +69,7 @@ fn dte_run(params: Params, periods: f64) -> (Vec<f64>, u64, u64) {
     (dte, accepted, rejected)
 }
 
-/// Accuracy of `params` against the same run at rtol 1e-10, atol 1e-14.
+/// Accuracy of `params` against the same run at rtol 1e-10, atol 1e-14 (or BENCH_REFERENCE_RTOL).
 fn accuracy(label: &str, params: Params, periods: f64) {
     if periods <= 0.0 {
         return;
@@ -74,8 +80,9 @@ fn accuracy(label: &str, params: Params, periods: f64) {
         }
     }
     let mut tight = params.clone();
-    tight.solver.rel_tol = 1e-10;
-    tight.solver.abs_tol = 1e-14;
+    let reference_rtol = env_number("BENCH_REFERENCE_RTOL").unwrap_or(1e-10);
+    tight.solver.rel_tol = reference_rtol;
+    tight.solver.abs_tol = reference_rtol * 1e-4;
     let (reference, ..) = dte_run(tight, periods);
     let (dte, accepted, rejected) = dte_run(params, periods);
     let (lo, hi) = reference
@@ -87,11 +94,64 @@ fn accuracy(label: &str, params: Params, periods: f64) {
         .map(|(a, b)| (a - b).abs())
         .fold(0.0, f64::max);
     println!(
-        "{label:<28} accuracy over {periods} mesh periods against rtol 1e-10: max |DTE - DTE_ref| {:.2e} m = {:.2e} of the DTE range | {:.1} % of the steps rejected",
+        "{label:<28} accuracy over {periods} mesh periods against rtol {reference_rtol:e}: max |DTE - DTE_ref| {:.2e} m = {:.2e} of the DTE range | {:.1} % of the steps rejected",
         err,
         err / (hi - lo),
         100.0 * rejected as f64 / (accepted + rejected).max(1) as f64
     );
+}
+
+/// The BENCH_* variables that move the full model's case off the defaults.
+const OVERRIDES: [&str; 9] = [
+    "BENCH_RPM",
+    "BENCH_SEED",
+    "BENCH_RA_SCALE",
+    "BENCH_CUTOFF",
+    "BENCH_RTOL",
+    "BENCH_ROUGHNESS",
+    "BENCH_FRICTION",
+    "BENCH_DRIVETRAIN",
+    "BENCH_REFERENCE_RTOL",
+];
+
+/// An environment variable parsed as a number, if set.
+fn env_number(name: &str) -> Option<f64> {
+    std::env::var(name).ok().map(|v| {
+        v.parse()
+            .unwrap_or_else(|_| panic!("{name} = {v:?} is not a number"))
+    })
+}
+
+/// The full model's parameters: the defaults, moved by the BENCH_* overrides of the header.
+fn full_model() -> Params {
+    let mut p = Params::default();
+    if let Some(rpm) = env_number("BENCH_RPM") {
+        p.operating.speed = rpm * std::f64::consts::PI / 30.0;
+    }
+    if let Some(seed) = env_number("BENCH_SEED") {
+        p.surface.seed = seed as u64;
+    }
+    if let Some(k) = env_number("BENCH_RA_SCALE") {
+        p.pinion.ra *= k;
+        p.gear.ra *= k;
+    }
+    if let Some(cutoff) = env_number("BENCH_CUTOFF") {
+        p.surface.cutoff_wavelength = cutoff;
+    }
+    if let Some(rtol) = env_number("BENCH_RTOL") {
+        p.solver.rel_tol = rtol;
+        p.solver.abs_tol = rtol * 1e-4;
+    }
+    if env_number("BENCH_ROUGHNESS") == Some(0.0) {
+        p.model.roughness = false;
+    }
+    if env_number("BENCH_FRICTION") == Some(0.0) {
+        p.model.friction = false;
+    }
+    if env_number("BENCH_DRIVETRAIN") == Some(1.0) {
+        p.model.drive_mode = beveloid_gear::params::DriveMode::Drivetrain;
+    }
+    p
 }
 
 fn main() {
@@ -100,6 +160,13 @@ fn main() {
         .and_then(|v| v.parse().ok())
         .unwrap_or(2000.0);
     println!("{periods} mesh periods at the default operating point (2500 rpm), outputs every 1/16 mesh period");
+    let overrides: Vec<String> = OVERRIDES
+        .iter()
+        .filter_map(|k| std::env::var(k).ok().map(|v| format!("{k}={v}")))
+        .collect();
+    if !overrides.is_empty() {
+        println!("full model moved off the defaults: {}", overrides.join(" "));
+    }
     let mut harmonic = Params::default();
     harmonic.mesh.stiffness_model = StiffnessModel::Harmonic;
     harmonic.model.roughness = false;
@@ -114,14 +181,10 @@ fn main() {
     bench("potential-energy stiffness", pe.clone(), periods);
     pe.model.friction = true;
     bench("PE stiffness + friction", pe, periods);
-    bench("full model (PE+rough+fric)", Params::default(), periods);
+    bench("full model (PE+rough+fric)", full_model(), periods);
     let accuracy_periods: f64 = std::env::var("BENCH_ACCURACY_PERIODS")
         .ok()
         .and_then(|v| v.parse().ok())
         .unwrap_or(200.0);
-    accuracy(
-        "full model (PE+rough+fric)",
-        Params::default(),
-        accuracy_periods,
-    );
+    accuracy("full model (PE+rough+fric)", full_model(), accuracy_periods);
 }
