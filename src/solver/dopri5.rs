@@ -53,17 +53,6 @@ const FILTER_BETA: f64 = 1.0 / 60.0;
 /// ln θ, θ = 0.35 the error norm the filter steers to (dimensionless).
 const LN_TARGET_ERROR: f64 = -1.0498221244986778;
 
-/// (x, ln x): a cache of a value the integrator's state holds, so it takes no part in the
-/// integrator's equality.
-#[derive(Debug, Clone, Copy)]
-struct LnCache(f64, f64);
-
-impl PartialEq for LnCache {
-    fn eq(&self, _: &Self) -> bool {
-        true
-    }
-}
-
 /// Settings of the adaptive integrator.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Dopri5Options<const N: usize> {
@@ -110,10 +99,10 @@ pub struct Dopri5<const N: usize> {
     /// Dense-output coefficients of the last accepted step.
     pub dense: [[f64; N]; 5],
     /// Previous error norm r_{n−1} of the step-size filter (floored at 1e-4).
-    pub err_old: f64,
-    /// (err_old, ln err_old) of the last accepted step, so that the controller needs one log
-    /// per step (recomputed when `err_old` was set from outside, e.g. by a restored state).
-    ln_err_old: LnCache,
+    err_old: f64,
+    /// ln err_old, kept beside it (set together, [`Dopri5::set_err_old`]) so that the
+    /// controller needs one log per step.
+    ln_err_old: f64,
     /// Right-hand-side evaluations.
     pub nfev: u64,
     /// Accepted steps.
@@ -134,13 +123,24 @@ impl<const N: usize> Dopri5<N> {
             t_prev: t0,
             dense: [[0.0; N]; 5],
             err_old: 1e-4,
-            ln_err_old: LnCache(0.0, 0.0),
+            ln_err_old: LN_ERR_FLOOR,
             nfev: 0,
             accepted: 0,
             rejected: 0,
         };
         s.restart(sys, t0, y0);
         s
+    }
+
+    /// Previous error norm r_{n−1} of the step-size filter (floored at 1e-4).
+    pub fn err_old(&self) -> f64 {
+        self.err_old
+    }
+
+    /// Sets the previous error norm r_{n−1} (e.g. from a restored state) and its logarithm.
+    pub fn set_err_old(&mut self, err_old: f64) {
+        self.err_old = err_old;
+        self.ln_err_old = libm::log(err_old);
     }
 
     /// Hairer's starting-step heuristic (Solving ODEs I, II.4).
@@ -273,12 +273,8 @@ impl<const N: usize> Integrator<N> for Dopri5<N> {
             // that set it).
             if err <= 1.0 {
                 let ln_err = libm::log(err.max(1e-10));
-                let ln_old = if self.ln_err_old.0 == self.err_old {
-                    self.ln_err_old.1
-                } else {
-                    libm::log(self.err_old)
-                };
-                let fac = libm::exp(FILTER_BETA * (ln_err + ln_old - 2.0 * LN_TARGET_ERROR));
+                let fac =
+                    libm::exp(FILTER_BETA * (ln_err + self.ln_err_old - 2.0 * LN_TARGET_ERROR));
                 let h_next = h / fac.clamp(0.1, 5.0);
                 let ydiff: [f64; N] = std::array::from_fn(|i| y_new[i] - y[i]);
                 let bspl: [f64; N] = std::array::from_fn(|i| h * k1[i] - ydiff[i]);
@@ -300,7 +296,7 @@ impl<const N: usize> Integrator<N> for Dopri5<N> {
                 );
                 self.err_old = err.max(1e-4);
                 // ln is monotonic, so ln max(err, 1e-4) = max(ln max(err, 1e-10), ln 1e-4).
-                self.ln_err_old = LnCache(self.err_old, ln_err.max(LN_ERR_FLOOR));
+                self.ln_err_old = ln_err.max(LN_ERR_FLOOR);
                 self.t_prev = t;
                 self.t = t_new;
                 self.y = y_new;
@@ -347,7 +343,7 @@ impl<const N: usize> Integrator<N> for Dopri5<N> {
         self.y = y;
         sys.rhs(t, &y, &mut self.f);
         self.nfev += 1;
-        self.err_old = 1e-4;
+        self.set_err_old(1e-4);
         if !(self.accepted > 0 && self.h > 0.0 && self.h.is_finite()) {
             self.h = self.initial_step(sys);
         }

@@ -81,7 +81,7 @@ fn arr_of<const N: usize>(v: &[f64]) -> Result<[f64; N], SnapshotError> {
 fn dopri5_state<const N: usize>(d: &Dopri5<N>) -> IntegratorState {
     IntegratorState {
         kind: 1,
-        scalars: vec![d.t, d.h, d.t_prev, d.err_old],
+        scalars: vec![d.t, d.h, d.t_prev, d.err_old()],
         counters: vec![d.nfev, d.accepted, d.rejected],
         vectors: [&d.y, &d.f]
             .into_iter()
@@ -115,7 +115,8 @@ fn apply_dopri5<const N: usize>(
     if s.kind != 1 || s.scalars.len() != 4 || s.counters.len() != 3 || s.vectors.len() != 7 {
         return Err(mismatch());
     }
-    (d.t, d.h, d.t_prev, d.err_old) = (s.scalars[0], s.scalars[1], s.scalars[2], s.scalars[3]);
+    (d.t, d.h, d.t_prev) = (s.scalars[0], s.scalars[1], s.scalars[2]);
+    d.set_err_old(s.scalars[3]);
     (d.nfev, d.accepted, d.rejected) = (s.counters[0], s.counters[1], s.counters[2]);
     d.y = arr_of(&s.vectors[0])?;
     d.f = arr_of(&s.vectors[1])?;
