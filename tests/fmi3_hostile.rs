@@ -1135,27 +1135,6 @@ fn every_function_on_a_model_exchange_instance_in_every_state_never_crashes() {
     }
 }
 
-/// `fmi3OK` with finite values, or `fmi3Error` with a logged reason; anything else fails.
-fn finite_or_refused3(inst: &Inst3, what: &str, status: fmi3Status, values: &[f64]) -> bool {
-    match status {
-        OK => {
-            assert!(
-                values.iter().all(|v| v.is_finite()),
-                "{what}: fmi3OK with non-finite values {values:?}"
-            );
-            true
-        }
-        ERROR => {
-            assert!(
-                !inst.log.messages().is_empty(),
-                "{what}: fmi3Error without a log message"
-            );
-            false
-        }
-        s => panic!("{what}: status {s}"),
-    }
-}
-
 /// Model Exchange through FMI 3.0 with states and times of absurd magnitude (finite, so
 /// fmi3SetTime and fmi3SetContinuousStates take them), on the full default model: every
 /// derivative, indicator and output call answers with finite values or refuses with
@@ -1164,40 +1143,31 @@ fn finite_or_refused3(inst: &Inst3, what: &str, status: fmi3Status, values: &[f6
 #[test]
 fn model_exchange_absurd_states_and_times_give_an_answer_not_a_crash() {
     let fmu = Fmu3::load();
-    let cases = [
-        ("states 1e300", 0.0, 1e300),
-        ("states -1e300", 0.0, -1e300),
-        ("states 1e150", 1e-3, 1e150),
-        ("time 1e300", 1e300, 0.0),
-        ("time f64::MAX", f64::MAX, 0.0),
-        ("time 1e300, states 1e300", 1e300, 1e300),
-    ];
     let mut refused = 0;
-    for (name, t, scale) in cases {
+    for (name, t, scale) in common::ABSURD_INPUTS {
         let inst = fmu.me_instance(name);
         inst.initialize(None);
         assert_eq!(inst.enter_continuous(), OK, "{name}");
         let (_, mut x) = inst.states();
-        if scale != 0.0 {
-            for (j, v) in x.iter_mut().enumerate() {
-                *v = scale * (1.0 + 0.1 * j as f64) * if j % 2 == 0 { 1.0 } else { -1.0 };
-            }
-        }
+        common::scale_states(&mut x, scale);
         inst.log.clear();
         assert_eq!((inst.set_time(t), inst.set_states(&x)), (OK, OK), "{name}");
         let (s, dx) = inst.derivatives();
-        let answered = finite_or_refused3(&inst, &format!("{name}: derivatives"), s, &dx);
+        let logged = |i: &Inst3| !i.log.messages().is_empty();
+        let what = format!("{name}: derivatives");
+        let answered = common::finite_or_refused(&what, s, &dx, logged(&inst));
         refused += !answered as usize;
         if !answered && t == 1e300 {
             assert!(inst.logged(&["at t = 1e300 s", "outside the model's range"]));
         }
         if answered {
             let (s, z) = inst.indicators();
-            finite_or_refused3(&inst, &format!("{name}: indicators"), s, &z);
+            common::finite_or_refused(&format!("{name}: indicators"), s, &z, logged(&inst));
             // Outputs: fmi3OK (the helper asserts it) with finite values.
             let ys = inst.outputs();
             assert!(ys.iter().all(|v| v.is_finite()), "{name}: outputs {ys:?}");
         }
     }
-    assert!(refused >= 2, "{refused} of {} cases refused", cases.len());
+    let cases = common::ABSURD_INPUTS.len();
+    assert!(refused >= 2, "{refused} of {cases} cases refused");
 }

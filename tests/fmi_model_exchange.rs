@@ -314,28 +314,6 @@ fn rk4_model<M: FmuModel>(m: &mut M, h: f64, n: usize) -> Vec<f64> {
     x
 }
 
-/// One answer of the absurd-input test: OK with finite numbers, or fmi2Error with a logged
-/// reason; anything else (a non-finite number reported as OK, another status) fails.
-fn finite_or_refused(inst: &Inst, what: &str, status: fmi2Status, values: &[f64]) -> bool {
-    match status {
-        OK => {
-            assert!(
-                values.iter().all(|v| v.is_finite()),
-                "{what}: OK with non-finite values {values:?}"
-            );
-            true
-        }
-        ERROR => {
-            assert!(
-                !inst.log.messages().is_empty(),
-                "{what}: fmi2Error without a log message"
-            );
-            false
-        }
-        s => panic!("{what}: status {s}"),
-    }
-}
-
 /// Model Exchange states and times of absurd magnitude (finite, so accepted by fmi2SetTime and
 /// fmi2SetContinuousStates) on the full default model: the derivatives, event indicators and
 /// outputs come back finite with OK or are refused with fmi2Error and a log line; no panic
@@ -345,27 +323,16 @@ fn finite_or_refused(inst: &Inst, what: &str, status: fmi2Status, values: &[f64]
 fn absurd_states_and_times_give_an_answer_not_a_crash() {
     let outputs = output_refs(beveloid_gear::fmi::variables::VarType::Real);
     let fmu = Fmu::load();
-    let cases = [
-        ("states 1e300", 0.0, 1e300),
-        ("states -1e300", 0.0, -1e300),
-        ("states 1e150", 1e-3, 1e150),
-        ("time 1e300", 1e300, 0.0),
-        ("time f64::MAX", f64::MAX, 0.0),
-        ("time 1e300, states 1e300", 1e300, 1e300),
-    ];
     let mut refused = 0;
-    for (name, t, scale) in cases {
+    for (name, t, scale) in ABSURD_INPUTS {
         let inst = fmu.exchange_instance(name);
         start(&inst);
         let (_, mut x) = inst.states(NX);
-        if scale != 0.0 {
-            for (j, v) in x.iter_mut().enumerate() {
-                *v = scale * (1.0 + 0.1 * j as f64) * if j % 2 == 0 { 1.0 } else { -1.0 };
-            }
-        }
+        scale_states(&mut x, scale);
         assert_eq!((inst.set_time(t), inst.set_states(&x)), (OK, OK), "{name}");
         let (s, dx) = inst.derivatives(NX);
-        let answered = finite_or_refused(&inst, &format!("{name}: derivatives"), s, &dx);
+        let logged = |i: &Inst| !i.log.messages().is_empty();
+        let answered = finite_or_refused(&format!("{name}: derivatives"), s, &dx, logged(&inst));
         refused += !answered as usize;
         if !answered && t == 1e300 {
             // The time in the message in scientific notation, not written out in 301 digits.
@@ -373,11 +340,15 @@ fn absurd_states_and_times_give_an_answer_not_a_crash() {
         }
         if answered {
             let (s, z) = inst.indicators(NZ);
-            finite_or_refused(&inst, &format!("{name}: indicators"), s, &z);
+            finite_or_refused(&format!("{name}: indicators"), s, &z, logged(&inst));
             let (s, y) = inst.get_reals(&outputs);
-            finite_or_refused(&inst, &format!("{name}: outputs"), s, &y);
+            finite_or_refused(&format!("{name}: outputs"), s, &y, logged(&inst));
         }
     }
     // The huge states overflow the mesh force: at least those are refused.
-    assert!(refused >= 2, "{refused} of {} cases refused", cases.len());
+    assert!(
+        refused >= 2,
+        "{refused} of {} cases refused",
+        ABSURD_INPUTS.len()
+    );
 }

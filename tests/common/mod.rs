@@ -522,3 +522,43 @@ pub fn exchange_rk4(inst: &Inst, t0: f64, h: f64, n: usize) -> Vec<f64> {
     );
     x
 }
+
+/// Model Exchange inputs of absurd magnitude, finite so that SetTime and SetContinuousStates
+/// take them: (name, time (s), state scale; 0 keeps the states).
+pub const ABSURD_INPUTS: [(&str, f64, f64); 6] = [
+    ("states 1e300", 0.0, 1e300),
+    ("states -1e300", 0.0, -1e300),
+    ("states 1e150", 1e-3, 1e150),
+    ("time 1e300", 1e300, 0.0),
+    ("time f64::MAX", f64::MAX, 0.0),
+    ("time 1e300, states 1e300", 1e300, 1e300),
+];
+
+/// Overwrites the states with `scale` × (1 + 0.1 j), signs alternating (unchanged for 0).
+pub fn scale_states(x: &mut [f64], scale: f64) {
+    if scale != 0.0 {
+        for (j, v) in x.iter_mut().enumerate() {
+            *v = scale * (1.0 + 0.1 * j as f64) * if j % 2 == 0 { 1.0 } else { -1.0 };
+        }
+    }
+}
+
+/// One answer to absurd input, under either standard (both status types are C ints, OK = 0
+/// and Error = 3 in FMI 2.0 and 3.0): OK with finite numbers (true), or Error with a logged
+/// reason (false); anything else (a non-finite number reported as OK, another status) fails.
+pub fn finite_or_refused(what: &str, status: fmi2Status, values: &[f64], logged: bool) -> bool {
+    match status {
+        OK => {
+            assert!(
+                values.iter().all(|v| v.is_finite()),
+                "{what}: OK with non-finite values {values:?}"
+            );
+            true
+        }
+        ERROR => {
+            assert!(logged, "{what}: Error without a log message");
+            false
+        }
+        s => panic!("{what}: status {s}"),
+    }
+}
