@@ -24,7 +24,8 @@ fn unbalanced_torque_accelerates_the_pair_as_a_rigid_body() {
     p.operating.drive_torque = 900.0;
     p.operating.load_torque = 1250.0;
     let ratio = p.pinion.teeth as f64 / p.gear.teeth as f64;
-    let j_eq = p.pinion.inertia + p.gear.inertia * ratio * ratio;
+    let (jp, jg) = (p.pinion.body(&p.mesh).inertia, p.gear.body(&p.mesh).inertia);
+    let j_eq = jp + jg * ratio * ratio;
     let accel = (p.operating.drive_torque - p.operating.load_torque * ratio) / j_eq;
     let mut sim = Simulation::new(p.clone()).unwrap();
     // Average the speed over whole mesh periods to remove the mesh vibration.

@@ -190,15 +190,9 @@ fn linear_limit_matches_the_analytic_frequency_response() {
         // Analytic amplitude of δ.
         let v = DVector::from_row_slice(sys.normal());
         let (k, cm) = (p.mesh.k_mean, sys.mesh_damping());
+        let (bp, bg) = (p.pinion.body(&p.mesh), p.gear.body(&p.mesh));
         let mass = [
-            p.pinion.mass,
-            p.pinion.mass,
-            p.pinion.mass,
-            p.pinion.inertia,
-            p.gear.mass,
-            p.gear.mass,
-            p.gear.mass,
-            p.gear.inertia,
+            bp.mass, bp.mass, bp.mass, bp.inertia, bg.mass, bg.mass, bg.mass, bg.inertia,
         ];
         let ks: Vec<f64> = p
             .pinion

@@ -411,7 +411,7 @@ fn rows() -> Vec<Row> {
         (Instantiated, |i| i.set_real("pinion.support_damping_y", -3e3), Error, Same, "fmi2SetReal", &["pinion.support_damping_y = -3000: out of range, allowed [0, 1000000000]"]),
         (Instantiated, |i| i.set_real("mesh.damping_ratio", -0.1), Error, Same, "fmi2SetReal", &["mesh.damping_ratio = -0.1: out of range, allowed [0, 1]"]),
         (Instantiated, |i| i.set_real("mesh.k_mean", -6e8), Error, Same, "fmi2SetReal", &["mesh.k_mean = -600000000"]),
-        (Instantiated, |i| i.set_real("pinion.mass", 0.0), Error, Same, "fmi2SetReal", &["pinion.mass = 0: out of range"]),
+        (Instantiated, |i| i.set_real("pinion.mass", -1.0), Error, Same, "fmi2SetReal", &["pinion.mass = -1: out of range"]),
         (Instantiated, |i| i.set_real("pinion.poisson_ratio", 0.5), Error, Same, "fmi2SetReal", &["pinion.poisson_ratio = 0.5: out of range, allowed (0, 0.5)"]),
         (Instantiated, |i| i.set_real("solver.rel_tol", 0.0), Error, Same, "fmi2SetReal", &["solver.rel_tol = 0: out of range, allowed (0, 1)"]),
         (Instantiated, |i| i.set_real("solver.rel_tol", -1e-7), Error, Same, "fmi2SetReal", &["solver.rel_tol = -0.0000001"]),

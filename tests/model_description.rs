@@ -180,6 +180,7 @@ fn check_round_trip<M: FmuModel>() {
         assert_eq!(ty, expected_ty, "{what}");
         let (causality, variability) = match (var.causality, var.ty) {
             (Causality::Parameter, _) => ("parameter", "fixed"),
+            (Causality::CalculatedParameter, _) => ("calculatedParameter", "fixed"),
             (Causality::Input, VarType::Real) => ("input", "continuous"),
             (Causality::Input, _) => ("input", "discrete"),
             (Causality::Output, VarType::Real) => ("output", "continuous"),
@@ -191,7 +192,7 @@ fn check_round_trip<M: FmuModel>() {
         assert_eq!(sv["variability"], variability, "{what}");
         let initial = match var.causality {
             Causality::Parameter => Some("exact"),
-            Causality::Local => Some("calculated"),
+            Causality::Local | Causality::CalculatedParameter => Some("calculated"),
             _ => None,
         };
         assert_eq!(sv.get("initial").map(String::as_str), initial, "{what}");
@@ -261,6 +262,14 @@ fn check_round_trip<M: FmuModel>() {
                     generated::assert_advertised_bounds(var, (parse("min"), parse("max")));
                 }
             }
+            Access::Calculated { get } => {
+                assert_eq!(var.causality, Causality::CalculatedParameter, "{what}");
+                for key in ["start", "min", "max"] {
+                    assert!(!attrs.contains_key(key), "{what} {key}");
+                }
+                let v = get(&defaults);
+                assert!(v.is_finite() && v > 0.0, "{what}: {v} for the defaults");
+            }
             Access::Output { .. } => {
                 assert_eq!(var.causality, Causality::Output, "{what}");
                 for key in ["start", "min", "max"] {
@@ -284,8 +293,8 @@ fn check_round_trip<M: FmuModel>() {
         );
     }
     // Unknown indices are 1-based positions: the outputs in Outputs, the derivatives in state
-    // order in Derivatives, and in InitialUnknowns, in increasing order, the outputs, the states
-    // and the derivatives.
+    // order in Derivatives, and in InitialUnknowns, in increasing order, the outputs, the
+    // calculated parameters, the states and the derivatives.
     let outputs: Vec<usize> = (0..vars.len())
         .filter(|&i| vars[i].causality == Causality::Output)
         .map(|i| i + 1)
@@ -306,9 +315,13 @@ fn check_round_trip<M: FmuModel>() {
         derivatives.iter().enumerate().all(|(k, d)| d.0 == k),
         "{fmu}: state indices"
     );
+    let calculated = (0..vars.len())
+        .filter(|&i| vars[i].causality == Causality::CalculatedParameter)
+        .map(|i| i + 1);
     let mut initial: Vec<usize> = outputs
         .iter()
         .copied()
+        .chain(calculated)
         .chain(derivatives.iter().flat_map(|d| [d.1, d.2]))
         .collect();
     initial.sort_unstable();

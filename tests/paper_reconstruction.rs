@@ -72,10 +72,8 @@ fn the_file_loads_through_the_fmu_names_with_the_intended_values() {
         ("drive.torque", 800.0),
         ("load.torque", 1250.0),
         ("drive.torque_fluctuation", 0.0),
-        ("pinion.mass", 31.73),
-        ("pinion.inertia", 0.2743),
-        ("gear.mass", 77.60),
-        ("gear.inertia", 1.635),
+        ("pinion.density", 1.3 * 7850.0),
+        ("gear.density", 1.3 * 7850.0),
         ("pinion.Ra", 0.2e-6),
         ("gear.Ra", 0.2e-6),
         ("mesh.normal_module", 8e-3),
@@ -114,6 +112,17 @@ fn the_file_loads_through_the_fmu_names_with_the_intended_values() {
                 var.name
             );
         }
+    }
+    // The bodies from the geometry: 1.3 × the steel disks (the values the file documents and
+    // the reconstruction's sweeps were first run with, to their four digits).
+    for (gear, mass, inertia) in [(&p.pinion, 31.73, 0.2743), (&p.gear, 77.60, 1.635)] {
+        let body = gear.body(&p.mesh);
+        assert!((body.mass / mass - 1.0).abs() < 2e-4, "{}", body.mass);
+        assert!(
+            (body.inertia / inertia - 1.0).abs() < 2e-4,
+            "{}",
+            body.inertia
+        );
     }
     // The physically plausible ranges of issue 11.
     assert!((0.03..=0.17).contains(&p.mesh.damping_ratio));

@@ -133,18 +133,16 @@ fn transverse_pressure_angle(params: &Params, gear: &GearParams) -> f64 {
     )
 }
 
-fn pitch_radius(params: &Params, gear: &GearParams) -> f64 {
-    params.mesh.normal_module * gear.teeth as f64 / (2.0 * libm::cos(gear.helix_angle))
-}
-
 impl GearPair {
     /// Builds the equations of motion for a validated parameter set and its mesh excitation.
     pub fn new(params: &Params, mesh: MeshExcitation, friction: FrictionLaw) -> Self {
         let (p, g) = (&params.pinion, &params.gear);
+        let (bp, bg) = (p.body(&params.mesh), g.body(&params.mesh));
         let alpha_n = params.mesh.normal_pressure_angle;
         let cp = DirectionCosines::new(alpha_n, p.helix_angle, p.cone_angle);
         let cg = DirectionCosines::new(alpha_n, g.helix_angle, g.cone_angle);
-        let (rp, rg) = (pitch_radius(params, p), pitch_radius(params, g));
+        let module = params.mesh.normal_module;
+        let (rp, rg) = (p.reference_radius(module), g.reference_radius(module));
         let normal = [
             cp.radial,
             cp.tangential,
@@ -172,14 +170,14 @@ impl GearPair {
             0.0,
         ];
         let inv_mass = [
-            1.0 / p.mass,
-            1.0 / p.mass,
-            1.0 / p.mass,
-            1.0 / p.inertia,
-            1.0 / g.mass,
-            1.0 / g.mass,
-            1.0 / g.mass,
-            1.0 / g.inertia,
+            1.0 / bp.mass,
+            1.0 / bp.mass,
+            1.0 / bp.mass,
+            1.0 / bp.inertia,
+            1.0 / bg.mass,
+            1.0 / bg.mass,
+            1.0 / bg.mass,
+            1.0 / bg.inertia,
         ];
         let ks = |g: &GearParams| g.support_stiffness;
         let cs = |g: &GearParams| g.support_damping;
@@ -205,7 +203,7 @@ impl GearPair {
         ];
         // Mesh damping c_m = 2ζ sqrt(k̄ m_e), m_e from the torsional equivalent masses J/r².
         let (arm_p, arm_g) = (normal[THETA_P].abs(), normal[THETA_G].abs());
-        let m_eq = 1.0 / (arm_p * arm_p / p.inertia + arm_g * arm_g / g.inertia);
+        let m_eq = 1.0 / (arm_p * arm_p / bp.inertia + arm_g * arm_g / bg.inertia);
         let mesh_damping = 2.0 * params.mesh.damping_ratio * (mesh.mean_stiffness() * m_eq).sqrt();
         Self {
             friction_table: FrictionTable::new(&mesh, &friction),
@@ -230,7 +228,7 @@ impl GearPair {
             torque_fluctuation: params.operating.torque_fluctuation,
             rigid_mode: (-normal[THETA_G], normal[THETA_P]),
             rigid_mode_inv_mass: 1.0
-                / (normal[THETA_G].powi(2) * p.inertia + normal[THETA_P].powi(2) * g.inertia),
+                / (normal[THETA_G].powi(2) * bp.inertia + normal[THETA_P].powi(2) * bg.inertia),
         }
     }
 

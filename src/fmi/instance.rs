@@ -325,6 +325,11 @@ impl<M: FmuModel> Instance<M> {
             .map_err(|e| {
                 Failure::error(format!("the parameters do not give a valid model: {e}"))
             })?;
+            let mut model = model;
+            if let Some(warning) = model.take_warning() {
+                self.logger
+                    .log(Status::Warning, Category::StatusWarning, &warning);
+            }
             self.model = Some(model);
             self.outputs = None;
         }
@@ -380,7 +385,8 @@ impl<M: FmuModel> Instance<M> {
         for &vr in vrs {
             vars.push(Self::variable(vr, ty)?);
         }
-        let computed = |v: &&Var<M>| !matches!(v.access, Access::Param { .. });
+        let computed =
+            |v: &&Var<M>| !matches!(v.access, Access::Param { .. } | Access::Calculated { .. });
         if vars.iter().any(computed) && self.model.is_none() {
             match self.session.mode {
                 Mode::InitializationMode => {
@@ -422,7 +428,7 @@ impl<M: FmuModel> Instance<M> {
         let missing = || Failure::error("the model has no such value");
         for (i, var) in vars.iter().enumerate() {
             let value = match var.access {
-                Access::Param { get, .. } => get(params),
+                Access::Param { get, .. } | Access::Calculated { get } => get(params),
                 Access::Output { get, .. } => get(self.outputs.as_ref().ok_or_else(missing)?),
                 Access::State { index } => *states.get(index).ok_or_else(missing)?,
                 Access::Derivative { index, .. } => *derivatives.get(index).ok_or_else(missing)?,

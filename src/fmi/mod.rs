@@ -174,8 +174,9 @@ pub trait FmuModel: Sized + 'static {
     fn params(&self) -> &Self::Params;
     /// Takes the input values of `params` (which differs from [`FmuModel::params`] only there).
     fn set_inputs(&mut self, params: &Self::Params) -> Result<(), String>;
-    /// A warning the model has for the importer after [`FmuModel::set_inputs`] (logged with
-    /// status `fmi2Warning`, category `logStatusWarning`), taken once. Default: none.
+    /// A warning the model has for the importer after it was built (an inconsistent but
+    /// admissible parameter set) or after [`FmuModel::set_inputs`] (logged with status
+    /// `fmi2Warning`, category `logStatusWarning`), taken once. Default: none.
     fn take_warning(&mut self) -> Option<String> {
         None
     }

@@ -35,7 +35,7 @@ pub fn format_real(v: f64) -> String {
 /// otherwise.
 pub fn variability<P, O>(var: &Variable<P, O>) -> &'static str {
     match (var.causality, var.ty) {
-        (Causality::Parameter, _) => "fixed",
+        (Causality::Parameter | Causality::CalculatedParameter, _) => "fixed",
         (_, VarType::Real) => "continuous",
         _ => "discrete",
     }
@@ -45,6 +45,7 @@ pub fn variability<P, O>(var: &Variable<P, O>) -> &'static str {
 pub fn causality<P, O>(var: &Variable<P, O>) -> &'static str {
     match var.causality {
         Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
         Causality::Input => "input",
         Causality::Output => "output",
         Causality::Local => "local",
@@ -340,7 +341,7 @@ fn write_variable<M: FmuModel>(
     ];
     match var.causality {
         Causality::Parameter => attrs.push(("initial", "exact")),
-        Causality::Local => attrs.push(("initial", "calculated")),
+        Causality::Local | Causality::CalculatedParameter => attrs.push(("initial", "calculated")),
         _ => {}
     }
     let mut typed: Vec<(&str, String)> = Vec::new();
@@ -403,8 +404,9 @@ fn index_of<P, O>(vars: &[Variable<P, O>], name: &str) -> usize {
 /// - `<Derivatives>`: every state derivative in state order, with the knowns of its
 ///   [`Depends`];
 /// - `<InitialUnknowns>`: the outputs (depending on their feedthrough's initial inputs), the
-///   continuous states and their derivatives (computed at initialization: depending on every
-///   input), each also on every parameter (all are `initial="exact"` knowns there).
+///   calculated parameters, the continuous states and their derivatives (computed at
+///   initialization: depending on every input), each also on every parameter (all are
+///   `initial="exact"` knowns there).
 fn write_structure<P, O>(w: &mut Writer<Vec<u8>>, vars: &[Variable<P, O>]) -> io::Result<()> {
     let input = |name: &str| {
         let i = index_of(vars, name);
@@ -462,6 +464,9 @@ fn write_structure<P, O>(w: &mut Writer<Vec<u8>>, vars: &[Variable<P, O>]) -> io
             outputs.push((i + 1, list(knowns)));
             let inputs: Vec<usize> = feedthrough.initial.iter().map(|n| input(n)).collect();
             initial.push((i + 1, list(with(&parameters, &inputs))));
+        }
+        if let Access::Calculated { .. } = var.access {
+            initial.push((i + 1, list(parameters.clone())));
         }
     }
     let derivative_unknowns: Vec<(usize, String)> = derivatives

@@ -182,7 +182,9 @@ fn write_variable<M: FmuModel>(
     ];
     match var.causality {
         Causality::Parameter => attrs.push(("initial", "exact".into())),
-        Causality::Local => attrs.push(("initial", "calculated".into())),
+        Causality::Local | Causality::CalculatedParameter => {
+            attrs.push(("initial", "calculated".into()))
+        }
         _ => {}
     }
     if var.ty == VarType::Real && var.unit != Unit::One {
@@ -236,8 +238,9 @@ fn vr_of<P, O>(vars: &[Variable<P, O>], name: &str) -> usize {
 ///   every continuous state;
 /// - `<ContinuousStateDerivative>`: every state derivative in state order, with the knowns of
 ///   its [`Depends`];
-/// - `<InitialUnknown>`: the outputs (on their feedthrough's initial inputs), the continuous
-///   states and their derivatives (on every input), each also on every parameter;
+/// - `<InitialUnknown>`: the outputs (on their feedthrough's initial inputs), the calculated
+///   parameters, the continuous states and their derivatives (on every input), each also on
+///   every parameter;
 /// - `<EventIndicator>`: every event indicator, in index order (no `dependencies`: it may
 ///   depend on everything).
 fn write_structure<P, O>(w: &mut Writer<Vec<u8>>, vars: &[Variable<P, O>]) -> io::Result<()> {
@@ -296,6 +299,9 @@ fn write_structure<P, O>(w: &mut Writer<Vec<u8>>, vars: &[Variable<P, O>]) -> io
             outputs.push((vr, Some(list(knowns))));
             let inputs: Vec<usize> = feedthrough.initial.iter().map(|n| input(n)).collect();
             initial.push((vr, Some(list(with(&parameters, &inputs)))));
+        }
+        if let Access::Calculated { .. } = var.access {
+            initial.push((vr, Some(list(parameters.clone()))));
         }
     }
     let derivative_unknowns: Vec<(usize, Option<String>)> = derivatives

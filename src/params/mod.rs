@@ -3,8 +3,10 @@
 //! Field names follow the FMU's structured variable names (`pinion.teeth`, `mesh.normal_module`,
 //! ...). Every default and the reason for it is listed in docs/physics.md (Default parameter set).
 
+mod body;
 mod options;
 
+pub use body::{disc, Body, STEEL_DENSITY};
 pub use options::{
     code_serde, ContactModel, DriveMode, ModelOption, RootFillet, SolverMethod, StiffnessModel,
 };
@@ -22,10 +24,13 @@ pub struct GearParams {
     pub cone_angle: f64,
     /// Profile shift coefficient x₀ at mid face width (-).
     pub profile_shift: f64,
-    /// Lumped mass m (kg).
+    /// Lumped mass m (kg); 0 (the default): from the geometry ([`GearParams::body`]).
     pub mass: f64,
-    /// Polar moment of inertia J about the gear axis (kg·m²).
+    /// Polar moment of inertia J about the gear axis (kg·m²); 0 (the default): from the
+    /// geometry ([`GearParams::body`]).
     pub inertia: f64,
+    /// Density ρ of the gear body (kg/m³), for the mass and inertia from the geometry.
+    pub density: f64,
     /// Bore (shaft) radius r_int used by the fillet-foundation stiffness (m).
     pub bore_radius: f64,
     /// Young's modulus E (Pa).
@@ -185,28 +190,16 @@ pub struct Params {
     pub solver: SolverParams,
 }
 
-/// Steel density used for the default lumped masses (kg/m³).
-const STEEL_DENSITY: f64 = 7850.0;
-
-/// Mass (kg) and polar inertia (kg·m²) of a solid steel disk of radius r and width b with a bore.
-fn steel_disk(radius: f64, width: f64, bore: f64) -> (f64, f64) {
-    let mass = STEEL_DENSITY * std::f64::consts::PI * (radius * radius - bore * bore) * width;
-    (mass, 0.5 * mass * (radius * radius + bore * bore))
-}
-
 impl GearParams {
     fn default_for(teeth: u32, helix_deg: f64, cone_deg: f64, bore: f64) -> Self {
-        let module = 4e-3;
-        let width = 30e-3;
-        let pitch_radius = module * teeth as f64 / (2.0 * libm::cos(helix_deg.to_radians()));
-        let (mass, inertia) = steel_disk(pitch_radius, width, bore);
         Self {
             teeth,
             helix_angle: helix_deg.to_radians(),
             cone_angle: cone_deg.to_radians(),
             profile_shift: 0.0,
-            mass,
-            inertia,
+            mass: 0.0,
+            inertia: 0.0,
+            density: STEEL_DENSITY,
             bore_radius: bore,
             young_modulus: 206e9,
             poisson_ratio: 0.3,
@@ -323,11 +316,14 @@ impl Default for Params {
 impl Params {
     /// The default pair made a spur pair (β = δ = 0) with the harmonic stiffness and STE, no
     /// friction, no roughness and a constant driving torque: the setting of the single-DOF
-    /// (Kahraman–Singh) and linear analytic limits, with the default's masses, inertias and
-    /// bearings.
+    /// (Kahraman–Singh) and linear analytic limits, with the default's bodies (the masses and
+    /// inertias of its helical pair, given explicitly: β = 0 would change those from the
+    /// geometry) and bearings.
     pub fn spur_harmonic() -> Self {
         let mut p = Params::default();
         for g in [&mut p.pinion, &mut p.gear] {
+            let body = g.body(&p.mesh);
+            (g.mass, g.inertia) = (body.mass, body.inertia);
             g.helix_angle = 0.0;
             g.cone_angle = 0.0;
         }

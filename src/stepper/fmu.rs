@@ -60,9 +60,13 @@ static INFO: ModelInfo = ModelInfo {
                 "model.drive_mode = 1 (nominal speed, the default): the pinion turns at \
                  operating.speed; the mesh phase follows time and the torsional coordinates are \
                  vibratory. For gear-dynamics studies at an operating point (spectra, Poincare \
-                 maps, bifurcations). A change of drive.torque or load.torque changes the mesh \
-                 load but not the speed (drive.holding_torque absorbs the imbalance); the FMU \
-                 warns once when that happens.",
+                 maps, bifurcations). drive.holding_torque is the torque the speed-holding \
+                 drive adds at the pinion: the imbalance of drive.torque and load.torque through \
+                 the ratio, friction losses included. Set load.torque = drive.torque * \
+                 gear.teeth / pinion.teeth for a balanced operating point: initialization warns \
+                 (a log line of status Warning) when the two differ by more than 1 %. A change of \
+                 drive.torque or load.torque during the run changes the mesh load but not the \
+                 speed; the FMU warns once when that happens.",
                 "model.drive_mode = 2 (drivetrain): the speeds follow from the torques and the \
                  inertias; operating.speed is the initial pinion speed (0 starts from rest). Use \
                  it in any chain with a motor and a load.",
@@ -90,10 +94,11 @@ static INFO: ModelInfo = ModelInfo {
                  coupling loops the gear is in: about 1/10 of their fastest time constant, and \
                  a phase lag omega h below about 0.1 rad (100 us for the project's motor -> gear \
                  -> propeller chain).",
-                "A step is refused with fmi2Discard when the solver fails or needs more than its \
-                 per-call budget of 2e7 evaluations of the equations of motion (rejected solver \
-                 steps included; about 5 to 10 s of CPU on a current x86_64 core); roll back \
-                 with fmi2SetFMUstate and retry shorter (fmi2Terminated is then false), or \
+                "A step is refused with Discard (fmi2Discard, fmi3Discard) when the solver fails \
+                 or needs more than its per-call budget of 2e7 evaluations of the equations of \
+                 motion (rejected solver steps included; about 5 to 10 s of CPU on a current \
+                 x86_64 core); roll back with fmi2SetFMUstate / fmi3SetFMUState and retry \
+                 shorter (fmi2Terminated / terminateSimulation of fmi3DoStep is then false), or \
                  terminate. A communication point must equal the FMU's time within \
                  max(1e-6 h, 1e-12 s, 8 ulp of t); a step too short to change the time at a \
                  large t is a Discard.",
@@ -107,14 +112,6 @@ static INFO: ModelInfo = ModelInfo {
                  The fractal roughness puts energy up to about 160 kHz into mesh.dte (which \
                  contains the static transmission error directly); the bearing forces are \
                  filtered by the supports and alias far less.",
-            ],
-        ),
-        (
-            "Platforms",
-            &[
-                "binaries/linux64 (x86_64, glibc 2.17 or later) and binaries/win64 (x86_64 \
-                 Windows, system DLLs only). The two give the same numbers to about the \
-                 solver's tolerance (their C math libraries differ in the last bit).",
             ],
         ),
     ],
@@ -146,11 +143,15 @@ impl FmuModel for GearFmu {
         start_time: f64,
         stop_time: Option<f64>,
     ) -> Result<Self, String> {
+        let warning = variables::load_balance_warning(&params);
         let mut sim = Simulation::with_start_time(params, start_time).map_err(|e| e.to_string())?;
         if let Some(stop) = stop_time {
             sim.set_time_limit(stop);
         }
-        Ok(Self::wrap(sim))
+        Ok(Self {
+            warning,
+            ..Self::wrap(sim)
+        })
     }
 
     /// Reuses the mesh table of `previous` when no parameter it depends on changed
@@ -162,6 +163,7 @@ impl FmuModel for GearFmu {
         start_time: f64,
         stop_time: Option<f64>,
     ) -> Result<Self, String> {
+        let warning = variables::load_balance_warning(&params);
         previous
             .sim
             .rebuild(params, start_time)
@@ -169,6 +171,7 @@ impl FmuModel for GearFmu {
         if let Some(stop) = stop_time {
             previous.sim.set_time_limit(stop);
         }
+        previous.warning = warning;
         Ok(previous)
     }
 

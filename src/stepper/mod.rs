@@ -180,7 +180,7 @@ fn friction_law(params: &Params) -> Result<FrictionLaw, String> {
 /// The part of a parameter set the mesh excitation ([`mesh::build`]: the tabulated stiffness,
 /// STE, backlash and contact data) depends on: the parameter set with every field the mesh does
 /// not read reset to its default (inputs and the rest of the operating point, lubricant, solver,
-/// masses, inertias, supports, mesh damping, degrees of freedom, drive mode). Fields added later
+/// masses, inertias, densities, supports, mesh damping, degrees of freedom, drive mode). Fields added later
 /// count as mesh parameters until excluded here (`tests/init_rebuild.rs` checks the exclusions
 /// against fresh builds).
 fn mesh_key(params: &Params) -> Params {
@@ -196,6 +196,7 @@ fn mesh_key(params: &Params) -> Params {
     for (g, dg) in [(&mut k.pinion, &d.pinion), (&mut k.gear, &d.gear)] {
         g.mass = dg.mass;
         g.inertia = dg.inertia;
+        g.density = dg.density;
         g.support_stiffness = dg.support_stiffness;
         g.support_damping = dg.support_damping;
     }

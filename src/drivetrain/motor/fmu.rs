@@ -77,7 +77,7 @@ static INFO: ModelInfo = ModelInfo {
         &[
             "speed.setpoint [rad/s] and shaft.speed [rad/s] (from the gear's pinion.speed); \
              motor.torque [N.m] to the gear's drive.torque. The torque is a state (PI \
-             controller with anti-windup and a first-order lag) and changes only in fmi2DoStep; \
+             controller with anti-windup and a first-order lag) and changes only in a DoStep; \
              motor.speed_error, motor.torque_limit and motor.power follow the speed inputs at \
              once.",
         ],

@@ -30,6 +30,9 @@ pub enum Causality {
     Input,
     /// Computed by the model.
     Output,
+    /// Computed from the parameters (FMI `calculatedParameter`): fixed after initialization,
+    /// readable from initialization mode on, e.g. a body mass from the gear geometry.
+    CalculatedParameter,
     /// Computed by the model and not meant for connections: the continuous states, their
     /// derivatives and the event indicators (Model Exchange; readable in Co-Simulation too).
     Local,
@@ -152,6 +155,11 @@ pub enum Access<P, O> {
         set: fn(&mut P, f64),
         /// Allowed range.
         bounds: Bounds,
+    },
+    /// A calculated parameter: a function of the parameter set.
+    Calculated {
+        /// Computes the value from the parameters.
+        get: fn(&P) -> f64,
     },
     /// An output computed into the outputs.
     Output {
@@ -308,6 +316,9 @@ impl<P, O> Variable<P, O> {
         let Access::Param { bounds, .. } = self.access else {
             let what = match self.causality {
                 Causality::Local => "is computed by the model (a local variable)",
+                Causality::CalculatedParameter => {
+                    "is calculated from the parameters (a calculated parameter)"
+                }
                 _ => "is an output",
             };
             return Err(self.reject(value, format!("{what} and cannot be set")));

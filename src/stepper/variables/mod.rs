@@ -9,7 +9,8 @@ pub use table::variables;
 
 use crate::dynamics::Outputs;
 use crate::fmi::variables::{self as generic, ValueError};
-use crate::params::{DriveMode, Params, StiffnessModel};
+use crate::params::{DriveMode, GearParams, MeshParams, Params, StiffnessModel};
+use crate::text::Number;
 
 /// One variable of the gear pair.
 pub type Variable = generic::Variable<Params, Outputs>;
@@ -36,6 +37,9 @@ pub fn validate(params: &Params) -> Result<(), ValueError> {
             reason: "the sum of |k_j| must stay below 1 so that k(t) > 0, allowed [0, 1)".into(),
         });
     }
+    for (name, gear) in [("pinion", &params.pinion), ("gear", &params.gear)] {
+        check_body(name, gear, &params.mesh)?;
+    }
     if params.model.drive_mode == DriveMode::NominalSpeed && params.operating.speed == 0.0 {
         // At standstill the nominal-speed mode has no mesh frequency and the sliding speed
         // stays at zero, where friction switches sign every step: hours of wall time.
@@ -48,4 +52,57 @@ pub fn validate(params: &Params) -> Result<(), ValueError> {
         });
     }
     Ok(())
+}
+
+/// A body taken from the geometry needs a bore inside the reference circle.
+fn check_body(name: &str, gear: &GearParams, mesh: &MeshParams) -> Result<(), ValueError> {
+    let radius = gear.reference_radius(mesh.normal_module);
+    if gear.body_from_geometry() && gear.bore_radius >= radius {
+        return Err(ValueError {
+            name: format!("{name}.bore_radius"),
+            value: gear.bore_radius,
+            reason: format!(
+                "the bore must lie inside the reference radius m_n N / (2 cos beta) = {} m \
+                 for the body from the geometry ({name}.mass or {name}.inertia = 0); give \
+                 {name}.mass and {name}.inertia, or a smaller bore",
+                Number(radius)
+            ),
+        });
+    }
+    Ok(())
+}
+
+/// The load torque that balances the driving torque through the ratio, T_g = T_p·N_g/N_p (N·m).
+pub fn balanced_load_torque(params: &Params) -> f64 {
+    params.operating.drive_torque * params.gear.teeth as f64 / params.pinion.teeth as f64
+}
+
+/// Relative imbalance of the input torques beyond which the nominal-speed mode warns.
+pub const LOAD_IMBALANCE_TOLERANCE: f64 = 0.01;
+
+/// In the nominal-speed mode a warning when `load.torque` differs from the balanced value
+/// ([`balanced_load_torque`]) by more than 1 %: the speed is held, so the imbalance goes into
+/// `drive.holding_torque` and the mean mesh force follows the larger torque, silently.
+pub fn load_balance_warning(params: &Params) -> Option<String> {
+    if params.model.drive_mode != DriveMode::NominalSpeed {
+        return None;
+    }
+    let (drive, load) = (params.operating.drive_torque, params.operating.load_torque);
+    let balanced = balanced_load_torque(params);
+    if (load - balanced).abs() <= LOAD_IMBALANCE_TOLERANCE * balanced.abs() {
+        return None;
+    }
+    Some(format!(
+        "drive.torque = {} N.m and load.torque = {} N.m do not balance through the ratio \
+         gear.teeth / pinion.teeth = {}/{}: the balanced load is {} N.m. In the nominal-speed \
+         mode (model.drive_mode = 1) the speed is held at operating.speed, so \
+         drive.holding_torque absorbs the difference and the mesh load follows the larger \
+         torque; set load.torque = {} N.m for a balanced operating point",
+        Number(drive),
+        Number(load),
+        params.gear.teeth,
+        params.pinion.teeth,
+        Number(balanced),
+        Number(balanced),
+    ))
 }

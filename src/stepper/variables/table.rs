@@ -156,8 +156,8 @@ macro_rules! gear_params {
                 concat!($prefix, ".mass"),
                 Kilogram,
                 None,
-                Bounds::above(0.0, 1e6),
-                "Lumped mass m",
+                Bounds::closed(0.0, 1e6),
+                "Lumped mass m; 0 (default): from the geometry, a disc of the reference diameter over the face width less the bore, of the body density (the value in use is body_mass)",
                 $g.mass
             ),
             param!(
@@ -166,8 +166,8 @@ macro_rules! gear_params {
                 concat!($prefix, ".inertia"),
                 KilogramSquareMetre,
                 None,
-                Bounds::above(0.0, 1e6),
-                "Polar moment of inertia J",
+                Bounds::closed(0.0, 1e6),
+                "Polar moment of inertia J; 0 (default): from the geometry as the mass (the value in use is body_inertia)",
                 $g.inertia
             ),
             param!(
@@ -485,9 +485,39 @@ fn continuous() -> Vec<Variable> {
     v
 }
 
+/// The bodies' density and the masses and inertias in use (appended after everything else):
+/// `pinion.mass` = 0 takes the mass from the geometry (`crate::params::Body`), so the value the
+/// equations of motion use is readable as the calculated parameter `pinion.body_mass`.
+#[rustfmt::skip]
+fn bodies() -> Vec<Variable> {
+    use crate::fmi::variables::Causality::CalculatedParameter;
+    macro_rules! calculated {
+        ($name:expr, $unit:ident, $desc:expr, $get:expr) => {
+            Variable {
+                name: $name,
+                description: $desc,
+                ty: VarType::Real,
+                causality: CalculatedParameter,
+                unit: Unit::$unit,
+                display_unit: None,
+                access: Access::Calculated { get: $get },
+            }
+        };
+    }
+    vec![
+        param!(Real, Parameter, "pinion.density", KilogramPerCubicMetre, None, Bounds::closed(500.0, 1e5), "Density rho of the pinion body, for its mass and inertia from the geometry (7850: steel; a hub or a share of the shaft lumped into the body raises it)", pinion.density),
+        param!(Real, Parameter, "gear.density", KilogramPerCubicMetre, None, Bounds::closed(500.0, 1e5), "Density rho of the gear body, for its mass and inertia from the geometry", gear.density),
+        calculated!("pinion.body_mass", Kilogram, "Pinion mass m_p in use: pinion.mass, or from the geometry where it is 0", |p: &Params| p.pinion.body(&p.mesh).mass),
+        calculated!("pinion.body_inertia", KilogramSquareMetre, "Pinion polar inertia J_p in use: pinion.inertia, or from the geometry where it is 0", |p: &Params| p.pinion.body(&p.mesh).inertia),
+        calculated!("gear.body_mass", Kilogram, "Gear mass m_g in use: gear.mass, or from the geometry where it is 0", |p: &Params| p.gear.body(&p.mesh).mass),
+        calculated!("gear.body_inertia", KilogramSquareMetre, "Gear polar inertia J_g in use: gear.inertia, or from the geometry where it is 0", |p: &Params| p.gear.body(&p.mesh).inertia),
+    ]
+}
+
 /// Every variable, in value-reference order: parameters, inputs, outputs, the parameters
-/// appended later (`appended_params`), then the continuous states, their derivatives and the
-/// event indicators (`continuous`).
+/// appended later (`appended_params`), the continuous states, their derivatives and the
+/// event indicators (`continuous`), then the bodies' density and calculated masses
+/// (`bodies`).
 ///
 /// The table is kept inline in static memory, not on the heap: unloading the FMU library
 /// (`dlclose`, as fmpy does after every run) then leaves no allocation behind.
@@ -501,6 +531,7 @@ pub fn variables() -> &'static [Variable] {
         v.extend(outputs());
         v.extend(appended_params());
         v.extend(continuous());
+        v.extend(bodies());
         v
     })
 }
