@@ -91,7 +91,14 @@ fn standstill_is_refused_in_the_nominal_speed_mode_and_accepted_in_the_drivetrai
 fn the_packed_documentation_states_the_step_budget() {
     use beveloid_gear::fmi::docs;
     use beveloid_gear::stepper::fmu::GearFmu;
-    let html = docs::index_html::<GearFmu>();
+    let xml = beveloid_gear::fmi::model_description::model_description::<GearFmu>();
+    let packing = docs::Packing {
+        standard: "FMI 2.0",
+        model_description: &xml,
+        type_name: |_| "Real",
+        binaries: vec![],
+    };
+    let html = docs::index_html::<GearFmu>(&packing);
     let budget = beveloid_gear::stepper::MAX_EVALUATIONS_PER_CALL;
     assert_eq!(
         budget, 20_000_000,
@@ -101,4 +108,54 @@ fn the_packed_documentation_states_the_step_budget() {
         html.contains("per-call budget of 2e7 evaluations"),
         "{html}"
     );
+}
+
+/// The packed documentation names the standard, the interfaces of the model description it is
+/// packed with and exactly the binaries given, with the glibc a Linux library's version strings
+/// need (the newest of them; none named for a library without).
+#[test]
+fn the_packed_documentation_lists_the_standard_interfaces_and_binaries() {
+    use beveloid_gear::fmi::docs::{self, glibc_requirement};
+    use beveloid_gear::stepper::fmu::GearFmu;
+    let so = b"\x7fELF..GLIBC_2.2.5\0GLIBC_2.17\0GLIBC_2.3\0libc.so.6\0GLIBC_PRIVATE\0".to_vec();
+    assert_eq!(glibc_requirement(&so).as_deref(), Some("2.17"));
+    assert_eq!(glibc_requirement(b"MZ no glibc here GLIBC_x"), None);
+    let xml = "<fmiModelDescription><CoSimulation/></fmiModelDescription>";
+    let dll = b"MZ".to_vec();
+    let packing = docs::Packing {
+        standard: "FMI 3.0",
+        model_description: xml,
+        type_name: |_| "Float64",
+        binaries: vec![
+            (
+                "binaries/x86_64-linux/beveloid_gear.so",
+                "Linux, x86_64",
+                &so,
+            ),
+            (
+                "binaries/x86_64-windows/beveloid_gear.dll",
+                "Windows, x86_64",
+                &dll,
+            ),
+        ],
+    };
+    let html = docs::index_html::<GearFmu>(&packing);
+    assert!(
+        html.contains("<p>FMI 3.0: Co-Simulation; model version"),
+        "{html}"
+    );
+    assert!(!html.contains("Model Exchange;"), "{html}");
+    assert!(html.contains(
+        "<li><code>binaries/x86_64-linux/beveloid_gear.so</code>: Linux, x86_64, needs glibc \
+         2.17 or later</li>"
+    ));
+    assert!(html.contains(
+        "<li><code>binaries/x86_64-windows/beveloid_gear.dll</code>: Windows, x86_64</li>"
+    ));
+    assert_eq!(html.matches("<li>").count(), 2);
+    assert!(
+        !html.contains("linux64") && !html.contains("FMI 2.0"),
+        "{html}"
+    );
+    assert!(html.contains("<td>Float64</td>"));
 }

@@ -3,11 +3,14 @@
 
 use super::model_description::{causality, format_value, start_value, variability};
 use super::FmuModel;
-use crate::fmi::variables::Access;
+use crate::fmi::variables::{Access, VarType};
 
 /// Header and rows: vr, name, type, causality, variability, unit (display unit), start,
-/// allowed range, description.
-pub fn rows<M: FmuModel>() -> (Vec<&'static str>, Vec<Vec<String>>) {
+/// allowed range, description; types named by `type_name` (FMI 2.0's `Real` or FMI 3.0's
+/// `Float64`).
+pub fn rows<M: FmuModel>(
+    type_name: fn(VarType) -> &'static str,
+) -> (Vec<&'static str>, Vec<Vec<String>>) {
     let header = vec![
         "vr",
         "name",
@@ -29,7 +32,7 @@ pub fn rows<M: FmuModel>() -> (Vec<&'static str>, Vec<Vec<String>>) {
                 (u, None) => u.to_string(),
             };
             let range = match v.access {
-                Access::Param { bounds, .. } if v.ty != crate::fmi::variables::VarType::Boolean => {
+                Access::Param { bounds, .. } if v.ty != VarType::Boolean => {
                     let (lo, hi) = (format_value(v, bounds.min), format_value(v, bounds.max));
                     let open = |o: bool, a: char, b: char| if o { a } else { b };
                     format!(
@@ -43,7 +46,7 @@ pub fn rows<M: FmuModel>() -> (Vec<&'static str>, Vec<Vec<String>>) {
             vec![
                 vr.to_string(),
                 v.name.to_string(),
-                super::instance::type_name(v.ty).to_string(),
+                type_name(v.ty).to_string(),
                 causality(v).to_string(),
                 variability(v).to_string(),
                 unit,
@@ -58,7 +61,7 @@ pub fn rows<M: FmuModel>() -> (Vec<&'static str>, Vec<Vec<String>>) {
 
 /// The Markdown table (committed as `variables.md` beside the model, e.g. `src/stepper/`).
 pub fn variables_markdown<M: FmuModel>() -> String {
-    let (header, rows) = rows::<M>();
+    let (header, rows) = rows::<M>(super::instance::type_name);
     let esc = |s: &str| s.replace('|', "\\|");
     let mut md = format!(
         "# Variables of the {} FMU\n\nGenerated from the FMU's variable table (the file `variables.rs` or the \
@@ -80,20 +83,88 @@ fn html_escape(s: &str) -> String {
         .replace('>', "&gt;")
 }
 
-/// `documentation/index.html`: the description, the model's user guide (drive modes,
-/// connections, communication step, ...), and the variable table.
-pub fn index_html<M: FmuModel>() -> String {
+/// What one archive holds, for its `documentation/index.html`.
+pub struct Packing<'a> {
+    /// The standard, e.g. "FMI 2.0".
+    pub standard: &'a str,
+    /// The model description packed beside it (the interfaces are read from it).
+    pub model_description: &'a str,
+    /// The type names of the standard's variable elements.
+    pub type_name: fn(VarType) -> &'static str,
+    /// One entry per packed library: its archive path, the system it is for (e.g. "Linux,
+    /// x86_64") and its bytes (for the C-library requirement they state).
+    pub binaries: Vec<(&'a str, &'a str, &'a [u8])>,
+}
+
+/// The interfaces a model description declares, in the standard's words.
+pub fn interfaces(model_description: &str) -> Vec<&'static str> {
+    [
+        ("<CoSimulation", "Co-Simulation"),
+        ("<ModelExchange", "Model Exchange"),
+    ]
+    .into_iter()
+    .filter(|(element, _)| model_description.contains(element))
+    .map(|(_, name)| name)
+    .collect()
+}
+
+/// The newest glibc symbol version an ELF library references (`GLIBC_2.17` gives "2.17"), read
+/// from its version strings: the oldest glibc it runs on. None for a library that names none.
+pub fn glibc_requirement(library: &[u8]) -> Option<String> {
+    const TAG: &[u8] = b"GLIBC_2.";
+    let mut newest: Option<Vec<u32>> = None;
+    let starts =
+        (0..library.len().saturating_sub(TAG.len())).filter(|&i| library[i..].starts_with(TAG));
+    for start in starts {
+        let rest = &library[start + TAG.len() - 2..];
+        let end = rest
+            .iter()
+            .position(|b| !(b.is_ascii_digit() || *b == b'.'))
+            .unwrap_or(rest.len());
+        let version: Option<Vec<u32>> = std::str::from_utf8(&rest[..end])
+            .ok()
+            .and_then(|v| v.split('.').map(|n| n.parse().ok()).collect());
+        if let Some(v) = version.filter(|v| v.len() >= 2) {
+            if newest.as_ref().map_or(true, |n| v > *n) {
+                newest = Some(v);
+            }
+        }
+    }
+    newest.map(|v| v.iter().map(u32::to_string).collect::<Vec<_>>().join("."))
+}
+
+/// `documentation/index.html` of one archive: the description, the standard and interfaces
+/// the packed model description declares, the binaries actually packed, the model's user guide
+/// (drive modes, connections, communication step, ...) and the variable table, all generated
+/// from the tables the model description comes from.
+pub fn index_html<M: FmuModel>(packing: &Packing) -> String {
     let info = M::info();
-    let (header, rows) = rows::<M>();
+    let (header, rows) = rows::<M>(packing.type_name);
     let mut h = format!(
         "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{id}</title></head><body>\n\
-         <h1>{name} ({id})</h1>\n<p>{desc}</p>\n<p>FMI 2.0 Co-Simulation, version {version}. \
-         Values in SI units.</p>\n",
+         <h1>{name} ({id})</h1>\n<p>{desc}</p>\n<p>{standard}: {interfaces}; model version \
+         {version}. Values in SI units.</p>\n",
         id = html_escape(info.model_identifier),
         name = html_escape(info.model_name),
         desc = html_escape(info.description),
+        standard = html_escape(packing.standard),
+        interfaces = interfaces(packing.model_description).join(" and "),
         version = super::model_description::VERSION,
     );
+    h += "<h2>Binaries in this FMU</h2>\n<ul>\n";
+    for (path, system, bytes) in &packing.binaries {
+        let libc = match glibc_requirement(bytes) {
+            Some(v) => format!(", needs glibc {v} or later"),
+            None => String::new(),
+        };
+        h += &format!(
+            "<li><code>{}</code>: {}{libc}</li>\n",
+            html_escape(path),
+            html_escape(system)
+        );
+    }
+    h += "</ul>\n<p>Every binary is built from the same Rust sources with the same pure-Rust \
+          math library, so all give the same numbers.</p>\n";
     for (heading, paragraphs) in info.user_guide {
         h += &format!("<h2>{}</h2>\n", html_escape(heading));
         for p in paragraphs.iter() {

@@ -17,6 +17,8 @@ pub struct Platform {
     pub ext: &'static str,
     /// The prefix cargo gives a cdylib on this platform (`lib` except on Windows).
     pub cargo_prefix: &'static str,
+    /// The operating system and processor, as the FMU's documentation names them.
+    pub system: &'static str,
 }
 
 impl Platform {
@@ -25,18 +27,21 @@ impl Platform {
         folder: "linux64",
         ext: "so",
         cargo_prefix: "lib",
+        system: "Linux, x86_64",
     };
     /// Windows on x86_64.
     pub const WIN64: Platform = Platform {
         folder: "win64",
         ext: "dll",
         cargo_prefix: "",
+        system: "Windows, x86_64",
     };
     /// macOS on x86_64 (not built by this project: no SDK on its build machines).
     pub const DARWIN64: Platform = Platform {
         folder: "darwin64",
         ext: "dylib",
         cargo_prefix: "lib",
+        system: "macOS, x86_64",
     };
     /// The platforms this packer knows, by folder name.
     pub const ALL: [Platform; 3] = [Self::LINUX64, Self::WIN64, Self::DARWIN64];
@@ -105,7 +110,24 @@ pub fn pack_platforms<M: FmuModel>(
         libraries.push((name, data));
     }
     let xml = model_description::packed_model_description::<M>();
-    write_archive(out_dir, id, &xml, &docs::index_html::<M>(), &libraries)
+    let systems = binaries.iter().map(|(p, _)| p.system);
+    let packing = docs::Packing {
+        standard: "FMI 2.0",
+        model_description: &xml,
+        type_name: super::instance::type_name,
+        binaries: libraries
+            .iter()
+            .zip(systems)
+            .map(|((name, data), system)| (name.as_str(), system, data.as_slice()))
+            .collect(),
+    };
+    write_archive(
+        out_dir,
+        id,
+        &xml,
+        &docs::index_html::<M>(&packing),
+        &libraries,
+    )
 }
 
 /// Writes `<out_dir>/<id>.fmu` (through a temporary file, renamed when complete): the model

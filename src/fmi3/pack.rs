@@ -18,6 +18,8 @@ pub struct Platform {
     pub ext: &'static str,
     /// The prefix cargo gives a cdylib on this platform (`lib` except on Windows).
     pub cargo_prefix: &'static str,
+    /// The operating system and processor, as the FMU's documentation names them.
+    pub system: &'static str,
 }
 
 impl Platform {
@@ -26,24 +28,28 @@ impl Platform {
         tuple: "x86_64-linux",
         ext: "so",
         cargo_prefix: "lib",
+        system: "Linux, x86_64",
     };
     /// Windows on x86_64.
     pub const X86_64_WINDOWS: Platform = Platform {
         tuple: "x86_64-windows",
         ext: "dll",
         cargo_prefix: "",
+        system: "Windows, x86_64",
     };
     /// Linux on 64-bit ARM (FMI 2.0 names no folder for it).
     pub const AARCH64_LINUX: Platform = Platform {
         tuple: "aarch64-linux",
         ext: "so",
         cargo_prefix: "lib",
+        system: "Linux, 64-bit ARM (aarch64)",
     };
     /// macOS on x86_64 (not built by this project).
     pub const X86_64_DARWIN: Platform = Platform {
         tuple: "x86_64-darwin",
         ext: "dylib",
         cargo_prefix: "lib",
+        system: "macOS, x86_64",
     };
     /// The platforms this packer knows.
     pub const ALL: [Platform; 4] = [
@@ -102,5 +108,22 @@ pub fn pack_platforms<M: FmuModel>(
         libraries.push((name, data));
     }
     let xml = model_description::packed_model_description::<M>();
-    write_archive(out_dir, id, &xml, &docs::index_html::<M>(), &libraries)
+    let systems = binaries.iter().map(|(p, _)| p.system);
+    let packing = docs::Packing {
+        standard: "FMI 3.0",
+        model_description: &xml,
+        type_name: model_description::element_name,
+        binaries: libraries
+            .iter()
+            .zip(systems)
+            .map(|((name, data), system)| (name.as_str(), system, data.as_slice()))
+            .collect(),
+    };
+    write_archive(
+        out_dir,
+        id,
+        &xml,
+        &docs::index_html::<M>(&packing),
+        &libraries,
+    )
 }
