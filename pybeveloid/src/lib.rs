@@ -9,8 +9,10 @@ use beveloid_gear::analysis::checkpoint::{write_atomic, Checkpoint as RustCheckp
 use beveloid_gear::analysis::export::{self, Column, Table};
 use beveloid_gear::analysis::study::{self, RunOptions};
 use beveloid_gear::analysis::sweep::par_map;
-use beveloid_gear::analysis::Axis;
+use beveloid_gear::analysis::{values, Axis};
+use beveloid_gear::fmi::variables::{Access, VarType};
 use beveloid_gear::params::Params;
+use beveloid_gear::stepper::variables::{set_by_name, validate, variables};
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -67,32 +69,72 @@ fn table<'py>(py: Python<'py>, t: &Table) -> PyResult<Bound<'py, PyList>> {
     Ok(out)
 }
 
-/// Loads parameters: the defaults, then each (JSON text of a table, source) in order, then the
-/// parameter file at `params_file` (TOML or JSON) if given, then the `name=value` assignments;
-/// validated. Returns the parameters' JSON.
+/// A value given from Python for a parameter: a number (SI units, checked as the FMU checks a
+/// value set through `fmi2SetReal`, with the FMU's message) or a text (a number with a display
+/// unit, `true`/`false`, read as `--set` reads it).
+#[derive(FromPyObject)]
+enum Given {
+    /// A number in SI units.
+    Number(f64),
+    /// A text: a number with an optional display unit, or a boolean.
+    Text(String),
+}
+
+/// Sets one parameter from Python: an unknown name gets the command line's "did you mean", a
+/// bad number the FMU's own message (`drive.torque = NaN: must be finite, allowed [..]`).
+fn set_given(p: &mut Params, name: &str, value: &Given) -> Result<(), String> {
+    let var = values::parameter(name)?;
+    let v = match value {
+        Given::Number(x) => *x,
+        Given::Text(t) => values::parse_value(var, t)?,
+    };
+    set_by_name(p, var.name, v).map_err(|e| e.to_string())
+}
+
+/// Loads parameters: the defaults, then the parameter file at `params_file` (TOML or JSON) if
+/// given, then each `(name, value)` of `entries` in order (a number in SI units or a text with
+/// a unit), then the `name=value` assignments; validated as the FMU validates them. Returns the
+/// parameters' JSON.
 #[pyfunction]
-#[pyo3(signature = (tables, params_file, assignments))]
+#[pyo3(signature = (params_file, entries, assignments))]
 fn load_params(
-    tables: Vec<(String, String)>,
     params_file: Option<PathBuf>,
+    entries: Vec<(String, Given)>,
     assignments: Vec<String>,
 ) -> PyResult<String> {
-    let mut parsed: Vec<(serde_json::Value, String)> = Vec::new();
+    let mut p = Params::default();
     if let Some(path) = &params_file {
-        parsed.push((
-            study::read_params_file(path).map_err(value_error)?,
-            path.display().to_string(),
-        ));
+        let table = study::read_params_file(path).map_err(value_error)?;
+        values::apply_file(&mut p, &table, &path.display().to_string()).map_err(value_error)?;
     }
-    for (text, source) in tables {
-        let v: serde_json::Value = serde_json::from_str(&text)
-            .map_err(|e| PyValueError::new_err(format!("{source}: {e}")))?;
-        parsed.push((v, source));
+    for (name, value) in &entries {
+        set_given(&mut p, name, value).map_err(value_error)?;
     }
-    let refs: Vec<(&serde_json::Value, &str)> =
-        parsed.iter().map(|(v, s)| (v, s.as_str())).collect();
-    let p = study::load_params(&refs, &assignments).map_err(value_error)?;
+    for a in &assignments {
+        values::apply_assignment(&mut p, a).map_err(value_error)?;
+    }
+    validate(&p).map_err(|e| value_error(e.to_string()))?;
     serde_json::to_string(&p).map_err(|e| PyRuntimeError::new_err(e.to_string()))
+}
+
+/// The settable parameters and inputs of a parameter set by the FMU's variable names, in the
+/// variable table's order, with their values in SI units (`float`; `int` for Integer variables,
+/// `bool` for Boolean ones): what `load_params` takes back unchanged.
+#[pyfunction]
+fn parameter_values<'py>(py: Python<'py>, params_json: &str) -> PyResult<Bound<'py, PyDict>> {
+    let p = params_of(params_json)?;
+    let out = PyDict::new(py);
+    for var in variables() {
+        if let Access::Param { get, .. } = var.access {
+            let v = get(&p);
+            match var.ty {
+                VarType::Real => out.set_item(var.name, v)?,
+                VarType::Integer => out.set_item(var.name, v as i64)?,
+                VarType::Boolean => out.set_item(var.name, v != 0.0)?,
+            }
+        }
+    }
+    Ok(out)
 }
 
 /// Simulates one operating point as `beveloid simulate` does: returns a dict with the tables
@@ -395,6 +437,7 @@ impl Checkpoint {
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_function(wrap_pyfunction!(load_params, m)?)?;
+    m.add_function(wrap_pyfunction!(parameter_values, m)?)?;
     m.add_function(wrap_pyfunction!(simulate, m)?)?;
     m.add_function(wrap_pyfunction!(classify, m)?)?;
     m.add_function(wrap_pyfunction!(axis, m)?)?;

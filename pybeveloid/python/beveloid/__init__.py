@@ -50,48 +50,68 @@ Params = Union[Mapping[str, Any], str, "os.PathLike[str]", None]
 Overrides = Union[Sequence[str], Mapping[str, Any], None]
 
 
-def _json_value(v: Any) -> Any:
-    if isinstance(v, Mapping):
-        return {str(k): _json_value(x) for k, x in v.items()}
+def _given(name: str, v: Any) -> float | str:
+    """A value as the Rust half takes it: a number (SI; checked as the FMU checks a value set
+    through fmi2SetReal, with its message) or a text (a number with a unit, ``true``/``false``,
+    read as ``--set`` reads it)."""
     if isinstance(v, (bool, str)):
-        return v
-    if isinstance(v, int):
-        return int(v)
+        return str(v).lower() if isinstance(v, bool) else v
     try:
         import numpy as np
 
         if isinstance(v, np.bool_):
-            return bool(v)
-        if isinstance(v, np.integer):
-            return int(v)
+            return "true" if v else "false"
     except ImportError:  # pragma: no cover
         pass
-    return float(v)
+    if isinstance(v, int) and abs(v) > 2**53:
+        raise ValueError(f"{name} = {v}: not exactly representable as a number of the model")
+    try:
+        return float(v)
+    except (TypeError, ValueError):
+        raise ValueError(
+            f"{name}: expected a number, a boolean or a string with a unit, found {v!r}"
+        ) from None
+
+
+def _entries(table: Mapping[str, Any], prefix: str = "") -> list[tuple[str, float | str]]:
+    """``(name, value)`` of a dict of variable names (dotted, or nested as in a TOML table)."""
+    out: list[tuple[str, float | str]] = []
+    for k, v in table.items():
+        name = f"{prefix}.{k}" if prefix else str(k)
+        if isinstance(v, Mapping):
+            out.extend(_entries(v, name))
+        else:
+            out.append((name, _given(name, v)))
+    return out
 
 
 def _params_json(params: Params = None, set: Overrides = None) -> str:
     """The validated parameter set's JSON (the form sent to the Rust model and the workers)."""
-    tables: list[tuple[str, str]] = []
+    entries: list[tuple[str, float | str]] = []
     path = None
     if isinstance(params, Mapping):
-        tables.append((json.dumps(_json_value(params)), "params"))
+        entries.extend(_entries(params))
     elif params is not None:
         path = os.fspath(params)
     assignments: list[str] = []
     if isinstance(set, Mapping):
-        tables.append((json.dumps(_json_value(set)), "set"))
+        entries.extend(_entries(set))
     elif isinstance(set, str):
         assignments.append(set)
     elif set is not None:
         assignments.extend(str(a) for a in set)
-    return _core.load_params(tables, path, assignments)
+    return _core.load_params(path, entries, assignments)
 
 
 def parameters(params: Params = None, set: Overrides = None) -> dict[str, Any]:
-    """The full, validated parameter set (the model's own structure, SI units) that ``params``
-    and ``set`` give; raises ``ValueError`` naming the variable for an unknown name or a value out
-    of range."""
-    return json.loads(_params_json(params, set))
+    """The full, validated parameter set that ``params`` and ``set`` give, by the FMU's variable
+    names (``{"pinion.Ra": 2e-07, "pinion.support_stiffness_x": 5e8, ...}``, every settable
+    parameter and input in the variable table's order) with values in SI units (``float``;
+    ``int`` for Integer variables, ``bool`` for Boolean ones). :func:`simulate`,
+    :func:`classify` and :func:`sweep` take it back unchanged, as ``params`` or ``set``, for
+    the same results. Raises ``ValueError`` with the FMU's message for a bad value and a "did
+    you mean" for an unknown name."""
+    return _core.parameter_values(_params_json(params, set))
 
 
 def _run(transient: int, periods: int, max_period: int, rel_tol: float) -> tuple[int, int, int, float]:
