@@ -8,12 +8,21 @@ against the `beveloid` command line, run by scripts/test-fmu.sh:
   when one worker is killed mid-way (Dask reschedules its tasks);
 - a failed point is reported in its row, the others kept; an interrupted sweep resumes from the
   points kept in out/.sweep, from Python or from the command line;
-- `python -m beveloid sweep --scheduler ADDRESS` runs on a given scheduler.
+- `python -m beveloid sweep --scheduler ADDRESS` runs on a given scheduler;
+- `beveloid.parameters()` gives the FMU's variable names (checked against the FMU's model
+  description) and values that every function takes back for the same results, bit for bit;
+  a bad value gets the FMU's own message (fmpy's logger of the FMU, the same value);
+- the DataFrames' columns have the same names and dtypes whatever the parameter and outcome;
+- the default executor (worker threads) runs an unguarded script, processes=True in an
+  unguarded script is refused before anything starts; a directory holding another run's
+  unfinished sweep is refused (its points untouched) unless resume=True or restart=True, and a
+  run that fails before any point leaves no .sweep behind.
 
 Short runs (harmonic mesh stiffness, few mesh periods) keep it fast.
 """
 
 import json
+import math
 import os
 import signal
 import subprocess
@@ -68,6 +77,21 @@ def same_as_cli(out, cli_out, files=("classification.csv", "bifurcation.csv")):
         assert (Path(out) / f).read_text() == (Path(cli_out) / f).read_text(), f
 
 
+def as_csv(df):
+    """A sweep's DataFrame as the command line's CSV reads (``read``): the SI axis columns dropped,
+    ``<axis>_display`` named ``<axis>_<unit>`` again, the dtypes pandas infers from the file."""
+    renames = {}
+    for axis in ("value", "x", "y"):
+        if f"{axis}_display" in df:
+            renames[f"{axis}_display"] = df.attrs[f"{axis}_csv_column"]
+    out = df.drop(columns=[a for a in ("value", "x", "y") if a in df]).rename(columns=renames)
+    return pd.read_csv(__import__("io").StringIO(out.to_csv(index=False)), engine="python")
+
+
+def equal_to_cli(df, csv):
+    pd.testing.assert_frame_equal(as_csv(df), read(csv), check_exact=True)
+
+
 def test_import():
     import dask
     import distributed
@@ -101,9 +125,9 @@ def test_params_file_and_dict_equal_set(tmp_path):
 def test_sweep_serial_equals_cli(tmp_path, cli_sweep):
     cls, bif = beveloid.sweep(**SWEEP, set=SETS, **RUN, client="serial", out=tmp_path, poincare=True, progress=False)
     same_as_cli(tmp_path, cli_sweep)
-    pd.testing.assert_frame_equal(cls, read(cli_sweep / "classification.csv"), check_exact=True)
-    pd.testing.assert_frame_equal(bif, read(cli_sweep / "bifurcation.csv"), check_exact=True)
-    assert not (tmp_path / ".sweep").exists()
+    equal_to_cli(cls, cli_sweep / "classification.csv")
+    equal_to_cli(bif, cli_sweep / "bifurcation.csv")
+    assert not (tmp_path / ".sweep").exists() and not (tmp_path / ".sweep.lock").exists()
     # values= gives the same points as start/stop/steps
     values = beveloid.linspace("pinion.Ra", "0.2um", "3um", 8)
     again = beveloid.sweep("pinion.Ra,gear.Ra", values, set=SETS, **RUN, client="serial", progress=False)
@@ -118,7 +142,8 @@ def test_sweep2d_equals_cli(tmp_path, cluster):
                           y_start="1500rpm", y_stop="3000rpm", y_steps=3, set=SETS, **RUN,
                           client=cluster, out=tmp_path / "py", progress=False)
     same_as_cli(tmp_path / "py", tmp_path / "cli", ["regime.csv"])
-    pd.testing.assert_frame_equal(df, read(tmp_path / "cli" / "regime.csv"), check_exact=True)
+    equal_to_cli(df, tmp_path / "cli" / "regime.csv")
+    assert df["x"].tolist() == [0.5e-6, 2e-6] * 3
 
 
 def test_dask_two_workers_equals_serial(tmp_path, cluster, cli_sweep):
@@ -126,7 +151,7 @@ def test_dask_two_workers_equals_serial(tmp_path, cluster, cli_sweep):
     df = beveloid.sweep(**SWEEP, set=SETS, **RUN, client=cluster, out=tmp_path, chunk_size=2,
                         progress=lambda done, total: seen.append((done, total)))
     same_as_cli(tmp_path, cli_sweep)
-    pd.testing.assert_frame_equal(df, read(cli_sweep / "classification.csv"), check_exact=True)
+    equal_to_cli(df, cli_sweep / "classification.csv")
     assert seen[-1] == (8, 8) and len(seen) == 8
 
 
@@ -154,7 +179,18 @@ def test_resume_from_python_and_from_the_cli(tmp_path, cli_sweep):
                        out=tmp_path, progress=stop_after(3))
     assert len(list((tmp_path / ".sweep" / "points").iterdir())) == 3
     seen = []
-    beveloid.sweep(**SWEEP, set=SETS, **RUN, client="serial", out=tmp_path, progress=lambda d, t: seen.append(d))
+    kept = sorted((tmp_path / ".sweep" / "points").iterdir())
+    before = {p.name: p.read_bytes() for p in kept}
+    # Without resume or restart, the directory is refused and its checkpoint untouched.
+    with pytest.raises(beveloid.UnfinishedSweepError, match=r"3 of 8 points kept.*resume=True.*restart=True"):
+        beveloid.sweep(**SWEEP, set=SETS, **RUN, client="serial", out=tmp_path, progress=False)
+    # So is a resume with other settings.
+    with pytest.raises(beveloid.UnfinishedSweepError, match="other settings"):
+        beveloid.sweep(**SWEEP, set=SETS, transient=11, periods=24, client="serial", out=tmp_path, resume=True)
+    assert {p.name: p.read_bytes() for p in sorted((tmp_path / ".sweep" / "points").iterdir())} == before
+    assert not (tmp_path / ".sweep.lock").exists()
+    beveloid.sweep(**SWEEP, set=SETS, **RUN, client="serial", out=tmp_path, resume=True,
+                   progress=lambda d, t: seen.append(d))
     assert seen == [4, 5, 6, 7, 8]  # only the five points not kept were run
     same_as_cli(tmp_path, cli_sweep)
     # A sweep interrupted in Python is finished by the command line's --resume.
@@ -177,11 +213,13 @@ def test_python_m_beveloid_on_a_scheduler(tmp_path, cluster, cli_sweep):
 
 
 def test_default_is_a_local_cluster(capsys):
-    """client=None: a LocalCluster made for the call (here of two workers), progress on stderr."""
+    """client=None: a LocalCluster made for the call (here of two worker threads), progress on
+    stderr."""
     df = beveloid.sweep("pinion.Ra", ["0.4um", "1.2um"], set=SETS, **RUN, workers=2)
     ref = beveloid.sweep("pinion.Ra", ["0.4um", "1.2um"], set=SETS, **RUN, client="serial", progress=False)
     pd.testing.assert_frame_equal(df, ref, check_exact=True)
-    assert df["value_um"].tolist() == [0.4, 1.2]
+    assert df["value_display"].tolist() == [0.4, 1.2]
+    assert df["value"].tolist() == [beveloid.linspace("pinion.Ra", v, v, 1)[0] for v in ("0.4um", "1.2um")]
     assert "progress: 2/2 points (100%)" in capsys.readouterr().err
 
 
@@ -202,7 +240,7 @@ def test_worker_killed_midway(tmp_path, cluster, cli_sweep):
     df = beveloid.sweep(**SWEEP, set=SETS, **RUN, client=cluster, out=tmp_path, chunk_size=1, progress=progress)
     assert killed
     same_as_cli(tmp_path, cli_sweep)
-    pd.testing.assert_frame_equal(df, read(cli_sweep / "classification.csv"), check_exact=True)
+    equal_to_cli(df, cli_sweep / "classification.csv")
 
 
 def test_a_locked_output_directory_is_refused(tmp_path):
@@ -216,3 +254,186 @@ def test_a_locked_output_directory_is_refused(tmp_path):
             beveloid.sweep(**SWEEP, set=SETS, **RUN, client="serial", out=tmp_path, progress=False)
     df = beveloid.sweep(**SWEEP, set=SETS, **RUN, client="serial", out=tmp_path)
     assert len(df) == SWEEP["steps"]
+
+
+FMU = Path(os.environ.get("BEVELOID_FMU", ROOT / "out" / "beveloid_gear.fmu"))
+
+
+def fmu_path():
+    if not FMU.exists():
+        pytest.fail(f"{FMU} is missing: run scripts/build-fmu.sh (or scripts/test-fmu.sh)")
+    return str(FMU)
+
+
+def test_parameters_are_the_fmus_variables_and_round_trip():
+    """parameters() names every settable variable of the FMU's model description (parameters
+    and inputs, with their start values), and what it returns, given back unchanged, gives the
+    same numbers bit for bit; an edited value acts like the same --set."""
+    from fmpy import read_model_description
+
+    md = read_model_description(fmu_path())
+    settable = {v.name: v for v in md.modelVariables if v.causality in ("parameter", "input")}
+    p = beveloid.parameters()
+    assert list(p) == [n for n in settable]  # every one, in the table's (value reference) order
+    for name, value in p.items():
+        v = settable[name]
+        want = {"Real": float, "Integer": int, "Enumeration": int, "Boolean": bool}[v.type]
+        assert type(value) is want, (name, value)
+        start = v.start if v.type != "Boolean" else v.start in (True, "true", "1", 1)
+        assert value == want(start) or (v.type == "Boolean" and value == start), (name, value, v.start)
+    assert p["pinion.Ra"] == 2e-7 and "pinion.support_stiffness_x" in p and "pinion.ra" not in p
+    q = beveloid.parameters(set=SETS)
+    assert beveloid.parameters(q) == q == beveloid.parameters(set=q)
+    a = beveloid.simulate(q, samples_per_period=16, **RUN)
+    b = beveloid.simulate(set=SETS, samples_per_period=16, **RUN)
+    pd.testing.assert_frame_equal(a.time_series, b.time_series, check_exact=True)
+    s1 = beveloid.sweep("pinion.Ra", ["0.4um", "1.6um"], set=q, **RUN, client="serial", progress=False)
+    s2 = beveloid.sweep("pinion.Ra", ["0.4um", "1.6um"], set=SETS, **RUN, client="serial", progress=False)
+    pd.testing.assert_frame_equal(s1, s2, check_exact=True)
+    edited = dict(q, **{"operating.speed": 100 * math.pi})
+    assert beveloid.classify(edited, **RUN) == beveloid.classify(set=[*SETS, f"operating.speed={100 * math.pi!r}"], **RUN)
+
+
+# (start values, the fmi2Set* function the FMU names): one bad value each.
+BAD_VALUES = [
+    ({"drive.torque": math.nan}, "fmi2SetReal"),
+    ({"pinion.Ra": math.nan}, "fmi2SetReal"),
+    ({"pinion.Ra": 1.6}, "fmi2SetReal"),
+    ({"gear.Ra": 0.0}, "fmi2SetReal"),
+    ({"mesh.damping_ratio": math.inf}, "fmi2SetReal"),
+    ({"pinion.teeth": 3}, "fmi2SetInteger"),
+    ({"mesh.stiffness_model": 3}, "fmi2SetInteger"),
+]
+
+
+@pytest.mark.parametrize("start_values,function", BAD_VALUES, ids=[",".join(s) for s, _ in BAD_VALUES])
+def test_a_bad_value_gets_the_fmus_message(start_values, function):
+    """The FMU's own log line for the value (fmpy, its logger) is the ValueError's message,
+    from parameters(), simulate() and sweep(set=...) alike."""
+    from fmpy import simulate_fmu
+    from fmpy.fmi1 import FMICallException
+
+    messages = []
+
+    def logger(component, instance, status, category, message):
+        messages.append(message.decode())
+
+    with pytest.raises(FMICallException):
+        simulate_fmu(fmu_path(), stop_time=1e-4, start_values=start_values, logger=logger)
+    prefix = f"{function}: "
+    fmu_said = [m[len(prefix):] for m in messages if m.startswith(prefix)]
+    assert len(fmu_said) == 1, messages
+    for call in (lambda: beveloid.parameters(start_values),
+                 lambda: beveloid.simulate(start_values, **RUN),
+                 lambda: beveloid.sweep("pinion.Ra", [1e-6], set=start_values, client="serial")):
+        with pytest.raises(ValueError) as e:
+            call()
+        assert str(e.value) == fmu_said[0]
+    assert "expected value" not in fmu_said[0]
+
+
+def test_columns_and_dtypes_are_stable(tmp_path):
+    """The same column names and dtypes for a sweep of Ra and of the speed, with and without a
+    failed point, in a sweep2d's outcome columns too; error and evidence are text when no point
+    failed."""
+    ok = beveloid.sweep("pinion.Ra", ["0.4um", "1.6um"], set=SETS, **RUN, client="serial", progress=False)
+    failed = beveloid.sweep("pinion.Ra", [0.8e-6, -1e-6], set=SETS, **RUN, client="serial", progress=False)
+    speed = beveloid.sweep("operating.speed", ["2000rpm", "3000rpm"], set=SETS, **RUN, client="serial", progress=False)
+    want = {"value": "float64", "value_display": "float64", "motion": "str", "code": "Int64",
+            "clusters": "Int64", "K": "float64", "mismatch": "float64", "error": "str",
+            "evidence": "str", "lyapunov_per_s": "float64"}
+    for df in (ok, failed, speed):
+        assert {c: str(t) for c, t in df.dtypes.items()} == want
+    assert ok["error"].isna().all() and failed["error"].notna().tolist() == [False, True]
+    assert failed["code"].isna().tolist() == [False, True] and failed["motion"][1] == "failed"
+    assert speed.attrs["value_unit"] == "rpm" and ok.attrs["value_unit"] == "µm"
+    assert speed["value"].tolist() == beveloid.linspace("operating.speed", "2000rpm", "3000rpm", 2)
+    assert speed["value_display"].tolist() == pytest.approx([2000.0, 3000.0], rel=1e-15)
+    _, bif = beveloid.sweep("pinion.Ra", ["0.4um"], set=SETS, **RUN, client="serial", progress=False, poincare=True)
+    assert list(bif.columns) == ["value", "value_display", "k", "dte_um", "dte_rate_m_per_s"]
+    assert str(bif["k"].dtype) == "int64" and set(bif["value"]) == set(beveloid.linspace("pinion.Ra", "0.4um", "0.4um", 1))
+    regime = beveloid.sweep2d("pinion.Ra", "operating.speed", ["0.5um", -1e-6], ["2000rpm"], set=SETS, **RUN,
+                              client="serial", progress=False)
+    assert list(regime.columns)[:4] == ["x", "x_display", "y", "y_display"]
+    assert {c: str(regime[c].dtype) for c in list(want)[2:-1]} == {c: want[c] for c in list(want)[2:-1]}
+
+
+def run_script(tmp_path, text, timeout=300):
+    script = tmp_path / "script.py"
+    script.write_text(text)
+    return subprocess.run([sys.executable, script.name], cwd=tmp_path, capture_output=True, text=True,
+                          timeout=timeout)
+
+
+def test_an_unguarded_script_runs_on_the_default_cluster(tmp_path):
+    """A script calling sweep at its top level (no __main__ guard) runs on the default cluster of
+    worker threads, with the serial result, and leaves only the final files."""
+    r = run_script(tmp_path, f"""
+import beveloid
+df = beveloid.sweep("pinion.Ra", ["0.4um", "1.2um"], set={SETS!r}, transient=10, periods=24, out="o", workers=2)
+ref = beveloid.sweep("pinion.Ra", ["0.4um", "1.2um"], set={SETS!r}, transient=10, periods=24, client="serial")
+assert df.equals(ref), (df, ref)
+print("rows", len(df))
+""")
+    assert r.returncode == 0, r.stderr
+    assert "rows 2" in r.stdout and "Traceback" not in r.stderr
+    assert sorted(p.name for p in (tmp_path / "o").iterdir()) == ["bifurcation.csv", "classification.csv"]
+
+
+def test_processes_in_an_unguarded_script_are_refused_before_anything_starts(tmp_path):
+    r = run_script(tmp_path, f"""
+import beveloid
+beveloid.sweep("pinion.Ra", ["0.4um"], set={SETS!r}, transient=10, periods=24, out="o", processes=True)
+""")
+    assert r.returncode == 1
+    assert "script.py:3: beveloid.sweep(processes=True) starts Dask worker processes" in r.stderr
+    assert 'if __name__ == "__main__":' in r.stderr and "Nanny" not in r.stderr
+    assert not (tmp_path / "o").exists()
+    guarded = run_script(tmp_path, f"""
+import beveloid
+if __name__ == "__main__":
+    df = beveloid.sweep("pinion.Ra", ["0.4um"], set={SETS!r}, transient=10, periods=24, processes=True, workers=1)
+    print(df["motion"][0])
+""")
+    assert guarded.returncode == 0, guarded.stderr
+    with pytest.raises(ValueError, match="processes=True"):
+        beveloid.sweep("pinion.Ra", ["0.4um"], client="serial", processes=True)
+
+
+def test_restart_discards_and_a_failed_start_leaves_nothing(tmp_path):
+    """restart=True discards another run's checkpoint and starts afresh; a run that fails before
+    any point is kept leaves no .sweep (nor lock) behind, so the next call is not refused."""
+    class Stop(Exception):
+        pass
+
+    def stop(done, total):
+        raise Stop
+
+    with pytest.raises(Stop):
+        beveloid.sweep(**SWEEP, set=SETS, **RUN, client="serial", threads=1, chunk_size=1, out=tmp_path, progress=stop)
+    assert len(list((tmp_path / ".sweep" / "points").iterdir())) == 1
+    seen = []
+    beveloid.sweep(**SWEEP, set=SETS, **RUN, client="serial", out=tmp_path, restart=True,
+                   progress=lambda d, t: seen.append(d))
+    assert seen == list(range(1, 9)) and not (tmp_path / ".sweep").exists()
+    other = tmp_path / "other"
+    import dask
+
+    with dask.config.set({"distributed.comm.timeouts.connect": "2s"}), pytest.raises(OSError):
+        # An unreachable scheduler: fails before any point is run.
+        beveloid.sweep(**SWEEP, set=SETS, **RUN, client="tcp://127.0.0.1:9", out=other, progress=False)
+    assert sorted(p.name for p in other.iterdir()) == []
+    with pytest.raises(ValueError, match="one of them"):
+        beveloid.sweep(**SWEEP, set=SETS, **RUN, client="serial", out=other, resume=True, restart=True)
+
+
+def test_python_m_beveloid_refuses_an_unfinished_sweep(tmp_path):
+    (tmp_path / ".sweep" / "points").mkdir(parents=True)
+    (tmp_path / ".sweep" / "manifest").write_text("{}")
+    args = [sys.executable, "-m", "beveloid", "sweep", *CLI_SWEEP, *CLI_RUN, "--serial", "--out", tmp_path]
+    r = subprocess.run(args, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 1 and "unfinished sweep" in r.stderr and "--restart" in r.stderr, r.stderr
+    assert (tmp_path / ".sweep" / "manifest").read_text() == "{}"
+    r = subprocess.run([*args, "--restart"], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert not (tmp_path / ".sweep").exists() and (tmp_path / "classification.csv").exists()

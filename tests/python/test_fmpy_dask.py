@@ -24,7 +24,8 @@ def example():
     return mod
 
 
-def test_fmpy_variation_on_dask():
+@pytest.mark.parametrize("processes", [True, False], ids=["processes", "threads"])
+def test_fmpy_variation_on_dask(processes):
     if not FMU.exists():
         pytest.fail(f"{FMU} is missing: run scripts/build-fmu.sh (or scripts/test-fmu.sh)")
     from distributed import Client, LocalCluster
@@ -34,7 +35,8 @@ def test_fmpy_variation_on_dask():
     b = {"pinion.Ra": 1.6e-6, "gear.Ra": 1.6e-6, "mesh.stiffness_model": 2}
     runs = [a, b, a, b, b, a]
     kw = dict(stop_time=0.004, step=1e-5, outputs=("mesh.dte", "mesh.force"))
-    with LocalCluster(n_workers=2, threads_per_worker=1, dashboard_address=":0") as cluster, Client(cluster) as client:
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=processes, dashboard_address=":0") as cluster, \
+            Client(cluster) as client:
         results = ex.variation(client, str(FMU), runs, **kw)
         per_worker = client.run(lambda dask_worker: dask_worker.plugins[ex.PLUGIN].runs)
     assert sorted(per_worker) and sum(per_worker.values()) == len(runs)

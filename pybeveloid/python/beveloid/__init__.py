@@ -15,9 +15,11 @@ in that order, exactly as the command line applies ``--params`` and ``--set``. T
 options are the command line's: ``transient`` and ``periods`` (mesh periods), ``max_period``,
 ``rel_tol``.
 
-Sweeps (:func:`sweep`, :func:`sweep2d`) run on a ``dask.distributed`` cluster: a
-``LocalCluster`` on this machine by default, or any ``Client`` (or scheduler address) given as
-``client=``; ``client="serial"`` runs them in this process. See ``docs/python.md``.
+Sweeps (:func:`sweep`, :func:`sweep2d`) run on a ``dask.distributed`` cluster: by default a
+``LocalCluster`` of worker threads in this process (the Rust model releases the GIL; worker
+processes with ``processes=True``), or any ``Client`` (or scheduler address) given as
+``client=``; ``client="serial"`` runs them in this process without Dask. See
+``docs/python.md``.
 """
 
 from __future__ import annotations
@@ -30,12 +32,13 @@ from typing import Any, Mapping, Sequence, Union
 import pandas as pd
 
 from . import _core
-from ._sweep import sweep, sweep2d
+from ._sweep import UnfinishedSweepError, sweep, sweep2d
 
 __version__: str = _core.__version__
 
 __all__ = [
     "Simulation",
+    "UnfinishedSweepError",
     "classify",
     "linspace",
     "parameters",

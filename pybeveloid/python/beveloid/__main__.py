@@ -8,9 +8,12 @@
         --y operating.speed --y-from 500rpm --y-to 4500rpm --y-steps 41 --out out/regime
 
 The options are those of ``beveloid sweep``/``sweep2d`` (``--params``, ``--set``,
-``--transient``, ``--periods``, ``--max-period``, ``--rel-tol``, ``--resume``), plus where to run:
+``--transient``, ``--periods``, ``--max-period``, ``--rel-tol``, ``--resume``, ``--restart``),
+plus where to run:
 ``--scheduler ADDRESS`` (a running ``dask scheduler``), ``--workers N`` (the LocalCluster's
-size), ``--serial`` (this process) and ``--chunk-size``. The output files are the command line's
+size), ``--processes`` (worker processes instead of threads), ``--serial`` (this process)
+and ``--chunk-size``. An output directory that holds another run's unfinished sweep is refused
+unless ``--resume`` (finish it) or ``--restart`` (discard it) is given. The output files are the command line's
 CSVs (not its figures); the kept points are the command line's too, so either resumes the other.
 """
 
@@ -30,11 +33,14 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--periods", type=int, default=256)
     p.add_argument("--max-period", type=int, default=8)
     p.add_argument("--rel-tol", type=float, default=1e-3)
-    p.add_argument("--resume", action="store_true", help="keep the points an interrupted run of the same sweep finished")
+    keep = p.add_mutually_exclusive_group()
+    keep.add_argument("--resume", action="store_true", help="finish the unfinished sweep kept in --out (the same settings)")
+    keep.add_argument("--restart", action="store_true", help="discard an unfinished sweep kept in --out and start afresh")
     where = p.add_mutually_exclusive_group()
     where.add_argument("--scheduler", help="address of a Dask scheduler, e.g. tcp://host:8786")
     where.add_argument("--serial", action="store_true", help="run in this process (no Dask)")
-    p.add_argument("--workers", type=int, help="worker processes of the LocalCluster (default: one per core)")
+    p.add_argument("--workers", type=int, help="workers of the LocalCluster (default: one per core)")
+    p.add_argument("--processes", action="store_true", help="worker processes in the LocalCluster (default: threads)")
     p.add_argument("--chunk-size", type=int, help="points per Dask task")
     p.add_argument("--threads", type=int, default=0, help="threads with --serial (0: one per core)")
 
@@ -68,7 +74,9 @@ def main(argv: list[str] | None = None) -> int:
         client=client,
         workers=args.workers,
         out=args.out,
+        processes=args.processes,
         resume=args.resume,
+        restart=args.restart,
         chunk_size=args.chunk_size,
         threads=args.threads,
     )
@@ -91,6 +99,10 @@ def main(argv: list[str] | None = None) -> int:
                 **common,
             )
             files = ["regime.csv"]
+    except _sweep.UnfinishedSweepError as e:
+        text = str(e).replace("resume=True", "--resume").replace("restart=True", "--restart")
+        print(f"error: {text}", file=sys.stderr)
+        return 1
     except (ValueError, RuntimeError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 1
