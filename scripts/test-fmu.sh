@@ -8,7 +8,8 @@
 # (test_platforms.py: glibc 2.17 and DLL import checks, every FMU's win64 DLL under wine against
 # its linux64 library, every advertised bound accepted), the Python package `beveloid` against
 # the `beveloid` command line, locally and on Dask (test_beveloid.py), and the fmpy parameter
-# variation on Dask (test_fmpy_dask.py), the FMI 3.0 FMUs out/fmi3/*.fmu (test_fmi3.py: fmpy
+# variation on Dask (test_fmpy_dask.py), the code blocks of README.md and docs/*.md run as
+# written (test_doc_examples.py), the FMI 3.0 FMUs out/fmi3/*.fmu (test_fmi3.py: fmpy
 # CS and ME against FMI 2.0, aarch64-linux under qemu-user); then the valgrind leak
 # check of the gear library (scripts/leak-check.sh). Extra arguments go to pytest. Exit status:
 # pytest's (where "no tests collected", 5, is a failure too), else the leak check's.
