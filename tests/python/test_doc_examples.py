@@ -29,8 +29,8 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 TARGET = Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
-CLI = Path(os.environ.get("BEVELOID_CLI", TARGET / "release" / "beveloid"))
-FMU_DIR = Path(os.environ.get("BEVELOID_FMU_DIR", ROOT / "out"))
+CLI = Path(os.environ.get("BEVELOID_CLI", TARGET / "release" / "beveloid")).resolve()
+FMU_DIR = Path(os.environ.get("BEVELOID_FMU_DIR", ROOT / "out")).resolve()
 STEPS = int(os.environ.get("BEVELOID_DOC_STEPS", "2"))
 DOCS = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
 LANGS = {"python": "py", "sh": "sh"}
