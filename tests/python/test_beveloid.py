@@ -437,3 +437,34 @@ def test_python_m_beveloid_refuses_an_unfinished_sweep(tmp_path):
     r = subprocess.run([*args, "--restart"], capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr
     assert not (tmp_path / ".sweep").exists() and (tmp_path / "classification.csv").exists()
+
+
+def test_the_rust_core_releases_the_gil():
+    """While a thread is inside a simulation in the Rust core, this thread keeps running Python:
+    it sees the other thread's frame on the line of the call hundreds of times, yielding the GIL
+    after each look (time.sleep(0)). A core that held the GIL would let it look once or twice,
+    just before the call and after it. What the default cluster's worker threads rely on."""
+    import threading
+    import time
+
+    from beveloid import _core
+
+    pj = beveloid._params_json(set=SETS)
+    run = (10, 400, 8, 1e-3)
+    done = threading.Event()
+
+    def work():
+        _core.simulate(pj, run, 64)  # CALL_LINE
+        done.set()
+
+    line = work.__code__.co_firstlineno + 1
+    t = threading.Thread(target=work)
+    seen = 0
+    t.start()
+    while not done.is_set():
+        frame = sys._current_frames().get(t.ident)
+        if frame is not None and frame.f_code is work.__code__ and frame.f_lineno == line:
+            seen += 1
+        time.sleep(0)
+    t.join()
+    assert seen > 100, seen  # about 8000 here; 1 with a call that holds the GIL (sum(range(10**8)))
