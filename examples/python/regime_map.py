@@ -51,9 +51,11 @@ if __name__ == "__main__":  # worker processes are spawned: guard the script's b
 
 # %%
 if __name__ == "__main__":
-    xs = np.sort(df["x_um"].unique())
-    ys = np.sort(df["y_rpm"].unique())
-    code = df.pivot(index="y_rpm", columns="x_um", values="code").to_numpy()
+    # x_display, y_display: the axes in their display units (df.attrs["x_unit"], ["y_unit"]);
+    # code: nullable integers, missing (NaN here) where a cell failed
+    xs = np.sort(df["x_display"].unique())
+    ys = np.sort(df["y_display"].unique())
+    code = df.pivot(index="y_display", columns="x_display", values="code").to_numpy(dtype=float, na_value=np.nan)
     # one colour per class: chaotic, quasi-periodic, period-1, period-2, period-3 or longer
     names = ["chaotic", "quasi-periodic", "period-1", "period-2", "period-n ≥ 3"]
     category = np.where(np.isnan(code), np.nan, np.clip(code, -1, 3) + 1)
