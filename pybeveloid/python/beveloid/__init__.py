@@ -32,7 +32,8 @@ from typing import Any, Mapping, Sequence, Union
 import pandas as pd
 
 from . import _core
-from ._sweep import UnfinishedSweepError, sweep, sweep2d
+from ._output import UnfinishedSweepError
+from ._sweep import sweep, sweep2d
 
 __version__: str = _core.__version__
 

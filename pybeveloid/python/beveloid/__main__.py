@@ -23,6 +23,7 @@ import argparse
 import sys
 
 from . import _sweep
+from ._output import UnfinishedSweepError
 
 
 def _common(p: argparse.ArgumentParser) -> None:
@@ -99,7 +100,7 @@ def main(argv: list[str] | None = None) -> int:
                 **common,
             )
             files = ["regime.csv"]
-    except _sweep.UnfinishedSweepError as e:
+    except UnfinishedSweepError as e:
         text = str(e).replace("resume=True", "--resume").replace("restart=True", "--restart")
         print(f"error: {text}", file=sys.stderr)
         return 1

@@ -24,17 +24,15 @@ import math
 import os
 import sys
 import uuid
-import warnings
 from contextlib import ExitStack
 from typing import Any, Callable, Literal, Sequence, Union, overload
 
 import pandas as pd
 
 from . import _core
+from ._cluster import ClientLike, check_executor, open_client
+from ._output import Output
 
-#: ``None`` (a LocalCluster of worker threads for the call), a ``distributed.Client``, a scheduler
-#: address (``"tcp://host:8786"``), or ``"serial"`` (this process, ``threads`` threads).
-ClientLike = Union[None, str, Any]
 #: ``True`` (a line on stderr every 5 %), ``False``, or a callable ``(done, total)``.
 ProgressLike = Union[bool, Callable[[int, int], None]]
 
@@ -80,93 +78,6 @@ class _Progress:
             self.progress(self.done, self.total)
         elif self.progress and (self.done % self.every == 0 or self.done == self.total):
             self._line()
-
-
-def _guarded_lines(code: str) -> set[int]:
-    """The lines of a script's source inside ``if __name__ == "__main__":`` blocks."""
-    import ast
-
-    def is_guard(test: ast.expr) -> bool:
-        if not (isinstance(test, ast.Compare) and len(test.ops) == 1 and isinstance(test.ops[0], ast.Eq)):
-            return False
-        sides = [test.left, test.comparators[0]]
-        names = [x for x in sides if isinstance(x, ast.Name) and x.id == "__name__"]
-        mains = [x for x in sides if isinstance(x, ast.Constant) and x.value == "__main__"]
-        return len(names) == 1 and len(mains) == 1
-
-    lines: set[int] = set()
-    for node in ast.walk(ast.parse(code)):
-        if isinstance(node, ast.If) and is_guard(node.test):
-            for child in node.body:
-                lines.update(range(child.lineno, (child.end_lineno or child.lineno) + 1))
-    return lines
-
-
-def _unguarded_call() -> str | None:
-    """``file:line`` of the top-level statement of the ``__main__`` script that led to this call
-    when it is outside an ``if __name__ == "__main__":`` block and worker processes would be
-    started by spawning (Dask's default, ``distributed.worker.multiprocessing-method``): each
-    such process re-imports the script and would run the statement again. ``None`` otherwise
-    (guarded, an interactive session or notebook, ``python -c``, or forked workers)."""
-    try:
-        import dask
-
-        method = dask.config.get("distributed.worker.multiprocessing-method", "spawn")
-    except ImportError:  # pragma: no cover - dask is needed for processes anyway
-        method = "spawn"
-    main = sys.modules.get("__main__")
-    path = getattr(main, "__file__", None)
-    if method == "fork" or main is None or not path:
-        return None
-    frame = sys._getframe(1)
-    while frame is not None and not (frame.f_globals is vars(main) and frame.f_code.co_name == "<module>"):
-        frame = frame.f_back
-    if frame is None:
-        return None
-    try:
-        with open(path, encoding="utf-8") as f:
-            guarded = _guarded_lines(f.read())
-    except (OSError, SyntaxError, ValueError):
-        return None
-    return None if frame.f_lineno in guarded else f"{path}:{frame.f_lineno}"
-
-
-def _check_executor(client: ClientLike, processes: bool, workers: int | None, what: str) -> None:
-    """Refuses, before anything starts, what cannot work: ``processes``/``workers`` with a
-    cluster of the caller's, and worker processes spawned from an unguarded script."""
-    if client is not None and processes:
-        raise ValueError(f"{what}: processes=True sizes the LocalCluster made for the call; client={client!r} is given")
-    if client is not None and workers is not None:
-        raise ValueError(f"{what}: workers={workers} sizes the LocalCluster made for the call; client={client!r} is given")
-    if workers is not None and (int(workers) != workers or workers < 1):
-        raise ValueError(f"{what}: workers {workers}: must be a positive integer")
-    if client is None and processes:
-        where = _unguarded_call()
-        if where is not None:
-            raise RuntimeError(
-                f"{where}: beveloid.{what}(processes=True) starts Dask worker processes, which "
-                "re-import this script and would run this line again. Put the script's body under "
-                "`if __name__ == \"__main__\":`, or leave processes=False (the default: worker "
-                "threads in this process; the Rust model releases the GIL, so they run in parallel)."
-            )
-
-
-def _open_client(client: ClientLike, stack: ExitStack, workers: int | None, processes: bool) -> Any:
-    from distributed import Client, LocalCluster
-
-    if isinstance(client, str):
-        return stack.enter_context(Client(client))
-    if client is not None:
-        return client
-    cluster = stack.enter_context(
-        LocalCluster(
-            n_workers=workers or os.cpu_count() or 1,
-            threads_per_worker=1,
-            processes=processes,
-            dashboard_address=":0",
-        )
-    )
-    return stack.enter_context(Client(cluster))
 
 
 def _run_points(
@@ -223,7 +134,7 @@ def _run_points(
     from distributed import as_completed
 
     with ExitStack() as stack:
-        c = _open_client(client, stack, workers, processes)
+        c = open_client(client, stack, workers, processes)
         nworkers = max(1, len(c.scheduler_info().get("workers", {})))
         size = chunk_size or max(1, min(64, math.ceil(len(pending) / (4 * nworkers))))
         tag = uuid.uuid4().hex[:8]
@@ -300,171 +211,6 @@ def _table(
 def _axis_attrs(axis: str, ax: Axis) -> dict[str, Any]:
     label, unit, csv_unit, factor = _core.axis_label(ax)
     return {f"{axis}_param": ",".join(ax[0]), f"{axis}_unit": unit, f"{axis}_csv_column": f"{axis}_{csv_unit}"}
-
-
-class UnfinishedSweepError(RuntimeError):
-    """The output directory holds another run's unfinished sweep (``out/.sweep``): nothing was
-    started and the kept points are untouched; ``resume=True`` finishes that sweep,
-    ``restart=True`` discards it and starts afresh (the command line's ``--resume`` and
-    ``--restart``)."""
-
-
-class _DirLock:
-    """An exclusive lock on the output directory (``.sweep.lock``, flock: the lock the command
-    line takes), held from ``acquire`` to ``release``; another sweep into the same directory,
-    from Python or the command line, is refused meanwhile. ``release`` removes the file it
-    created (unlinked while still locked, so that a sweep waiting to lock it opens a new one).
-    Unix only: elsewhere the file is opened but not locked."""
-
-    def __init__(self, out: str) -> None:
-        self.path = os.path.join(out, ".sweep.lock")
-        self.file: Any = None
-
-    def acquire(self) -> None:
-        try:
-            import fcntl
-        except ImportError:  # not Unix
-            self.file = open(self.path, "a")
-            return
-        for _ in range(100):
-            f = open(self.path, "a")
-            try:
-                fcntl.flock(f.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
-            except BlockingIOError:
-                f.close()
-                raise RuntimeError(
-                    f"{os.path.dirname(self.path)} is in use by another sweep (locked: {self.path}); "
-                    "wait for it to end or use another out"
-                ) from None
-            try:
-                same = os.stat(self.path).st_ino == os.fstat(f.fileno()).st_ino
-            except FileNotFoundError:
-                same = False
-            if same:
-                self.file = f
-                return
-            f.close()  # the holder removed it as we opened it: lock the new one
-        raise RuntimeError(f"{self.path}: cannot lock (the file keeps being replaced)")
-
-    def release(self) -> None:
-        if self.file is None:
-            return
-        try:
-            os.remove(self.path)
-        except OSError:
-            pass
-        self.file.close()
-        self.file = None
-
-
-def _kept_points(ck: str) -> int:
-    try:
-        return sum(1 for name in os.listdir(os.path.join(ck, "points")) if name.isdigit())
-    except OSError:
-        return 0
-
-
-def _points_of(manifest: str) -> int | None:
-    try:
-        axes = json.loads(manifest)["axes"]
-        return math.prod(len(a["values"]) for a in axes)
-    except (ValueError, KeyError, TypeError):
-        return None
-
-
-class _Output:
-    """A sweep's output directory (or none), as a context manager: its lock, its checkpoint and
-    the points it already holds; ``record`` keeps a finished point, ``finish`` writes the final
-    files and drops the checkpoint once every point is kept. A checkpoint of another run is
-    refused unless ``resume`` (the same settings: its points are taken) or ``restart`` (it is
-    removed), untouched when refused. A checkpoint this run made that holds no point when the
-    run fails is removed, and the lock file with it."""
-
-    def __init__(self, out: Any, finals: list[str], manifest: str, resume: bool, restart: bool) -> None:
-        if resume and restart:
-            raise ValueError("resume=True and restart=True: give one of them")
-        self.dir: str | None = None if out is None else os.fspath(out)
-        self.finals, self.manifest = finals, manifest
-        self.resume, self.restart = bool(resume), bool(restart)
-        self.done: dict[int, str] = {}
-        self._ck: Any = None
-        self._lock: _DirLock | None = None
-        self._fresh = False
-        self._kept = 0
-
-    def __enter__(self) -> "_Output":
-        if self.dir is None:
-            return self
-        os.makedirs(self.dir, exist_ok=True)
-        self._lock = _DirLock(self.dir)
-        self._lock.acquire()
-        try:
-            self._open()
-        except BaseException:
-            self._lock.release()
-            raise
-        return self
-
-    def _open(self) -> None:
-        assert self.dir is not None
-        ck = os.path.join(self.dir, ".sweep")
-        manifest_path = os.path.join(ck, "manifest")
-        old = None
-        if os.path.exists(manifest_path):
-            with open(manifest_path, encoding="utf-8") as f:
-                old = f.read()
-        if old is not None and not self.restart:
-            kept, total = _kept_points(ck), _points_of(old)
-            held = f"{kept} of {total}" if total is not None else f"{kept}"
-            same = old == self.manifest
-            if not self.resume:
-                raise UnfinishedSweepError(
-                    f"{self.dir} holds an unfinished sweep ({held} points kept in {ck}"
-                    f"{'' if same else ', with other settings'}); nothing was started: resume=True "
-                    "finishes it, restart=True discards it and starts afresh"
-                )
-            if not same:
-                raise UnfinishedSweepError(
-                    f"{self.dir} holds an unfinished sweep with other settings (command, axes, parameters "
-                    f"or sampling differ; {held} points kept in {ck}); nothing was started: call it with "
-                    "its own settings to resume it, or restart=True to discard it and start afresh"
-                )
-        for f in self.finals:
-            path = os.path.join(self.dir, f)
-            if os.path.exists(path):
-                os.remove(path)
-        self._fresh = old is None or self.restart
-        self._ck, done = _core.Checkpoint.open(self.dir, self.manifest, old is not None and not self.restart)
-        self.done = dict(done)
-
-    def record(self, i: int, text: str) -> None:
-        if self._ck is not None:
-            self._ck.record(i, text)
-            self._kept += 1
-
-    def finish(self, files: dict[str, str], unkept: Any) -> None:
-        if self.dir is None:
-            return
-        for name, text in files.items():
-            _core.write_file(os.path.join(self.dir, name), text)
-        if not unkept:
-            self._ck.remove()
-            self._ck = None
-        else:
-            warnings.warn(
-                f"{len(unkept)} point(s) could not be run at all (their rows say why); the others are "
-                f"kept in {os.path.join(self.dir, '.sweep')}: call again with resume=True to retry them",
-                RuntimeWarning,
-                stacklevel=3,
-            )
-
-    def __exit__(self, kind: Any, value: Any, tb: Any) -> None:
-        try:
-            if kind is not None and self._ck is not None and self._fresh and self._kept == 0 and not self.done:
-                self._ck.remove()  # nothing kept: leave no checkpoint behind
-        finally:
-            if self._lock is not None:
-                self._lock.release()
 
 
 @overload
@@ -546,9 +292,9 @@ def sweep(
     n = len(ax[1])
     if n > 100_000:
         raise ValueError(f"{n} points: at most 100000 per sweep")
-    _check_executor(client, processes, workers, "sweep")
+    check_executor(client, processes, workers, "sweep")
     manifest = _core.manifest("sweep", pj, [ax], run, bool(lyapunov))
-    with _Output(out, ["bifurcation.csv", "classification.csv"], manifest, resume, restart) as output:
+    with Output(out, ["bifurcation.csv", "classification.csv"], manifest, resume, restart) as output:
         records, unkept = _run_points(
             "sweep",
             n,
@@ -631,10 +377,10 @@ def sweep2d(
     n = len(ax[1]) * len(ay[1])
     if n > 100_000:
         raise ValueError(f"{len(ax[1])} × {len(ay[1])} = {n} cells: at most 100000 per map")
-    _check_executor(client, processes, workers, "sweep2d")
+    check_executor(client, processes, workers, "sweep2d")
     manifest = _core.manifest("sweep2d", pj, [ax, ay], run, False)
     axes = (ax, ay)
-    with _Output(out, ["regime.csv"], manifest, resume, restart) as output:
+    with Output(out, ["regime.csv"], manifest, resume, restart) as output:
         records, unkept = _run_points(
             "sweep2d",
             n,
