@@ -70,8 +70,8 @@ fn table<'py>(py: Python<'py>, t: &Table) -> PyResult<Bound<'py, PyList>> {
 }
 
 /// A value given from Python for a parameter: a number (SI units, checked as the FMU checks a
-/// value set through `fmi2SetReal`, with the FMU's message) or a text (a number with a display
-/// unit, `true`/`false`, read as `--set` reads it).
+/// value set through `fmi2SetReal`/`fmi2SetInteger`, with the FMU's message) or a text (a
+/// number with a display unit, `true`/`false`, read as `--set` reads it).
 #[derive(FromPyObject)]
 enum Given {
     /// A number in SI units.

@@ -56,8 +56,8 @@ Overrides = Union[Sequence[str], Mapping[str, Any], None]
 
 def _given(name: str, v: Any) -> float | str:
     """A value as the Rust half takes it: a number (SI; checked as the FMU checks a value set
-    through fmi2SetReal, with its message) or a text (a number with a unit, ``true``/``false``,
-    read as ``--set`` reads it)."""
+    through fmi2SetReal or fmi2SetInteger, with its message) or a text (a number with a unit,
+    ``true``/``false``, read as ``--set`` reads it)."""
     if isinstance(v, (bool, str)):
         return str(v).lower() if isinstance(v, bool) else v
     try:
