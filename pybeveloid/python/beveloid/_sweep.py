@@ -7,6 +7,13 @@ sweep), and assembled in order into the command line's ``classification.csv`` /
 ``bifurcation.csv`` or ``regime.csv`` and the DataFrames returned. A chunk whose task fails is
 re-run point by point; a point that still fails gets a failed row with the reason, and the others
 are kept. Dask reschedules the tasks of a worker that dies.
+
+The default cluster is one of worker threads in the calling process (the Rust model releases the
+GIL), so that a script calling a sweep at its top level runs as it is; worker processes
+(``processes=True``) re-import the ``__main__`` script, and an unguarded one is refused before
+anything starts. An output directory that holds another run's unfinished sweep is refused unless
+``resume`` or ``restart`` says what to do with it, as the command line's ``--resume`` and
+``--restart``.
 """
 
 from __future__ import annotations
@@ -23,10 +30,9 @@ from typing import Any, Callable, Literal, Sequence, Union, overload
 import pandas as pd
 
 from . import _core
+from ._cluster import ClientLike, check_executor, open_client
+from ._output import Output
 
-#: ``None`` (a LocalCluster on this machine for the call), a ``distributed.Client``, a scheduler
-#: address (``"tcp://host:8786"``), or ``"serial"`` (this process, ``threads`` threads).
-ClientLike = Union[None, str, Any]
 #: ``True`` (a line on stderr every 5 %), ``False``, or a callable ``(done, total)``.
 ProgressLike = Union[bool, Callable[[int, int], None]]
 
@@ -74,24 +80,6 @@ class _Progress:
             self._line()
 
 
-def _open_client(client: ClientLike, stack: ExitStack, workers: int | None) -> Any:
-    from distributed import Client, LocalCluster
-
-    if isinstance(client, str):
-        return stack.enter_context(Client(client))
-    if client is not None:
-        return client
-    cluster = stack.enter_context(
-        LocalCluster(
-            n_workers=workers or os.cpu_count() or 1,
-            threads_per_worker=1,
-            processes=True,
-            dashboard_address=":0",
-        )
-    )
-    return stack.enter_context(Client(cluster))
-
-
 def _run_points(
     kind: str,
     n: int,
@@ -104,6 +92,7 @@ def _run_points(
     progress: ProgressLike,
     threads: int,
     workers: int | None,
+    processes: bool,
 ) -> tuple[dict[int, str], set[int]]:
     """Runs the points not in ``done``; returns every record by index, and the indices of the
     points that failed to run at all (their records are not kept: a resumed sweep retries them)."""
@@ -145,7 +134,7 @@ def _run_points(
     from distributed import as_completed
 
     with ExitStack() as stack:
-        c = _open_client(client, stack, workers)
+        c = open_client(client, stack, workers, processes)
         nworkers = max(1, len(c.scheduler_info().get("workers", {})))
         size = chunk_size or max(1, min(64, math.ceil(len(pending) / (4 * nworkers))))
         tag = uuid.uuid4().hex[:8]
@@ -181,64 +170,47 @@ def _compute_threads(kind: str, payload: tuple, indices: list[int], threads: int
     return _core.regime_points(params_json, axes, indices, run, threads)
 
 
-def _table(header: str, rows: list[str]) -> pd.DataFrame:
-    return pd.read_csv(io.StringIO(header + "".join(rows)))
+#: The dtypes of the outcome columns, whatever the outcome: ``motion``, ``error`` and
+#: ``evidence`` text (missing: NaN), ``code`` and ``clusters`` nullable integers (missing for a
+#: failed point), ``K``, ``mismatch`` and ``lyapunov_per_s`` floats.
+OUTCOME_DTYPES: dict[str, str] = {
+    "motion": "str",
+    "code": "Int64",
+    "clusters": "Int64",
+    "K": "float64",
+    "mismatch": "float64",
+    "error": "str",
+    "evidence": "str",
+    "lyapunov_per_s": "float64",
+}
 
 
-def _lock_out(out: str) -> Any:
-    """An exclusive lock on the output directory (``.sweep.lock``, flock: the same lock the
-    command line takes), held while the returned file is open and released by the kernel when
-    the process ends. Another sweep into the same directory, from Python or the command line,
-    is refused. Unix only: elsewhere the file is opened but not locked."""
-    path = os.path.join(out, ".sweep.lock")
-    f = open(path, "a")
-    try:
-        import fcntl
-    except ImportError:  # not Unix
-        return f
-    try:
-        fcntl.flock(f.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
-    except BlockingIOError:
-        f.close()
-        raise RuntimeError(
-            f"{out} is in use by another sweep (locked: {path}); wait for it to end or use another out"
-        ) from None
-    return f
+def _table(
+    header: str, rows: list[str], si: dict[str, list[float]], attrs: dict[str, Any]
+) -> pd.DataFrame:
+    """The command line's CSV lines (``header`` and ``rows``) as a DataFrame of stable column names
+    and dtypes: each axis column ``<axis>_<unit>`` becomes ``<axis>_display`` (the CSV's number,
+    in ``attrs["<axis>_unit"]``) after an ``<axis>`` column of the values in SI units (``si``);
+    the outcome columns get :data:`OUTCOME_DTYPES`; ``k``, ``dte_um``, ``dte_rate_m_per_s`` keep
+    theirs (int64, float64)."""
+    names = header.strip().split(",")
+    dtypes: dict[str, str] = {n: OUTCOME_DTYPES.get(n, "float64") for n in names}
+    if "k" in dtypes:
+        dtypes["k"] = "int64"
+    df = pd.read_csv(
+        io.StringIO(header + "".join(rows)), dtype=dtypes, keep_default_na=False, na_values=[""]
+    )
+    for axis, values in si.items():
+        col = next(n for n in names if n.startswith(f"{axis}_"))
+        df = df.rename(columns={col: f"{axis}_display"})
+        df.insert(list(df.columns).index(f"{axis}_display"), axis, pd.Series(values, dtype="float64"))
+    df.attrs.update(attrs)
+    return df
 
 
-class _Output:
-    """A sweep's output directory (or none): its lock, its checkpoint and the points it already
-    holds; ``record`` keeps a finished point, ``finish`` writes the final files and drops the
-    checkpoint once every point is kept."""
-
-    def __init__(self, out: Any, finals: list[str], manifest: str, resume: bool) -> None:
-        self.dir: str | None = None
-        self.done: dict[int, str] = {}
-        self._ck: Any = None
-        self._lock: Any = None
-        if out is None:
-            return
-        self.dir = os.fspath(out)
-        os.makedirs(self.dir, exist_ok=True)
-        self._lock = _lock_out(self.dir)
-        for f in finals:
-            path = os.path.join(self.dir, f)
-            if os.path.exists(path):
-                os.remove(path)
-        self._ck, done = _core.Checkpoint.open(self.dir, manifest, bool(resume))
-        self.done = dict(done)
-
-    def record(self, i: int, text: str) -> None:
-        if self._ck is not None:
-            self._ck.record(i, text)
-
-    def finish(self, files: dict[str, str], unkept: Any) -> None:
-        if self.dir is None:
-            return
-        for name, text in files.items():
-            _core.write_file(os.path.join(self.dir, name), text)
-        if not unkept:
-            self._ck.remove()
+def _axis_attrs(axis: str, ax: Axis) -> dict[str, Any]:
+    label, unit, csv_unit, factor = _core.axis_label(ax)
+    return {f"{axis}_param": ",".join(ax[0]), f"{axis}_unit": unit, f"{axis}_csv_column": f"{axis}_{csv_unit}"}
 
 
 @overload
@@ -275,8 +247,10 @@ def sweep(
     lyapunov: bool = False,
     client: ClientLike = None,
     workers: int | None = None,
+    processes: bool = False,
     out: str | os.PathLike[str] | None = None,
-    resume: bool = True,
+    resume: bool = False,
+    restart: bool = False,
     chunk_size: int | None = None,
     progress: ProgressLike = True,
     threads: int = 0,
@@ -286,20 +260,29 @@ def sweep(
     ``beveloid sweep``: over ``values`` (SI, or strings with a unit), or ``steps`` values from
     ``start`` to ``stop`` (``--from``/``--to``/``--steps``).
 
-    Returns one row per value with the columns of the command line's ``classification.csv``
-    (``value_<unit>, motion, code, clusters, K, mismatch, error, evidence, lyapunov_per_s``); with
-    ``poincare=True`` also the long-form ``bifurcation.csv`` (``value_<unit>, k, dte_um,
-    dte_rate_m_per_s``). A point that fails has ``motion == "failed"`` and the reason in
-    ``error``.
+    Returns one row per value, the command line's ``classification.csv`` with stable column
+    names and dtypes whatever the parameter or the outcome: ``value`` (the value set, SI units),
+    ``value_display`` (the CSV's number, in the display unit ``df.attrs["value_unit"]``),
+    ``motion`` (str), ``code``, ``clusters`` (Int64: missing for a failed point), ``K``,
+    ``mismatch`` (float64), ``error``, ``evidence`` (str: NaN when empty), ``lyapunov_per_s``
+    (float64); with ``poincare=True`` also the long-form ``bifurcation.csv`` (``value``,
+    ``value_display``, ``k``, ``dte_um``, ``dte_rate_m_per_s``). A point that fails has
+    ``motion == "failed"`` and the reason in ``error``.
 
-    ``client``: ``None`` runs on a ``LocalCluster`` of ``workers`` processes (default: one per
-    core) made for the call; a ``distributed.Client`` or a scheduler address runs on that
-    cluster; ``"serial"`` runs in this process on ``threads`` threads (0: one per core).
-    ``out``: a directory where every finished point is kept (``out/.sweep``) and, at the end,
-    ``classification.csv`` and ``bifurcation.csv`` are written, the command line's files; an
-    interrupted sweep with the same settings resumes from its kept points (``resume=False``
-    starts afresh). ``chunk_size``: points per task (default: about four tasks per worker, at most
-    64 points). ``progress``: a line on stderr every 5 %, or a callable ``(done, total)``.
+    ``client``: ``None`` runs on a ``LocalCluster`` made for the call, of ``workers`` workers
+    (default: one per core) of one thread each, threads of this process unless
+    ``processes=True`` (worker processes: those re-import the ``__main__`` script, so a script
+    that asks for them must keep its body under ``if __name__ == "__main__":``, else a
+    ``RuntimeError`` says so before anything starts); a ``distributed.Client`` or a scheduler
+    address runs on that cluster; ``"serial"`` runs in this process on ``threads`` threads (0:
+    one per core). ``out``: a directory where every finished point is kept (``out/.sweep``)
+    and, at the end, ``classification.csv`` and ``bifurcation.csv`` are written, the command
+    line's files. A directory that holds another run's unfinished sweep is refused
+    (:class:`UnfinishedSweepError`, its points untouched) unless ``resume=True`` (the same
+    settings: only the points not kept are run) or ``restart=True`` (discarded, started
+    afresh), as the command line's ``--resume``/``--restart``. ``chunk_size``: points per task
+    (default: about four tasks per worker, at most 64 points). ``progress``: a line on stderr
+    every 5 %, or a callable ``(done, total)``.
     """
     from . import _params_json, _run
 
@@ -309,35 +292,40 @@ def sweep(
     n = len(ax[1])
     if n > 100_000:
         raise ValueError(f"{n} points: at most 100000 per sweep")
+    check_executor(client, processes, workers, "sweep")
     manifest = _core.manifest("sweep", pj, [ax], run, bool(lyapunov))
-    output = _Output(out, ["bifurcation.csv", "classification.csv"], manifest, resume)
-    records, unkept = _run_points(
-        "sweep",
-        n,
-        (pj, ax, run, bool(lyapunov)),
-        lambda i, msg: _core.failed_sweep_record(ax, i, msg),
-        output.record,
-        output.done,
-        client,
-        chunk_size,
-        progress,
-        threads,
-        workers,
-    )
-    parsed = [json.loads(records[i]) for i in range(n)]
-    headers = _core.headers([ax])
-    cls_rows = [r["classification"] for r in parsed]
-    bif_rows = [r["bifurcation"] for r in parsed]
-    output.finish(
-        {
-            "bifurcation.csv": headers["bifurcation"] + "".join(bif_rows),
-            "classification.csv": headers["classification"] + "".join(cls_rows),
-        },
-        unkept,
-    )
-    cls = _table(headers["classification"], cls_rows)
+    with Output(out, ["bifurcation.csv", "classification.csv"], manifest, resume, restart) as output:
+        records, unkept = _run_points(
+            "sweep",
+            n,
+            (pj, ax, run, bool(lyapunov)),
+            lambda i, msg: _core.failed_sweep_record(ax, i, msg),
+            output.record,
+            output.done,
+            client,
+            chunk_size,
+            progress,
+            threads,
+            workers,
+            processes,
+        )
+        parsed = [json.loads(records[i]) for i in range(n)]
+        headers = _core.headers([ax])
+        cls_rows = [r["classification"] for r in parsed]
+        bif_rows = [r["bifurcation"] for r in parsed]
+        output.finish(
+            {
+                "bifurcation.csv": headers["bifurcation"] + "".join(bif_rows),
+                "classification.csv": headers["classification"] + "".join(cls_rows),
+            },
+            unkept,
+        )
+    attrs = _axis_attrs("value", ax)
+    cls = _table(headers["classification"], cls_rows, {"value": list(ax[1])}, attrs)
     if poincare:
-        return cls, _table(headers["bifurcation"], bif_rows)
+        per_point = [rows.count("\n") for rows in bif_rows]
+        si = [v for v, m in zip(ax[1], per_point) for _ in range(m)]
+        return cls, _table(headers["bifurcation"], bif_rows, {"value": si}, attrs)
     return cls
 
 
@@ -361,18 +349,22 @@ def sweep2d(
     rel_tol: float = 1e-3,
     client: ClientLike = None,
     workers: int | None = None,
+    processes: bool = False,
     out: str | os.PathLike[str] | None = None,
-    resume: bool = True,
+    resume: bool = False,
+    restart: bool = False,
     chunk_size: int | None = None,
     progress: ProgressLike = True,
     threads: int = 0,
 ) -> pd.DataFrame:
     """Regime map over two parameters, as ``beveloid sweep2d``: every pair of the ``x`` values
     (``x_values``, or ``x_steps`` from ``x_start`` to ``x_stop``; ``--x-steps`` defaults to 20) and
-    the ``y`` values, row by row (x fastest). Returns one row per cell with the columns of the
-    command line's ``regime.csv`` (``x_<unit>, y_<unit>, motion, code, clusters, K, mismatch,
-    error, evidence``). ``client``, ``workers``, ``out``, ``resume``, ``chunk_size``,
-    ``progress`` and ``threads`` as for :func:`sweep` (``out`` gets ``regime.csv``)."""
+    the ``y`` values, row by row (x fastest). Returns one row per cell, the command line's
+    ``regime.csv`` with stable column names and dtypes: ``x``, ``y`` (SI), ``x_display``,
+    ``y_display`` (in ``df.attrs["x_unit"]``, ``df.attrs["y_unit"]``), then the outcome
+    columns of :func:`sweep`. ``client``, ``workers``, ``processes``, ``out``, ``resume``,
+    ``restart``, ``chunk_size``, ``progress`` and ``threads`` as for :func:`sweep` (``out``
+    gets ``regime.csv``)."""
     from . import _params_json, _run
 
     pj = _params_json(params, set)
@@ -385,26 +377,28 @@ def sweep2d(
     n = len(ax[1]) * len(ay[1])
     if n > 100_000:
         raise ValueError(f"{len(ax[1])} × {len(ay[1])} = {n} cells: at most 100000 per map")
+    check_executor(client, processes, workers, "sweep2d")
     manifest = _core.manifest("sweep2d", pj, [ax, ay], run, False)
-    output = _Output(out, ["regime.csv"], manifest, resume)
     axes = (ax, ay)
-    records, unkept = _run_points(
-        "sweep2d",
-        n,
-        (pj, axes, run, False),
-        lambda i, msg: _core.failed_regime_record(axes, i, msg),
-        output.record,
-        output.done,
-        client,
-        chunk_size,
-        progress,
-        threads,
-        workers,
-    )
-    parsed = [json.loads(records[i]) for i in range(n)]
-    header = _core.headers([ax, ay])["regime"]
-    rows = [r["regime"] for r in parsed]
-    output.finish({"regime.csv": header + "".join(rows)}, unkept)
-    return _table(header, rows)
-
-
+    with Output(out, ["regime.csv"], manifest, resume, restart) as output:
+        records, unkept = _run_points(
+            "sweep2d",
+            n,
+            (pj, axes, run, False),
+            lambda i, msg: _core.failed_regime_record(axes, i, msg),
+            output.record,
+            output.done,
+            client,
+            chunk_size,
+            progress,
+            threads,
+            workers,
+            processes,
+        )
+        parsed = [json.loads(records[i]) for i in range(n)]
+        header = _core.headers([ax, ay])["regime"]
+        rows = [r["regime"] for r in parsed]
+        output.finish({"regime.csv": header + "".join(rows)}, unkept)
+    nx = len(ax[1])
+    si = {"x": [ax[1][k % nx] for k in range(n)], "y": [ay[1][k // nx] for k in range(n)]}
+    return _table(header, rows, si, {**_axis_attrs("x", ax), **_axis_attrs("y", ay)})
