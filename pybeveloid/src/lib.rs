@@ -12,7 +12,9 @@ use beveloid_gear::analysis::sweep::par_map;
 use beveloid_gear::analysis::{values, Axis};
 use beveloid_gear::fmi::variables::{Access, VarType};
 use beveloid_gear::params::Params;
-use beveloid_gear::stepper::variables::{set_by_name, validate, variables};
+use beveloid_gear::stepper::variables::{
+    load_balance_warning, set_by_name, validate, variables,
+};
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -135,6 +137,28 @@ fn parameter_values<'py>(py: Python<'py>, params_json: &str) -> PyResult<Bound<'
         }
     }
     Ok(out)
+}
+
+/// The calculated parameters of a parameter set by the FMU's variable names, in SI units: the
+/// bodies in use (`pinion.body_mass`, `pinion.body_inertia`, `gear.body_mass`,
+/// `gear.body_inertia`), as the FMU reports them after initialization.
+#[pyfunction]
+fn calculated_values<'py>(py: Python<'py>, params_json: &str) -> PyResult<Bound<'py, PyDict>> {
+    let p = params_of(params_json)?;
+    let out = PyDict::new(py);
+    for var in variables() {
+        if let Access::Calculated { get } = var.access {
+            out.set_item(var.name, get(&p))?;
+        }
+    }
+    Ok(out)
+}
+
+/// The warning the FMU logs at initialization for this parameter set (unbalanced input torques
+/// in the nominal-speed mode), or None.
+#[pyfunction]
+fn initialization_warning(params_json: &str) -> PyResult<Option<String>> {
+    Ok(load_balance_warning(&params_of(params_json)?))
 }
 
 /// Simulates one operating point as `beveloid simulate` does: returns a dict with the tables
@@ -438,6 +462,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_function(wrap_pyfunction!(load_params, m)?)?;
     m.add_function(wrap_pyfunction!(parameter_values, m)?)?;
+    m.add_function(wrap_pyfunction!(calculated_values, m)?)?;
+    m.add_function(wrap_pyfunction!(initialization_warning, m)?)?;
     m.add_function(wrap_pyfunction!(simulate, m)?)?;
     m.add_function(wrap_pyfunction!(classify, m)?)?;
     m.add_function(wrap_pyfunction!(axis, m)?)?;

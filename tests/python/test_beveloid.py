@@ -468,3 +468,47 @@ def test_the_rust_core_releases_the_gil():
         time.sleep(0)
     t.join()
     assert seen > 100, seen  # about 8000 here; 1 with a call that holds the GIL (sum(range(10**8)))
+
+
+def test_calculated_parameters_are_the_fmus_bodies_and_follow_the_geometry():
+    """The bodies in use, as the FMU reads them out after initialization (fmpy), for the
+    default pair and a 25/60 pair; a body given explicitly is used as given."""
+    from fmpy import instantiate_fmu, read_model_description
+
+    names = ["pinion.body_mass", "pinion.body_inertia", "gear.body_mass", "gear.body_inertia"]
+    md = read_model_description(str(FMU))
+    vrs = {v.name: v.valueReference for v in md.modelVariables}
+    for start in [{}, {"pinion.teeth": 25, "gear.teeth": 60, "load.torque": 1920.0}]:
+        calculated = beveloid.calculated_parameters(start)
+        assert list(calculated) == names
+        fmu = instantiate_fmu(str(FMU), md, fmi_type="CoSimulation")
+        try:
+            fmu.setupExperiment(startTime=0.0)
+            fmu.enterInitializationMode()
+            for name, value in start.items():
+                setter = fmu.setInteger if isinstance(value, int) else fmu.setReal
+                setter([vrs[name]], [value])
+            fmu.exitInitializationMode()
+            assert fmu.getReal([vrs[n] for n in names]) == [calculated[n] for n in names]
+        finally:
+            fmu.terminate()
+            fmu.freeInstance()
+    default, small = beveloid.calculated_parameters(), beveloid.calculated_parameters({"pinion.teeth": 25})
+    assert small["pinion.body_mass"] < 0.7 * default["pinion.body_mass"]
+    assert small["gear.body_mass"] == default["gear.body_mass"]
+    given = beveloid.calculated_parameters({"pinion.mass": 3.5})
+    assert given["pinion.body_mass"] == 3.5
+    assert given["pinion.body_inertia"] == default["pinion.body_inertia"]
+
+
+def test_unbalanced_loads_warn_as_the_fmu_does():
+    """drive.torque = 300 N·m on the 25/60 pair with load.torque left at 1250 N·m: a UserWarning
+    naming the balanced 720 N·m (the FMU's initialization warning); balanced loads: none."""
+    import warnings
+
+    unbalanced = {"pinion.teeth": 25, "gear.teeth": 60, "drive.torque": 300.0, **dict(s.split("=") for s in SETS)}
+    with pytest.warns(UserWarning, match=r"balanced load is 720 N\.m"):
+        beveloid.classify(unbalanced, **RUN)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        beveloid.classify({**unbalanced, "load.torque": 720.0}, **RUN)

@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import json
 import os
+import warnings
 from dataclasses import dataclass, field
 from typing import Any, Mapping, Sequence, Union
 
@@ -40,6 +41,7 @@ __version__: str = _core.__version__
 __all__ = [
     "Simulation",
     "UnfinishedSweepError",
+    "calculated_parameters",
     "classify",
     "linspace",
     "parameters",
@@ -118,6 +120,21 @@ def parameters(params: Params = None, set: Overrides = None) -> dict[str, Any]:
     return _core.parameter_values(_params_json(params, set))
 
 
+def calculated_parameters(params: Params = None, set: Overrides = None) -> dict[str, float]:
+    """The calculated parameters of the parameter set that ``params`` and ``set`` give, by the
+    FMU's variable names, in SI units: the bodies in use, ``pinion.body_mass`` (kg),
+    ``pinion.body_inertia`` (kg·m²), ``gear.body_mass``, ``gear.body_inertia`` (from the geometry
+    where ``pinion.mass`` etc. are 0), as the FMU reports them after initialization."""
+    return _core.calculated_values(_params_json(params, set))
+
+
+def _warn_initialization(params_json: str) -> None:
+    """The FMU's initialization warning for this parameter set, as a Python ``UserWarning``."""
+    message = _core.initialization_warning(params_json)
+    if message is not None:
+        warnings.warn(message, UserWarning, stacklevel=3)
+
+
 def _run(transient: int, periods: int, max_period: int, rel_tol: float) -> tuple[int, int, int, float]:
     for name, v in (("transient", transient), ("periods", periods), ("max_period", max_period)):
         if int(v) != v or v < 0:
@@ -167,9 +184,9 @@ def simulate(
     Returns a :class:`Simulation` whose DataFrames have the columns (and values, bit for bit) of
     the command line's ``simulate.csv``, ``poincare.csv`` and ``spectrum.csv``.
     """
-    r = _core.simulate(
-        _params_json(params, set), _run(transient, periods, max_period, rel_tol), int(samples_per_period)
-    )
+    params_json = _params_json(params, set)
+    _warn_initialization(params_json)
+    r = _core.simulate(params_json, _run(transient, periods, max_period, rel_tol), int(samples_per_period))
     return Simulation(
         time_series=_frame(r["time_series"]),
         poincare=_frame(r["poincare"]),
@@ -197,9 +214,9 @@ def classify(
     ``lyapunov``, from an initial separation ``d0`` in m). Returns the keys of ``classify.json``:
     motion, code, clusters, k, lyapunov_per_s, lyapunov_per_mesh_period, mismatch, uncertain,
     confirmed, mesh_frequency_hz, loss_of_contact_samples, transient_periods, periods."""
-    text = _core.classify(
-        _params_json(params, set), _run(transient, periods, max_period, rel_tol), bool(lyapunov), float(d0)
-    )
+    params_json = _params_json(params, set)
+    _warn_initialization(params_json)
+    text = _core.classify(params_json, _run(transient, periods, max_period, rel_tol), bool(lyapunov), float(d0))
     return json.loads(text)
 
 
