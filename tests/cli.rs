@@ -440,10 +440,85 @@ fn a_second_sweep_into_the_same_out_is_refused() {
     assert!(err.contains("in use by another sweep"), "{err}");
     signal(&first, libc::SIGTERM);
     assert!(!first.wait().unwrap().success());
-    // Once the first has ended the directory is free again.
-    let o = run_owned(&small_sweep(3), &[], &dir);
+    // Once the first has ended the directory is free again (its kept points discarded on
+    // request).
+    let o = run_owned(&small_sweep(3), &["--restart"], &dir);
     assert!(o.status.success(), "{}", stderr(&o));
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A sweep into a directory holding another run's kept points starts only when told what to do
+/// with them: refused without --resume or --restart (exit 1, a message naming both, every file
+/// as it was), continued by --resume, discarded by --restart (which gives the files of an
+/// uninterrupted run).
+#[test]
+fn a_sweep_over_kept_points_needs_resume_or_restart() {
+    let (reference, dir) = (scratch("choice-ref"), scratch("choice"));
+    let o = run_owned(&small_sweep(4), &["--threads", "2"], &reference);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = run_owned(
+        &small_sweep(4),
+        &["--threads", "1", "--stop-after", "2"],
+        &dir,
+    );
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert_eq!(kept_points(&dir), 2);
+    let before = files(&dir);
+    for args in [small_sweep(4), small_sweep(5)] {
+        let o = run_owned(&args, &["--threads", "1"], &dir);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(1), "{err}");
+        assert!(
+            err.contains("--resume") && err.contains("--restart") && err.contains("2 points"),
+            "{err}"
+        );
+        assert!(
+            files(&dir) == before,
+            "a refused sweep changed {}",
+            dir.display()
+        );
+    }
+    let o = run_owned(&small_sweep(4), &["--resume", "--restart"], &dir);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(files(&dir) == before);
+    // --restart with other settings discards the kept points and starts afresh.
+    let o = run_owned(
+        &small_sweep(5),
+        &["--restart", "--threads", "1", "--stop-after", "1"],
+        &dir,
+    );
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert_eq!(kept_points(&dir), 1);
+    // --restart with the reference's settings ends with its files.
+    let o = run_owned(&small_sweep(4), &["--restart", "--threads", "2"], &dir);
+    let err = stderr(&o);
+    assert!(o.status.success(), "{err}");
+    assert!(!err.contains("resuming"), "{err}");
+    assert_same_files(&reference, &dir, &["bifurcation.csv", "classification.csv"]);
+    // A finished sweep leaves no kept points: the same command runs again without a flag.
+    let o = run_owned(&small_sweep(4), &["--threads", "2"], &dir);
+    assert!(o.status.success(), "{}", stderr(&o));
+    // The same for a regime map.
+    let o = run_owned(
+        &small_sweep2d(),
+        &["--threads", "1", "--stop-after", "1"],
+        &dir,
+    );
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let before = files(&dir);
+    let o = run_owned(&small_sweep2d(), &[], &dir);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("--resume") && err.contains("--restart"),
+        "{err}"
+    );
+    assert!(files(&dir) == before);
+    let o = run_owned(&small_sweep2d(), &["--resume"], &dir);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for d in [reference, dir] {
+        std::fs::remove_dir_all(d).unwrap();
+    }
 }
 
 #[test]

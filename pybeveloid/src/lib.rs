@@ -5,7 +5,7 @@
 //! point records (JSON text); the pure-Python half (`python/beveloid/`) makes DataFrames of
 //! them and spreads sweeps over Dask. Every long computation releases the GIL.
 
-use beveloid_gear::analysis::checkpoint::{write_atomic, Checkpoint as RustCheckpoint};
+use beveloid_gear::analysis::checkpoint::{write_atomic, Checkpoint as RustCheckpoint, Existing};
 use beveloid_gear::analysis::export::{self, Column, Table};
 use beveloid_gear::analysis::study::{self, RunOptions};
 use beveloid_gear::analysis::sweep::par_map;
@@ -346,17 +346,23 @@ struct Checkpoint {
 
 #[pymethods]
 impl Checkpoint {
-    /// Opens `out/.sweep` (see `analysis::checkpoint::Checkpoint::open`): returns the
+    /// Opens `out/.sweep` (see `analysis::checkpoint::Checkpoint::open`) as the command line
+    /// does: with a checkpoint of another run in `out`, `resume=True` continues it (same
+    /// manifest), `restart=True` discards it, neither raises `ValueError` (naming --resume and
+    /// --restart) and leaves it untouched; both at once is a `ValueError`. Returns the
     /// checkpoint and the records of the points already finished, by index.
     #[staticmethod]
+    #[pyo3(signature = (out, manifest, resume = false, restart = false))]
     fn open(
         out: PathBuf,
         manifest: &str,
         resume: bool,
+        restart: bool,
     ) -> PyResult<(Checkpoint, BTreeMap<usize, String>)> {
+        let existing = Existing::from_flags(resume, restart).map_err(value_error)?;
         std::fs::create_dir_all(&out)
             .map_err(|e| PyRuntimeError::new_err(format!("{}: {e}", out.display())))?;
-        let (ck, done) = RustCheckpoint::open(&out, manifest, resume).map_err(value_error)?;
+        let (ck, done) = RustCheckpoint::open(&out, manifest, existing).map_err(value_error)?;
         Ok((
             Checkpoint {
                 inner: Some(ck),

@@ -38,6 +38,94 @@ pub fn temporary_name(path: &Path) -> PathBuf {
     path.with_file_name(format!(".{file}.tmp-{}", std::process::id(), file = name))
 }
 
+/// What a sweep does with the checkpoint (`.sweep/`) an earlier run left in its output
+/// directory: the command line's `--resume` / `--restart`, the Python package's
+/// `resume=` / `restart=`. Finished points are never discarded unless asked: by default a
+/// directory holding another run's checkpoint is refused.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Existing {
+    /// Refuse to start when a checkpoint is there (neither flag): the error names `--resume`
+    /// and `--restart` and the checkpoint is left untouched.
+    #[default]
+    Refuse,
+    /// Continue the checkpoint's sweep (`--resume`): its settings (the manifest) must be the
+    /// same; its finished points are kept and only the others are run.
+    Resume,
+    /// Discard the checkpoint and start afresh (`--restart`).
+    Restart,
+}
+
+impl Existing {
+    /// The choice of the two flags `resume` and `restart`; both at once is an error.
+    pub fn from_flags(resume: bool, restart: bool) -> Result<Self, String> {
+        match (resume, restart) {
+            (true, true) => Err(
+                "resume and restart exclude each other: resume continues the \
+                                 kept sweep, restart discards it"
+                    .into(),
+            ),
+            (true, false) => Ok(Self::Resume),
+            (false, true) => Ok(Self::Restart),
+            (false, false) => Ok(Self::Refuse),
+        }
+    }
+}
+
+/// What an output directory holds of an earlier sweep.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Kept {
+    /// The earlier run had the same settings (manifest) as this one: `--resume` can continue
+    /// it.
+    pub same_settings: bool,
+    /// Points it finished.
+    pub points: usize,
+}
+
+/// The checkpoint an earlier run left in `out/.sweep`, if any, compared with `manifest`.
+pub fn kept(out: &Path, manifest: &str) -> Option<Kept> {
+    let dir = out.join(".sweep");
+    if !dir.exists() {
+        return None;
+    }
+    let old = std::fs::read_to_string(dir.join("manifest")).ok();
+    let points = std::fs::read_dir(dir.join("points")).map_or(0, |entries| {
+        entries
+            .filter_map(Result::ok)
+            .filter(|e| e.file_name().to_string_lossy().parse::<usize>().is_ok())
+            .count()
+    });
+    if old.is_none() && points == 0 {
+        // A run that ended before it had written its manifest: nothing finished to keep.
+        return None;
+    }
+    let same_settings = old.is_some_and(|m| m == manifest);
+    Some(Kept {
+        same_settings,
+        points,
+    })
+}
+
+/// The error of a sweep refused because `out` holds the checkpoint `k` of another run.
+fn refusal(out: &Path, k: &Kept) -> String {
+    let what = if k.same_settings {
+        "an unfinished run of this sweep"
+    } else {
+        "an unfinished sweep with other settings"
+    };
+    let resume = if k.same_settings {
+        "--resume to continue it"
+    } else {
+        "the same settings and --resume to continue it"
+    };
+    format!(
+        "{} holds {what} ({} points finished, kept in {}); run with {resume}, or with \
+         --restart to discard those points and start afresh (or use another --out)",
+        out.display(),
+        k.points,
+        out.join(".sweep").display()
+    )
+}
+
 /// The on-disk state of one sweep in an output directory.
 #[derive(Debug)]
 pub struct Checkpoint {
@@ -45,51 +133,60 @@ pub struct Checkpoint {
 }
 
 impl Checkpoint {
-    /// Opens the sweep state in `out/.sweep`. Without `resume` any earlier state is removed and a
-    /// new one started with `manifest`; with `resume` the earlier state must have been written
-    /// with the same `manifest` (else an error says so), and its finished points are returned by
-    /// index. A `resume` without earlier state starts afresh (the returned map is empty).
+    /// Opens the sweep state in `out/.sweep` for a run with settings `manifest`, doing with an
+    /// earlier run's state what `existing` says:
+    /// - no earlier state: a new one is started (whatever `existing`), no points returned;
+    /// - [`Existing::Refuse`]: an error naming `--resume` and `--restart` (nothing is changed);
+    /// - [`Existing::Resume`]: the earlier state must have been written with the same
+    ///   `manifest` (else an error says so, nothing changed); its finished points are returned
+    ///   by index;
+    /// - [`Existing::Restart`]: the earlier state is removed and a new one started.
     pub fn open(
         out: &Path,
         manifest: &str,
-        resume: bool,
+        existing: Existing,
     ) -> Result<(Self, BTreeMap<usize, String>), String> {
         let dir = out.join(".sweep");
         let err = |p: &Path, e: io::Error| format!("{}: {e}", p.display());
         let me = Self { dir: dir.clone() };
         let manifest_path = dir.join("manifest");
         let mut done = BTreeMap::new();
-        if resume && manifest_path.exists() {
-            let old =
-                std::fs::read_to_string(&manifest_path).map_err(|e| err(&manifest_path, e))?;
-            if old != manifest {
-                return Err(format!(
-                    "{} holds an unfinished sweep with other settings (command, axes, \
-                     parameters or sampling differ); run it again with its own settings to \
-                     resume, or without --resume to start afresh",
-                    out.display()
-                ));
-            }
-            let points = me.points_dir();
-            for entry in std::fs::read_dir(&points).map_err(|e| err(&points, e))? {
-                let entry = entry.map_err(|e| err(&points, e))?;
-                let name = entry.file_name().to_string_lossy().into_owned();
-                match name.parse::<usize>() {
-                    Ok(index) => {
-                        let text =
-                            std::fs::read_to_string(entry.path()).map_err(|e| err(&points, e))?;
-                        done.insert(index, text);
-                    }
-                    // A temporary file of a point that was being written when the run ended.
-                    Err(_) => {
-                        let _ = std::fs::remove_file(entry.path());
-                    }
+        if let Some(k) = kept(out, manifest) {
+            match existing {
+                Existing::Refuse => return Err(refusal(out, &k)),
+                Existing::Resume if !k.same_settings && manifest_path.exists() => {
+                    return Err(format!(
+                        "{} holds an unfinished sweep with other settings (command, axes, \
+                         parameters or sampling differ; {} points kept); run it again with its \
+                         own settings and --resume to continue it, or with --restart to \
+                         discard it",
+                        out.display(),
+                        k.points
+                    ));
                 }
+                Existing::Resume if manifest_path.exists() => {
+                    let points = me.points_dir();
+                    for entry in std::fs::read_dir(&points).map_err(|e| err(&points, e))? {
+                        let entry = entry.map_err(|e| err(&points, e))?;
+                        let name = entry.file_name().to_string_lossy().into_owned();
+                        match name.parse::<usize>() {
+                            Ok(index) => {
+                                let text = std::fs::read_to_string(entry.path())
+                                    .map_err(|e| err(&points, e))?;
+                                done.insert(index, text);
+                            }
+                            // A temporary file of a point being written when the run ended.
+                            Err(_) => {
+                                let _ = std::fs::remove_file(entry.path());
+                            }
+                        }
+                    }
+                    return Ok((me, done));
+                }
+                // Restart, or a state without a manifest (a run that ended before it had
+                // written one, so before any point): started afresh.
+                _ => std::fs::remove_dir_all(&dir).map_err(|e| err(&dir, e))?,
             }
-            return Ok((me, done));
-        }
-        if dir.exists() {
-            std::fs::remove_dir_all(&dir).map_err(|e| err(&dir, e))?;
         }
         let points = me.points_dir();
         std::fs::create_dir_all(&points).map_err(|e| err(&points, e))?;
@@ -192,7 +289,7 @@ mod tests {
     fn a_stopped_run_resumes_to_the_same_records() {
         let dir = scratch("resume");
         let stop = AtomicBool::new(false);
-        let (ck, done) = Checkpoint::open(&dir, "m1", false).unwrap();
+        let (ck, done) = Checkpoint::open(&dir, "m1", Existing::Refuse).unwrap();
         assert!(done.is_empty());
         let count = std::sync::atomic::AtomicUsize::new(0);
         let (first, end) = run_pending(
@@ -212,9 +309,26 @@ mod tests {
         .unwrap();
         assert_eq!(end, RunEnd::Stopped);
         assert_eq!(first.len(), 4);
+        let points = |dir: &Path| {
+            std::fs::read_dir(dir.join(".sweep/points"))
+                .unwrap()
+                .count()
+        };
+        // Without a choice a kept sweep is refused, and left as it was.
+        for m in ["m1", "m2"] {
+            let e = Checkpoint::open(&dir, m, Existing::Refuse).unwrap_err();
+            assert!(e.contains("--resume") && e.contains("--restart"), "{e}");
+            assert!(e.contains("4 points finished"), "{e}");
+            assert_eq!(points(&dir), 4);
+        }
         // Other settings cannot resume these points.
-        assert!(Checkpoint::open(&dir, "m2", true).is_err());
-        let (ck, done) = Checkpoint::open(&dir, "m1", true).unwrap();
+        let e = Checkpoint::open(&dir, "m2", Existing::Resume).unwrap_err();
+        assert!(
+            e.contains("other settings") && e.contains("--restart"),
+            "{e}"
+        );
+        assert_eq!(points(&dir), 4);
+        let (ck, done) = Checkpoint::open(&dir, "m1", Existing::Resume).unwrap();
         assert_eq!(done, first);
         let stop = AtomicBool::new(false);
         let (all, end) = run_pending(
@@ -229,9 +343,47 @@ mod tests {
         assert_eq!(end, RunEnd::Complete);
         let expect: BTreeMap<usize, String> = (0..10).map(|i| (i, format!("point {i}"))).collect();
         assert_eq!(all, expect);
-        // A fresh run forgets the old points.
-        let (_, done) = Checkpoint::open(&dir, "m1", false).unwrap();
+        // Only an explicit restart forgets the old points, whatever the settings.
+        let (_, done) = Checkpoint::open(&dir, "m2", Existing::Restart).unwrap();
         assert!(done.is_empty());
+        assert_eq!(points(&dir), 0);
+        assert_eq!(
+            kept(&dir, "m2"),
+            Some(Kept {
+                same_settings: true,
+                points: 0
+            })
+        );
         std::fs::remove_dir_all(&dir).unwrap();
+    }
+}
+
+#[cfg(test)]
+mod choice_tests {
+    use super::*;
+
+    #[test]
+    fn the_flags_choose_one_way_and_not_both() {
+        assert_eq!(Existing::from_flags(false, false), Ok(Existing::Refuse));
+        assert_eq!(Existing::from_flags(true, false), Ok(Existing::Resume));
+        assert_eq!(Existing::from_flags(false, true), Ok(Existing::Restart));
+        assert!(Existing::from_flags(true, true).is_err());
+    }
+
+    #[test]
+    fn an_empty_directory_starts_with_any_choice() {
+        for (k, existing) in [Existing::Refuse, Existing::Resume, Existing::Restart]
+            .into_iter()
+            .enumerate()
+        {
+            let dir = std::env::temp_dir()
+                .join(format!("beveloid-ckpt-{}-empty-{k}", std::process::id()));
+            let _ = std::fs::remove_dir_all(&dir);
+            std::fs::create_dir_all(&dir).unwrap();
+            assert_eq!(kept(&dir, "m"), None);
+            let (_, done) = Checkpoint::open(&dir, "m", existing).unwrap();
+            assert!(done.is_empty());
+            std::fs::remove_dir_all(&dir).unwrap();
+        }
     }
 }

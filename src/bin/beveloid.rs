@@ -2,7 +2,9 @@
 //! line: simulate one operating point (time series, four-panel figure), classify its motion, and
 //! sweep parameters for bifurcation diagrams and regime maps.
 
-use beveloid_gear::analysis::checkpoint::{run_pending, write_atomic, Checkpoint, RunEnd};
+use beveloid_gear::analysis::checkpoint::{
+    run_pending, write_atomic, Checkpoint, Existing, RunEnd,
+};
 use beveloid_gear::analysis::plot::{self, Bifurcation, FourPanel, RegimePlot};
 use beveloid_gear::analysis::study::{
     self, axis, axis_label, csv_unit, load_params, read_params_file, regime_record, sweep_record,
@@ -149,8 +151,12 @@ struct SweepRun {
     threads: usize,
     /// Keep the points already finished in --out by an interrupted run of the same sweep (same
     /// command, axes, parameters and sampling) and run only the others.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "restart")]
     resume: bool,
+    /// Discard the points an interrupted run left in --out and start afresh (without --resume
+    /// or --restart a sweep into a directory holding another run's points is refused).
+    #[arg(long)]
+    restart: bool,
     /// Stop as if interrupted once this many points are finished in this run (for tests).
     #[arg(long, hide = true)]
     stop_after: Option<usize>,
@@ -503,9 +509,10 @@ impl From<String> for Failure {
     }
 }
 
-/// Runs the points of a sweep kept in `out/.sweep` (see `analysis::checkpoint`): removes the
-/// final files of an earlier run first, resumes from the kept points with `--resume`, and
-/// returns every point's record by index.
+/// Runs the points of a sweep kept in `out/.sweep` (see `analysis::checkpoint`): refuses a
+/// directory holding another run's points unless `--resume` (continue them) or `--restart`
+/// (discard them), then removes the final files of an earlier run, and returns every point's
+/// record by index.
 fn run_sweep<W>(
     out: &std::path::Path,
     finals: &[&str],
@@ -518,13 +525,15 @@ where
     W: Fn(usize) -> String + Sync,
 {
     let interrupt = Interrupt::install()?;
+    let existing = Existing::from_flags(run.resume, run.restart)?;
+    // Opened before anything in `out` changes: a refused run leaves it as it was.
+    let (ck, done) = Checkpoint::open(out, manifest, existing)?;
     for f in finals {
         let path = out.join(f);
         if path.exists() {
             std::fs::remove_file(&path).map_err(|e| format!("{}: {e}", path.display()))?;
         }
     }
-    let (ck, done) = Checkpoint::open(out, manifest, run.resume)?;
     if run.resume {
         eprintln!("resuming: {} of {n} points already finished", done.len());
     }
@@ -562,7 +571,7 @@ where
         .map(|(i, text)| {
             serde_json::from_str(&text).map_err(|e| {
                 format!(
-                    "{}: the kept record of point {i} is unreadable ({e}); run without --resume",
+                    "{}: the kept record of point {i} is unreadable ({e}); run with --restart",
                     out.display()
                 )
             })
