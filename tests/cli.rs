@@ -843,3 +843,76 @@ fn params_files_take_the_fmu_names_with_units() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// A value out of range is answered in the variable's display unit, says what unit the number
+/// was read in, and suggests the unit the user probably meant, from --set and parameter files.
+#[test]
+fn out_of_range_values_are_answered_in_the_display_unit_with_a_hint() {
+    let e = refused(&["classify", "--set", "pinion.Ra=1.6"]);
+    assert!(
+        e.contains(
+            "pinion.Ra = 1.6: out of range, allowed (0, 50] um (the value is in m); did you \
+             mean 1.6um?"
+        ),
+        "{e}"
+    );
+    let e = refused(&["classify", "--set", "pinion.helix_angle=30"]);
+    assert!(
+        e.contains("allowed (-45, 45) deg (the value is in rad); did you mean 30deg?"),
+        "{e}"
+    );
+    let dir = scratch("range-files");
+    let toml = dir.join("p.toml");
+    std::fs::write(&toml, "[gear]\nRa = 1.6\n").unwrap();
+    let e = refused(&["classify", "--params", toml.to_str().unwrap()]);
+    assert!(
+        e.contains("p.toml: gear.Ra = 1.6: out of range") && e.contains("did you mean 1.6um?"),
+        "{e}"
+    );
+    let json = dir.join("p.json");
+    std::fs::write(&json, r#"{"mesh.backlash0": "50mm"}"#).unwrap();
+    let e = refused(&["classify", "--params", json.to_str().unwrap()]);
+    assert!(
+        e.contains("mesh.backlash0 = 50mm: out of range, allowed [0, 10000] um (50mm = 0.05 m)")
+            && e.contains("did you mean 50um?"),
+        "{e}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Misspelt or internal names in parameter files get a "did you mean" with the FMU's names, as
+/// in --set: a dotted internal name, an array where the FMU has one name per axis, an output.
+#[test]
+fn params_file_names_get_a_suggestion() {
+    let dir = scratch("params-names");
+    let cases = [
+        (
+            "a.toml",
+            "[operating]\ndrive_torque = 300\n",
+            "did you mean drive.torque?",
+        ),
+        (
+            "b.json",
+            r#"{"pinion": {"support_stiffness": [1e8, 1e8]}}"#,
+            "did you mean pinion.support_stiffness_x or pinion.support_stiffness_y or \
+             pinion.support_stiffness_z?",
+        ),
+        (
+            "c.toml",
+            "[mesh]\nbacklash = 1e-5\n",
+            "did you mean mesh.backlash0?",
+        ),
+        (
+            "d.json",
+            r#"{"pinoin": {"Ra": "0.4um"}}"#,
+            "did you mean pinion.Ra",
+        ),
+    ];
+    for (name, text, hint) in cases {
+        let path = dir.join(name);
+        std::fs::write(&path, text).unwrap();
+        let e = refused(&["classify", "--params", path.to_str().unwrap()]);
+        assert!(e.contains(name) && e.contains(hint), "{name}: {e}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

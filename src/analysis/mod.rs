@@ -3,7 +3,7 @@
 //! as period-n, quasi-periodic or chaotic ([`mod@classify`], with the 0–1 test of [`zero_one`]
 //! and the largest Lyapunov exponent of [`lyapunov`] as a cross-check), parallel bifurcation
 //! sweeps and regime maps ([`mod@sweep`]), the paper's figures ([`plot`]), CSV output
-//! ([`export`]), sweeps kept point by point on disk and resumable ([`checkpoint`]) parameter values by variable name ([`values`]), and the command line's studies as library functions shared with the Python package ([`study`]). [`systems`] holds small
+//! ([`export`]), sweeps kept point by point on disk and resumable ([`checkpoint`]), parameter values by variable name ([`values`]) with display units read exactly ([`units`]), and the command line's studies as library functions shared with the Python package ([`study`]). [`systems`] holds small
 //! reference systems with known answers.
 
 pub mod checkpoint;
@@ -16,6 +16,7 @@ pub mod spectrum;
 pub mod study;
 pub mod sweep;
 pub mod systems;
+pub mod units;
 pub mod values;
 pub mod zero_one;
 

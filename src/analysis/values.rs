@@ -2,6 +2,7 @@
 //! unit (`pinion.Ra=0.8um`, `operating.speed=2500rpm`), and linked names (`pinion.Ra,gear.Ra`)
 //! that a sweep sets together; unknown names get the nearest settable name as a suggestion.
 
+use super::units;
 use crate::fmi::variables::{Access, VarType};
 use crate::params::Params;
 use crate::stepper::variables::{by_name, set_by_name, variables, Variable};
@@ -11,19 +12,30 @@ use crate::stepper::variables::{by_name, set_by_name, variables, Variable};
 pub fn parameter(name: &str) -> Result<&'static Variable, String> {
     match by_name(name) {
         Some((_, v)) if matches!(v.access, Access::Param { .. }) => Ok(v),
-        Some(_) => Err(format!("{name} is an output and cannot be set")),
-        None => {
-            let near = suggestions(name);
-            if near.is_empty() {
-                Err(format!("{name}: no such variable"))
-            } else {
-                Err(format!(
-                    "{name}: no such variable; did you mean {}?",
-                    near.join(" or ")
-                ))
-            }
-        }
+        Some(_) => Err(format!(
+            "{name} is an output and cannot be set{}",
+            did_you_mean(name)
+        )),
+        None => Err(format!("{name}: no such variable{}", did_you_mean(name))),
     }
+}
+
+/// "; did you mean a or b?" with the settable names nearest to `name`, or nothing.
+pub fn did_you_mean(name: &str) -> String {
+    let near = suggestions(name);
+    if near.is_empty() {
+        String::new()
+    } else {
+        format!("; did you mean {}?", near.join(" or "))
+    }
+}
+
+/// A name without case, dots and underscores (`drive_torque` and `drive.torque` are alike).
+fn normalized(name: &str) -> String {
+    name.chars()
+        .filter(|c| c.is_alphanumeric())
+        .flat_map(char::to_lowercase)
+        .collect()
 }
 
 /// Edit distance (insertions, deletions, substitutions), ignoring ASCII case.
@@ -45,30 +57,65 @@ fn edit_distance(a: &str, b: &str) -> usize {
     row[b.len()]
 }
 
-/// The settable names nearest to `name` (at most three, within a third of its length), or those
-/// that end with the same last component (`Ra` → `pinion.Ra`, `gear.Ra`).
+/// The settable names nearest to `name`, at most three, in this order: those equal to it or to
+/// one of its dotted tails but for case, dots and underscores (`operating.drive_torque` →
+/// `drive.torque`), those it is the stem of (`pinion.support_stiffness` → `..._x`, `_y`, `_z`),
+/// those within an edit distance of a third of its length; else those that end with the same
+/// last component (`Ra` → `pinion.Ra`, `gear.Ra`). Never `name` itself.
 fn suggestions(name: &str) -> Vec<&'static str> {
     let settable = || {
         variables()
             .iter()
-            .filter(|v| matches!(v.access, Access::Param { .. }))
+            .filter(|v| matches!(v.access, Access::Param { .. }) && v.name != name)
     };
+    let tails: Vec<String> = name
+        .match_indices('.')
+        .map(|(i, _)| normalized(&name[i + 1..]))
+        .chain([normalized(name)])
+        .collect();
+    let mut names: Vec<&'static str> = settable()
+        .filter(|v| tails.contains(&normalized(v.name)))
+        .map(|v| v.name)
+        .collect();
+    let stem = format!("{name}_");
+    names.extend(
+        settable()
+            .filter(|v| v.name.starts_with(&stem))
+            .map(|v| v.name),
+    );
     let limit = (name.chars().count() / 3).max(2);
     let mut near: Vec<(usize, &'static str)> = settable()
         .map(|v| (edit_distance(name, v.name), v.name))
         .filter(|&(d, _)| d <= limit)
         .collect();
     near.sort();
-    let mut names: Vec<&'static str> = near.into_iter().take(3).map(|(_, n)| n).collect();
+    names.extend(near.into_iter().map(|(_, n)| n));
     if names.is_empty() {
         let last = name.rsplit('.').next().unwrap_or(name);
         names = settable()
             .filter(|v| v.name.rsplit('.').next() == Some(last))
             .map(|v| v.name)
-            .take(3)
             .collect();
     }
-    names
+    let mut unique = Vec::new();
+    for n in names {
+        if !unique.contains(&n) {
+            unique.push(n);
+        }
+    }
+    unique.truncate(3);
+    unique
+}
+
+/// A value as written: the number's text and the unit's (empty for none), the micro sign
+/// (U+00B5) and the Greek mu (U+03BC) read as the display units' "u".
+fn split_value(text: &str) -> (&str, String) {
+    let text = text.trim();
+    let split = text
+        .find(|c: char| c.is_alphabetic() && c != 'e' && c != 'E')
+        .unwrap_or(text.len());
+    let (num, unit) = (text[..split].trim(), text[split..].trim());
+    (num, unit.replace(['µ', 'μ'], "u"))
 }
 
 /// Parses a value for `var`: a number in SI units, or a number followed by one of the variable's
@@ -83,39 +130,43 @@ pub fn parse_value(var: &Variable, text: &str) -> Result<f64, String> {
             _ => {}
         }
     }
-    let split = text
-        .find(|c: char| c.is_alphabetic() && c != 'e' && c != 'E')
-        .unwrap_or(text.len());
-    let (num, unit) = (text[..split].trim(), text[split..].trim());
-    let x: f64 = num.parse().map_err(|_| {
+    let (num, unit) = split_value(text);
+    let unreadable = || {
         let expected = if var.ty == VarType::Boolean {
             "a number or true/false"
         } else {
             "a number"
         };
         format!("{}: cannot read {text:?} as {expected}", var.name)
-    })?;
+    };
+    let x: f64 = num.parse().map_err(|_| unreadable())?;
     if unit.is_empty() || unit == var.unit.name() {
         return Ok(x);
     }
-    // The micro sign (U+00B5) and the Greek mu (U+03BC) both stand for the display units' "u".
-    let unit = unit.replace(['µ', 'μ'], "u");
-    let unit = unit.as_str();
     let units = var.unit.display_units();
-    units
-        .iter()
-        .find(|d| d.name == unit)
-        .map(|d| (x - d.offset) / d.factor)
-        .ok_or_else(|| {
-            let names: Vec<&str> = std::iter::once(var.unit.name())
-                .chain(units.iter().map(|d| d.name))
-                .collect();
-            format!(
-                "{}: unknown unit {unit:?}, allowed {}",
-                var.name,
-                names.join(", ")
-            )
-        })
+    let d = units.iter().find(|d| d.name == unit).ok_or_else(|| {
+        let names: Vec<&str> = std::iter::once(var.unit.name())
+            .chain(units.iter().map(|d| d.name))
+            .collect();
+        format!(
+            "{}: unknown unit {unit:?}, allowed {}",
+            var.name,
+            names.join(", ")
+        )
+    })?;
+    units::to_si(num, d).map_err(|_| unreadable())
+}
+
+/// Sets `var` to the value written as `text`; a value out of range is answered in the
+/// variable's display unit, with the unit the user probably meant
+/// ([`units::range_message`]).
+pub fn set_text(params: &mut Params, var: &Variable, text: &str) -> Result<(), String> {
+    let v = parse_value(var, text)?;
+    set_by_name(params, var.name, v).map_err(|e| {
+        let (num, unit) = split_value(text);
+        let unit = (!unit.is_empty() && unit != var.unit.name()).then_some(unit.as_str());
+        units::range_message(var, num, unit, v, e.to_string())
+    })
 }
 
 /// Applies one `name=value` override, reporting the variable, value and allowed range on error.
@@ -124,8 +175,7 @@ pub fn apply_assignment(params: &mut Params, assignment: &str) -> Result<(), Str
         .split_once('=')
         .ok_or_else(|| format!("{assignment:?}: expected name=value"))?;
     let var = parameter(name.trim())?;
-    let v = parse_value(var, value)?;
-    set_by_name(params, var.name, v).map_err(|e| e.to_string())
+    set_text(params, var, value)
 }
 
 /// Parses a comma-separated list of linked parameter names: all must be settable, distinct and
@@ -186,13 +236,13 @@ pub fn apply_file(
             other => {
                 return Err(format!(
                     "{source}: {prefix}: expected a number, a boolean or a string with a unit, \
-                     found {other}"
+                     found {other}{}",
+                    did_you_mean(prefix)
                 ))
             }
         };
         let var = parameter(prefix).map_err(|e| format!("{source}: {e}"))?;
-        let v = parse_value(var, &text).map_err(|e| format!("{source}: {e}"))?;
-        set_by_name(params, var.name, v).map_err(|e| format!("{source}: {e}"))
+        set_text(params, var, &text).map_err(|e| format!("{source}: {e}"))
     }
     if !table.is_object() {
         return Err(format!("{source}: expected a table of variable names"));
@@ -200,10 +250,17 @@ pub fn apply_file(
     walk(params, "", table, source)
 }
 
-/// Sets every linked parameter to `value` (SI).
+/// Sets every linked parameter to `value` (SI); a value out of range is answered as by
+/// [`set_text`].
 pub fn set_linked(params: &mut Params, names: &[String], value: f64) -> Result<(), String> {
     for n in names {
-        set_by_name(params, n, value).map_err(|e| e.to_string())?;
+        set_by_name(params, n, value).map_err(|e| match by_name(n) {
+            Some((_, var)) => {
+                let num = crate::fmi::model_description::format_real(value);
+                units::range_message(var, &num, None, value, e.to_string())
+            }
+            None => e.to_string(),
+        })?;
     }
     Ok(())
 }
