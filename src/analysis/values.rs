@@ -22,7 +22,15 @@ pub fn parameter(name: &str) -> Result<&'static Variable, String> {
 
 /// "; did you mean a or b?" with the settable names nearest to `name`, or nothing.
 pub fn did_you_mean(name: &str) -> String {
-    let near = suggestions(name);
+    hint(suggestions(name, true))
+}
+
+/// "; did you mean a or b?" with the names of any kind (outputs too) nearest to `name`.
+pub fn did_you_mean_any(name: &str) -> String {
+    hint(suggestions(name, false))
+}
+
+fn hint(near: Vec<&'static str>) -> String {
     if near.is_empty() {
         String::new()
     } else {
@@ -57,16 +65,16 @@ fn edit_distance(a: &str, b: &str) -> usize {
     row[b.len()]
 }
 
-/// The settable names nearest to `name`, at most three, in this order: those equal to it or to
+/// The settable names (all names unless `settable_only`) nearest to `name`, at most three, in this order: those equal to it or to
 /// one of its dotted tails but for case, dots and underscores (`operating.drive_torque` →
 /// `drive.torque`), those it is the stem of (`pinion.support_stiffness` → `..._x`, `_y`, `_z`),
 /// those within an edit distance of a third of its length; else those that end with the same
 /// last component (`Ra` → `pinion.Ra`, `gear.Ra`). Never `name` itself.
-fn suggestions(name: &str) -> Vec<&'static str> {
+fn suggestions(name: &str, settable_only: bool) -> Vec<&'static str> {
     let settable = || {
-        variables()
-            .iter()
-            .filter(|v| matches!(v.access, Access::Param { .. }) && v.name != name)
+        variables().iter().filter(move |v| {
+            (!settable_only || matches!(v.access, Access::Param { .. })) && v.name != name
+        })
     };
     let tails: Vec<String> = name
         .match_indices('.')

@@ -10,8 +10,9 @@ use beveloid_gear::analysis::study::{
     self, axis, axis_label, csv_unit, load_params, read_params_file, regime_record, sweep_record,
     RunOptions,
 };
-use beveloid_gear::analysis::{export, Motion};
+use beveloid_gear::analysis::{export, fmu_run, Motion};
 use beveloid_gear::params::{Params, StiffnessModel};
+use beveloid_gear::stepper::fmu::GearFmu;
 use clap::{Args, Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::{IsTerminal, Write};
@@ -51,9 +52,21 @@ fn count(lo: u64, hi: u64) -> clap::builder::RangedU64ValueParser<usize> {
     clap::builder::RangedU64ValueParser::<usize>::new().range(lo..=hi)
 }
 
+/// The first line of `--help`: what the product is.
+const ABOUT: &str = "The command line of the crossed beveloid gear pair FMU: phase planes, \
+    Poincaré maps, spectra, motion classification and parameter sweeps of the gear model, its \
+    variables, and the FMU's own experiment recorded as fmpy and fmusim record it";
+
+/// The rest of `--help`.
+const LONG_ABOUT: &str = "The project builds the gear pair (8-DOF nonlinear dynamics with \
+    time-varying mesh stiffness, backlash, fractal tooth roughness and EHL friction) as FMI 2.0 \
+    and FMI 3.0 FMUs, each with Co-Simulation and Model Exchange, three drivetrain FMUs to chain \
+    it with, this command line and the Python package `beveloid`. The command line runs the \
+    same Rust model as the FMUs.";
+
 /// Nonlinear-dynamics analysis of the crossed beveloid gear pair.
 #[derive(Parser)]
-#[command(name = "beveloid", version, about)]
+#[command(name = "beveloid", version, about = ABOUT, long_about = format!("{ABOUT}.\n\n{LONG_ABOUT}"))]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -61,10 +74,29 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Simulate one operating point: time-series CSV and the four-panel figure.
+    /// Simulate one operating point: time-series CSV and the four-panel figure; or, with
+    /// --output-file, the FMU's own experiment from 0 to --stop-time recorded every
+    /// --output-interval as fmpy and fmusim record it.
     Simulate {
         #[command(flatten)]
         common: Common,
+        /// Record the FMU's experiment into this CSV (fmusim style: `time` and the FMU's
+        /// variable names, values in SI, one row per output interval from 0 to --stop-time)
+        /// instead of the analysis files of --out.
+        #[arg(long, requires_all = ["stop_time", "output_interval"],
+              conflicts_with_all = ["samples_per_period", "shown", "harmonics", "transient",
+                                    "periods", "max_period", "rel_tol", "out"])]
+        output_file: Option<PathBuf>,
+        /// Stop time T of the recorded experiment (s).
+        #[arg(long, requires = "output_file", allow_hyphen_values = true)]
+        stop_time: Option<f64>,
+        /// Output interval H of the recorded experiment (s): rows at 0, H, 2H, ... and T.
+        #[arg(long, requires = "output_file", allow_hyphen_values = true)]
+        output_interval: Option<f64>,
+        /// Variables recorded, comma-separated FMU names (outputs or parameters; default: every
+        /// output).
+        #[arg(long, value_delimiter = ',', requires = "output_file")]
+        output: Vec<String>,
         /// Samples per mesh period of the time series (the fractal STE puts ~100 roughness
         /// wavelengths into each mesh period, which the phase plane only shows when resolved);
         /// 1 to 4096, and periods × samples per period at most 10⁷.
@@ -87,6 +119,13 @@ enum Command {
         /// Initial separation d₀ of the Lyapunov companion trajectory (m; above 0, at most 1e-3).
         #[arg(long, default_value_t = 1e-9)]
         d0: f64,
+    },
+    /// List every variable of the FMU (name, causality, variability, unit, default, range,
+    /// description), from its variable table.
+    Variables {
+        /// Only the variables of this causality (parameter, input, output, local).
+        #[arg(long)]
+        causality: Option<String>,
     },
     /// Bifurcation sweep of one parameter (or linked parameters, comma-separated).
     Sweep {
@@ -202,15 +241,20 @@ impl Common {
                 self.rel_tol
             ));
         }
+        let p = self.params()?;
+        std::fs::create_dir_all(&self.out).map_err(|e| format!("{}: {e}", self.out.display()))?;
+        Ok(p)
+    }
+
+    /// The parameters of --params and --set.
+    fn params(&self) -> Result<Params, String> {
         let file = match &self.params {
             Some(path) => Some((read_params_file(path)?, path.display().to_string())),
             None => None,
         };
         let tables: Vec<(&serde_json::Value, &str)> =
             file.iter().map(|(t, s)| (t, s.as_str())).collect();
-        let p = load_params(&tables, &self.set)?;
-        std::fs::create_dir_all(&self.out).map_err(|e| format!("{}: {e}", self.out.display()))?;
-        Ok(p)
+        load_params(&tables, &self.set)
     }
 
     /// The sampling and classifier settings.
@@ -387,6 +431,89 @@ fn simulate(c: &Common, spp: usize, shown: usize, harmonics: usize) -> Result<()
         csv("spectrum.csv"),
     ]);
     written(&plot::four_panel(&c.out.join("simulate"), &fig)?);
+    Ok(())
+}
+
+/// `simulate --output-file`: the FMU's experiment recorded as fmusim does.
+fn record(
+    c: &Common,
+    path: &std::path::Path,
+    (stop, interval): (f64, f64),
+    names: &[String],
+) -> Result<(), String> {
+    let p = c.params()?;
+    let vars = fmu_run::recorded(names)?;
+    let rows = fmu_run::record_csv(p, stop, interval, &vars, path)?;
+    say!(
+        "wrote {} ({rows} rows of time and {} variables)",
+        path.display(),
+        vars.len()
+    );
+    Ok(())
+}
+
+/// `variables`: every variable of the table, as `fmpy info` lists them.
+fn variables_cmd(causality: Option<&str>) -> Result<(), String> {
+    let (header, rows) = beveloid_gear::fmi::docs::rows::<GearFmu>();
+    let col = |name: &str| header.iter().position(|h| *h == name);
+    let shown = [
+        "name",
+        "causality",
+        "variability",
+        "unit",
+        "start",
+        "range",
+        "description",
+    ];
+    let cols: Vec<usize> = shown.iter().filter_map(|n| col(n)).collect();
+    let causality_col = col("causality").ok_or("no causality column")?;
+    if let Some(c) = causality {
+        if !rows.iter().any(|r| r[causality_col] == c) {
+            let known: std::collections::BTreeSet<&str> =
+                rows.iter().map(|r| r[causality_col].as_str()).collect();
+            return Err(format!(
+                "--causality {c}: none, the causalities are {}",
+                known.into_iter().collect::<Vec<_>>().join(", ")
+            ));
+        }
+    }
+    let rows: Vec<&Vec<String>> = rows
+        .iter()
+        .filter(|r| causality.map_or(true, |c| r[causality_col] == c))
+        .collect();
+    let titles: Vec<&str> = cols
+        .iter()
+        .map(|&i| {
+            if header[i] == "start" {
+                "default"
+            } else {
+                header[i]
+            }
+        })
+        .collect();
+    let width = |k: usize| {
+        rows.iter()
+            .map(|r| r[cols[k]].chars().count())
+            .chain([titles[k].len()])
+            .max()
+            .unwrap_or(0)
+    };
+    let widths: Vec<usize> = (0..cols.len()).map(width).collect();
+    let line = |cells: Vec<&str>| {
+        let mut text = String::new();
+        for (k, cell) in cells.iter().enumerate() {
+            if k + 1 == cells.len() {
+                text += cell;
+            } else {
+                text += &format!("{cell:<w$}  ", w = widths[k]);
+            }
+        }
+        say!("{}", text.trim_end());
+    };
+    line(titles.clone());
+    for r in rows {
+        line(cols.iter().map(|&i| r[i].as_str()).collect());
+    }
     Ok(())
 }
 
@@ -778,9 +905,18 @@ fn run(cli: Cli) -> Result<(), Failure> {
     match &cli.command {
         Command::Simulate {
             common,
+            output_file: Some(path),
+            stop_time: Some(stop),
+            output_interval: Some(interval),
+            output,
+            ..
+        } => Ok(record(common, path, (*stop, *interval), output)?),
+        Command::Simulate {
+            common,
             samples_per_period,
             shown,
             harmonics,
+            ..
         } => {
             if common.periods.saturating_mul(*samples_per_period) > limits::SAMPLES {
                 return Err(Failure::from(format!(
@@ -792,6 +928,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             }
             Ok(simulate(common, *samples_per_period, *shown, *harmonics)?)
         }
+        Command::Variables { causality } => Ok(variables_cmd(causality.as_deref())?),
         Command::Classify {
             common,
             lyapunov,
