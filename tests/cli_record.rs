@@ -126,7 +126,8 @@ fn the_recorded_csv_is_the_fmus_own_results_bit_for_bit() {
 #[test]
 fn the_recording_takes_a_list_of_names_and_refuses_bad_ones() {
     let dir = scratch("names");
-    let csv = dir.join("r.csv");
+    // The folder of the file is made if missing.
+    let csv = dir.join("sub").join("r.csv");
     let run = |extra: &[&str]| {
         bin()
             .args([

@@ -97,8 +97,8 @@ fn value(var: &Variable, fmu: &GearFmu, outputs: &crate::dynamics::Outputs) -> f
     }
 }
 
-/// Runs the FMU's model from 0 to `stop` and writes the CSV at `path` (through a temporary
-/// file renamed into place: a failed run leaves no file): a header `time,NAME,...` and one row
+/// Runs the FMU's model from 0 to `stop` and writes the CSV at `path` (its folder made if
+/// missing; through a temporary file renamed into place: a failed run leaves no file): a header `time,NAME,...` and one row
 /// per communication point ([`communication_points`]), every value in its shortest form that
 /// reads back to the same double. Returns the number of rows.
 pub fn record_csv(
@@ -110,6 +110,9 @@ pub fn record_csv(
 ) -> Result<usize, String> {
     let points = communication_points(stop, interval)?;
     let mut fmu = GearFmu::exit_initialization(params, 0.0, Some(stop))?;
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    }
     let tmp = temporary_name(path);
     let io = |e: std::io::Error| format!("{}: {e}", path.display());
     let result = (|| {

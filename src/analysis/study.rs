@@ -2,8 +2,13 @@
 //! package (`pybeveloid/`): parameters from a file, a table and `name=value` overrides, sweep
 //! axes by variable name, the record kept for each point of a sweep or regime map (what
 //! `.sweep/points/` holds and the final CSVs are made of), the manifest that a resumed sweep
-//! must match, and the report of `classify`. Both front ends call these, so they give the same
-//! numbers and the same files.
+//! must match, what to do with another run's kept points ([`Existing`]), and the report of
+//! `classify`. Both front ends call these, so they give the same numbers and the same files.
+
+/// What a sweep does with the points another run kept in its output directory (refuse,
+/// `--resume`, `--restart`): the command line's and the Python package's one choice, taken by
+/// [`super::checkpoint::Checkpoint::open`].
+pub use super::checkpoint::Existing;
 
 use super::classify::{classify, confirm};
 use super::export;
