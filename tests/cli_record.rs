@@ -243,6 +243,20 @@ fn help_says_what_the_product_is() {
         assert!(help.contains(claim), "{claim}: {help}");
     }
     assert!(!help.contains("FMI 2.0 Co-Simulation FMU"), "{help}");
+    // What it claims is what the FMUs' model descriptions declare.
+    use beveloid_gear::stepper::fmu::GearFmu;
+    let fmi2 = beveloid_gear::fmi::model_description::model_description::<GearFmu>();
+    let fmi3 = beveloid_gear::fmi3::model_description::model_description::<GearFmu>();
+    for (md, version) in [(fmi2, "2.0"), (fmi3, "3.0")] {
+        assert!(
+            md.contains(&format!("fmiVersion=\"{version}\"")),
+            "{version}"
+        );
+        assert!(
+            md.contains("<CoSimulation") && md.contains("<ModelExchange"),
+            "{version}"
+        );
+    }
     assert!(
         help.contains("variables") && help.contains("sweep2d"),
         "{help}"
