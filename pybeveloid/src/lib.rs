@@ -362,7 +362,14 @@ impl Checkpoint {
         let existing = Existing::from_flags(resume, restart).map_err(value_error)?;
         std::fs::create_dir_all(&out)
             .map_err(|e| PyRuntimeError::new_err(format!("{}: {e}", out.display())))?;
-        let (ck, done) = RustCheckpoint::open(&out, manifest, existing).map_err(value_error)?;
+        // The command line's flags as this function's keywords.
+        let (ck, done) = RustCheckpoint::open(&out, manifest, existing).map_err(|e| {
+            value_error(
+                e.replace("--resume", "resume=True")
+                    .replace("--restart", "restart=True")
+                    .replace("--out", "out"),
+            )
+        })?;
         Ok((
             Checkpoint {
                 inner: Some(ck),

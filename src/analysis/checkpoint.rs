@@ -105,6 +105,15 @@ pub fn kept(out: &Path, manifest: &str) -> Option<Kept> {
     })
 }
 
+/// "1 point", "2 points".
+fn points(n: usize) -> String {
+    if n == 1 {
+        "1 point".into()
+    } else {
+        format!("{n} points")
+    }
+}
+
 /// The error of a sweep refused because `out` holds the checkpoint `k` of another run.
 fn refusal(out: &Path, k: &Kept) -> String {
     let what = if k.same_settings {
@@ -118,10 +127,10 @@ fn refusal(out: &Path, k: &Kept) -> String {
         "the same settings and --resume to continue it"
     };
     format!(
-        "{} holds {what} ({} points finished, kept in {}); run with {resume}, or with \
-         --restart to discard those points and start afresh (or use another --out)",
+        "{} holds {what} ({} finished, kept in {}); run with {resume}, or with \
+         --restart to discard them and start afresh (or use another --out)",
         out.display(),
-        k.points,
+        points(k.points),
         out.join(".sweep").display()
     )
 }
@@ -157,11 +166,11 @@ impl Checkpoint {
                 Existing::Resume if !k.same_settings && manifest_path.exists() => {
                     return Err(format!(
                         "{} holds an unfinished sweep with other settings (command, axes, \
-                         parameters or sampling differ; {} points kept); run it again with its \
+                         parameters or sampling differ; {} kept); run it again with its \
                          own settings and --resume to continue it, or with --restart to \
                          discard it",
                         out.display(),
-                        k.points
+                        points(k.points)
                     ));
                 }
                 Existing::Resume if manifest_path.exists() => {
@@ -318,7 +327,7 @@ mod tests {
         for m in ["m1", "m2"] {
             let e = Checkpoint::open(&dir, m, Existing::Refuse).unwrap_err();
             assert!(e.contains("--resume") && e.contains("--restart"), "{e}");
-            assert!(e.contains("4 points finished"), "{e}");
+            assert!(e.contains("(4 points finished"), "{e}");
             assert_eq!(points(&dir), 4);
         }
         // Other settings cannot resume these points.
