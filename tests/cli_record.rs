@@ -171,6 +171,23 @@ fn the_recording_takes_a_list_of_names_and_refuses_bad_ones() {
         .unwrap();
     assert_eq!(o.status.code(), Some(1));
     assert!(!csv.exists());
+    // More than 10⁷ rows: refused before any work.
+    let o = bin()
+        .args([
+            "simulate",
+            "--stop-time",
+            "1e3",
+            "--output-interval",
+            "1e-6",
+        ])
+        .arg("--output-file")
+        .arg(&csv)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("more than 1e7 rows"), "{err}");
+    assert!(!csv.exists());
     // The analysis options do not mix with a recording.
     let o = run(&["--periods", "4"]);
     assert_eq!(o.status.code(), Some(2));
