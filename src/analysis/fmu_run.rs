@@ -98,9 +98,10 @@ fn value(var: &Variable, fmu: &GearFmu, outputs: &crate::dynamics::Outputs) -> f
 }
 
 /// Runs the FMU's model from 0 to `stop` and writes the CSV at `path` (its folder made if
-/// missing; through a temporary file renamed into place: a failed run leaves no file): a header `time,NAME,...` and one row
-/// per communication point ([`communication_points`]), every value in its shortest form that
-/// reads back to the same double. Returns the number of rows.
+/// missing; through a temporary file renamed into place: a failed run leaves no file): a
+/// header `time,NAME,...` and one row per communication point ([`communication_points`]),
+/// every value in its shortest form that reads back to the same double. Returns the number of
+/// rows.
 pub fn record_csv(
     params: Params,
     stop: f64,

@@ -1,6 +1,7 @@
 //! Parameter values by the FMU's variable names: `name=value` overrides with an optional display
 //! unit (`pinion.Ra=0.8um`, `operating.speed=2500rpm`), and linked names (`pinion.Ra,gear.Ra`)
-//! that a sweep sets together; unknown names get the nearest settable name as a suggestion.
+//! that a sweep sets together; unknown names get the nearest settable name as a suggestion, and
+//! values out of range the unit they probably needed ([`super::units`]).
 
 use super::units;
 use crate::fmi::variables::{Access, VarType};
@@ -65,11 +66,12 @@ fn edit_distance(a: &str, b: &str) -> usize {
     row[b.len()]
 }
 
-/// The settable names (all names unless `settable_only`) nearest to `name`, at most three, in this order: those equal to it or to
-/// one of its dotted tails but for case, dots and underscores (`operating.drive_torque` →
-/// `drive.torque`), those it is the stem of (`pinion.support_stiffness` → `..._x`, `_y`, `_z`),
-/// those within an edit distance of a third of its length; else those that end with the same
-/// last component (`Ra` → `pinion.Ra`, `gear.Ra`). Never `name` itself.
+/// The settable names (every name unless `settable_only`) nearest to `name`, at most three, in
+/// this order: those equal to it or to one of its dotted tails but for case, dots and
+/// underscores (`operating.drive_torque` → `drive.torque`), those it is the stem of
+/// (`pinion.support_stiffness` → `..._x`, `_y`, `_z`), those within an edit distance of a third
+/// of its length; else those that end with the same last component (`Ra` → `pinion.Ra`,
+/// `gear.Ra`). Never `name` itself.
 fn suggestions(name: &str, settable_only: bool) -> Vec<&'static str> {
     let settable = || {
         variables().iter().filter(move |v| {

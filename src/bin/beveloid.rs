@@ -66,7 +66,12 @@ const LONG_ABOUT: &str = "The project builds the gear pair (8-DOF nonlinear dyna
 
 /// Nonlinear-dynamics analysis of the crossed beveloid gear pair.
 #[derive(Parser)]
-#[command(name = "beveloid", version, about = ABOUT, long_about = format!("{ABOUT}.\n\n{LONG_ABOUT}"))]
+#[command(
+    name = "beveloid",
+    version,
+    about = ABOUT,
+    long_about = format!("{ABOUT}.\n\n{LONG_ABOUT}")
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
