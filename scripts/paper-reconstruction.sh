@@ -13,7 +13,10 @@
 #   scripts/paper-reconstruction.sh                 # everything but the robustness sweeps
 #   ROBUST=1 scripts/paper-reconstruction.sh        # and the robustness sweeps (full grid: not run)
 #
-# Extra arguments go to every command (e.g. `--set surface.seed=3`).
+# Extra arguments go to every command (e.g. `--set surface.seed=3`). SWEEP is given to every
+# sweep (default --resume: an interrupted run of this script continues from the points its
+# sweeps kept; SWEEP=--restart discards them). A sweep's progress lines are dropped, its errors
+# shown.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 P=${PARAMS:-params/paper-reconstruction.toml}
@@ -23,6 +26,7 @@ STEPS_N=${STEPS_N:-41}     # 500..4500 rpm in 100 rpm steps
 THREADS=${THREADS:-0}      # 0: one per core
 TRANSIENT=${TRANSIENT:-600}
 ROBUST_STEPS=${ROBUST_STEPS:-30}
+SWEEP=${SWEEP:---resume}
 cargo build --release --quiet --bin beveloid
 B=${CARGO_TARGET_DIR:-target}/release/beveloid
 mkdir -p "$OUT"
@@ -34,8 +38,8 @@ ra_sweep() { # out-dir steps args...
     shift 2
     mkdir -p "$o"
     "$B" sweep --params "$P" --param pinion.Ra,gear.Ra --from 0.1um --to 3.0um --steps "$n" \
-        --transient "$TRANSIENT" --threads "$THREADS" --out "$o" "$@" 2> /dev/null \
-        | grep -v '^wrote' > "$o/motion.txt"
+        --transient "$TRANSIENT" --threads "$THREADS" --out "$o" $SWEEP "$@" \
+        2> >(grep -v '^progress: ' >&2) | grep -v '^wrote' > "$o/motion.txt"
 }
 
 # Fig. 9: bifurcation over Ra (both flanks) at 2500 rpm, T_p = 800 N·m, T_g = 1250 N·m.
@@ -55,7 +59,8 @@ for ra in 0.2 0.8 1.6 2.6; do
     mkdir -p "$OUT/fig16_ra$ra"
     "$B" sweep --params "$P" --param operating.speed --from 500rpm --to 4500rpm --steps "$STEPS_N" \
         --set pinion.Ra=${ra}um --set gear.Ra=${ra}um --transient "$TRANSIENT" --threads "$THREADS" \
-        --out "$OUT/fig16_ra$ra" "$@" 2> /dev/null | grep -v '^wrote' > "$OUT/fig16_ra$ra/motion.txt"
+        --out "$OUT/fig16_ra$ra" $SWEEP "$@" 2> >(grep -v '^progress: ' >&2) \
+        | grep -v '^wrote' > "$OUT/fig16_ra$ra/motion.txt"
     scripts/lyapunov-check.sh "$B" "$P" "$OUT/fig16_ra$ra" operating.speed rpm \
         --transient "$TRANSIENT" --set pinion.Ra=${ra}um --set gear.Ra=${ra}um "$@"
 done
