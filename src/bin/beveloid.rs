@@ -1,6 +1,7 @@
 //! `beveloid`: nonlinear-dynamics analysis of the crossed beveloid gear pair from the command
-//! line: simulate one operating point (time series, four-panel figure), classify its motion, and
-//! sweep parameters for bifurcation diagrams and regime maps.
+//! line: simulate one operating point (time series, four-panel figure), classify its motion,
+//! sweep parameters for bifurcation diagrams and regime maps; list the FMU's variables, and
+//! record the FMU's own experiment as fmpy and fmusim do (`simulate --output-file`).
 
 use beveloid_gear::analysis::checkpoint::{
     run_pending, write_atomic, Checkpoint, Existing, RunEnd,
