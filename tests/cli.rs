@@ -440,10 +440,85 @@ fn a_second_sweep_into_the_same_out_is_refused() {
     assert!(err.contains("in use by another sweep"), "{err}");
     signal(&first, libc::SIGTERM);
     assert!(!first.wait().unwrap().success());
-    // Once the first has ended the directory is free again.
-    let o = run_owned(&small_sweep(3), &[], &dir);
+    // Once the first has ended the directory is free again (its kept points discarded on
+    // request).
+    let o = run_owned(&small_sweep(3), &["--restart"], &dir);
     assert!(o.status.success(), "{}", stderr(&o));
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A sweep into a directory holding another run's kept points starts only when told what to do
+/// with them: refused without --resume or --restart (exit 1, a message naming both, every file
+/// as it was), continued by --resume, discarded by --restart (which gives the files of an
+/// uninterrupted run).
+#[test]
+fn a_sweep_over_kept_points_needs_resume_or_restart() {
+    let (reference, dir) = (scratch("choice-ref"), scratch("choice"));
+    let o = run_owned(&small_sweep(4), &["--threads", "2"], &reference);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = run_owned(
+        &small_sweep(4),
+        &["--threads", "1", "--stop-after", "2"],
+        &dir,
+    );
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert_eq!(kept_points(&dir), 2);
+    let before = files(&dir);
+    for args in [small_sweep(4), small_sweep(5)] {
+        let o = run_owned(&args, &["--threads", "1"], &dir);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(1), "{err}");
+        assert!(
+            err.contains("--resume") && err.contains("--restart") && err.contains("2 points"),
+            "{err}"
+        );
+        assert!(
+            files(&dir) == before,
+            "a refused sweep changed {}",
+            dir.display()
+        );
+    }
+    let o = run_owned(&small_sweep(4), &["--resume", "--restart"], &dir);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(files(&dir) == before);
+    // --restart with other settings discards the kept points and starts afresh.
+    let o = run_owned(
+        &small_sweep(5),
+        &["--restart", "--threads", "1", "--stop-after", "1"],
+        &dir,
+    );
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert_eq!(kept_points(&dir), 1);
+    // --restart with the reference's settings ends with its files.
+    let o = run_owned(&small_sweep(4), &["--restart", "--threads", "2"], &dir);
+    let err = stderr(&o);
+    assert!(o.status.success(), "{err}");
+    assert!(!err.contains("resuming"), "{err}");
+    assert_same_files(&reference, &dir, &["bifurcation.csv", "classification.csv"]);
+    // A finished sweep leaves no kept points: the same command runs again without a flag.
+    let o = run_owned(&small_sweep(4), &["--threads", "2"], &dir);
+    assert!(o.status.success(), "{}", stderr(&o));
+    // The same for a regime map.
+    let o = run_owned(
+        &small_sweep2d(),
+        &["--threads", "1", "--stop-after", "1"],
+        &dir,
+    );
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let before = files(&dir);
+    let o = run_owned(&small_sweep2d(), &[], &dir);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("--resume") && err.contains("--restart"),
+        "{err}"
+    );
+    assert!(files(&dir) == before);
+    let o = run_owned(&small_sweep2d(), &["--resume"], &dir);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for d in [reference, dir] {
+        std::fs::remove_dir_all(d).unwrap();
+    }
 }
 
 #[test]
@@ -766,5 +841,78 @@ fn params_files_take_the_fmu_names_with_units() {
         e.contains("bad.toml") && e.contains("did you mean operating.speed"),
         "{e}"
     );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A value out of range is answered in the variable's display unit, says what unit the number
+/// was read in, and suggests the unit the user probably meant, from --set and parameter files.
+#[test]
+fn out_of_range_values_are_answered_in_the_display_unit_with_a_hint() {
+    let e = refused(&["classify", "--set", "pinion.Ra=1.6"]);
+    assert!(
+        e.contains(
+            "pinion.Ra = 1.6: out of range, allowed (0, 50] um (the value is in m); did you \
+             mean 1.6um?"
+        ),
+        "{e}"
+    );
+    let e = refused(&["classify", "--set", "pinion.helix_angle=30"]);
+    assert!(
+        e.contains("allowed (-45, 45) deg (the value is in rad); did you mean 30deg?"),
+        "{e}"
+    );
+    let dir = scratch("range-files");
+    let toml = dir.join("p.toml");
+    std::fs::write(&toml, "[gear]\nRa = 1.6\n").unwrap();
+    let e = refused(&["classify", "--params", toml.to_str().unwrap()]);
+    assert!(
+        e.contains("p.toml: gear.Ra = 1.6: out of range") && e.contains("did you mean 1.6um?"),
+        "{e}"
+    );
+    let json = dir.join("p.json");
+    std::fs::write(&json, r#"{"mesh.backlash0": "50mm"}"#).unwrap();
+    let e = refused(&["classify", "--params", json.to_str().unwrap()]);
+    assert!(
+        e.contains("mesh.backlash0 = 50mm: out of range, allowed [0, 10000] um (50mm = 0.05 m)")
+            && e.contains("did you mean 50um?"),
+        "{e}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Misspelt or internal names in parameter files get a "did you mean" with the FMU's names, as
+/// in --set: a dotted internal name, an array where the FMU has one name per axis, an output.
+#[test]
+fn params_file_names_get_a_suggestion() {
+    let dir = scratch("params-names");
+    let cases = [
+        (
+            "a.toml",
+            "[operating]\ndrive_torque = 300\n",
+            "did you mean drive.torque?",
+        ),
+        (
+            "b.json",
+            r#"{"pinion": {"support_stiffness": [1e8, 1e8]}}"#,
+            "did you mean pinion.support_stiffness_x or pinion.support_stiffness_y or \
+             pinion.support_stiffness_z?",
+        ),
+        (
+            "c.toml",
+            "[mesh]\nbacklash = 1e-5\n",
+            "did you mean mesh.backlash0?",
+        ),
+        (
+            "d.json",
+            r#"{"pinoin": {"Ra": "0.4um"}}"#,
+            "did you mean pinion.Ra",
+        ),
+    ];
+    for (name, text, hint) in cases {
+        let path = dir.join(name);
+        std::fs::write(&path, text).unwrap();
+        let e = refused(&["classify", "--params", path.to_str().unwrap()]);
+        assert!(e.contains(name) && e.contains(hint), "{name}: {e}");
+    }
     std::fs::remove_dir_all(&dir).unwrap();
 }
