@@ -916,3 +916,62 @@ fn params_file_names_get_a_suggestion() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// `simulate` prints the bodies in use (the calculated parameters, from the geometry of the
+/// pair given), and warns on stderr when the loads do not balance through the ratio.
+#[test]
+fn simulate_prints_the_bodies_in_use_and_warns_about_unbalanced_loads() {
+    use beveloid_gear::params::Params;
+    let dir = scratch("bodies");
+    let run = |extra: &[&str]| {
+        bin()
+            .args([
+                "simulate",
+                "--set",
+                "mesh.stiffness_model=2",
+                "--set",
+                "pinion.teeth=25",
+            ])
+            .args([
+                "--set",
+                "gear.teeth=60",
+                "--transient",
+                "5",
+                "--periods",
+                "8",
+            ])
+            .args(extra)
+            .arg("--out")
+            .arg(&dir)
+            .output()
+            .unwrap()
+    };
+    let out = run(&["--set", "drive.torque=300"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let mut p = Params::default();
+    (p.pinion.teeth, p.gear.teeth) = (25, 60);
+    let body = p.pinion.body(&p.mesh);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        stdout.contains(&format!("pinion.body_mass = {:.4} kg", body.mass)),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains(&format!("pinion.body_inertia = {:.4e} kg.m2", body.inertia)),
+        "{stdout}"
+    );
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("warning: drive.torque = 300 N.m"),
+        "{stderr}"
+    );
+    assert!(stderr.contains("the balanced load is 720 N.m"), "{stderr}");
+    let balanced = run(&["--set", "drive.torque=300", "--set", "load.torque=720"]);
+    assert!(balanced.status.success());
+    assert!(!String::from_utf8_lossy(&balanced.stderr).contains("warning"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -12,9 +12,7 @@ use beveloid_gear::analysis::sweep::par_map;
 use beveloid_gear::analysis::{values, Axis};
 use beveloid_gear::fmi::variables::{Access, VarType};
 use beveloid_gear::params::Params;
-use beveloid_gear::stepper::variables::{
-    load_balance_warning, set_by_name, validate, variables,
-};
+use beveloid_gear::stepper::variables::{load_balance_warning, set_by_name, validate, variables};
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};

@@ -248,6 +248,9 @@ impl Common {
             ));
         }
         let p = self.params()?;
+        if let Some(warning) = beveloid_gear::stepper::variables::load_balance_warning(&p) {
+            eprintln!("warning: {warning}");
+        }
         std::fs::create_dir_all(&self.out).map_err(|e| format!("{}: {e}", self.out.display()))?;
         Ok(p)
     }
@@ -319,6 +322,28 @@ fn operating_point(p: &Params, omit: &[String]) -> String {
         on(p.model.friction),
         p.operating.torque_fluctuation
     )
+}
+
+/// The calculated parameters in use (the bodies from the geometry, or as given), as the FMU
+/// reports them after initialization: `pinion.body_mass = 2.832 kg, ...`.
+fn calculated(p: &Params) -> String {
+    use beveloid_gear::fmi::variables::Access;
+    let parts: Vec<String> = beveloid_gear::stepper::variables::variables()
+        .iter()
+        .filter_map(|v| match v.access {
+            Access::Calculated { get } => {
+                let x = get(p);
+                let x = if x.abs() >= 0.1 {
+                    format!("{x:.4}")
+                } else {
+                    format!("{x:.4e}")
+                };
+                Some(format!("{} = {x} {}", v.name, v.unit.name()))
+            }
+            _ => None,
+        })
+        .collect();
+    parts.join(", ")
 }
 
 /// Progress of a sweep on stderr: a bar on a terminal, else a line every 5 % (so that a log, CI
@@ -415,6 +440,7 @@ fn simulate(c: &Common, spp: usize, shown: usize, harmonics: usize) -> Result<()
             h.amplitude * 1e6
         );
     }
+    say!("{}", calculated(&p));
     let um: Vec<f64> = rec.dte.iter().map(|x| x * 1e6).collect();
     let mut spectrum_um = spectrum.clone();
     spectrum_um.amplitude.iter_mut().for_each(|a| *a *= 1e6);
@@ -460,7 +486,8 @@ fn record(
 
 /// `variables`: every variable of the table, as `fmpy info` lists them.
 fn variables_cmd(causality: Option<&str>) -> Result<(), String> {
-    let (header, rows) = beveloid_gear::fmi::docs::rows::<GearFmu>();
+    let (header, rows) =
+        beveloid_gear::fmi::docs::rows::<GearFmu>(beveloid_gear::fmi::instance::type_name);
     let col = |name: &str| header.iter().position(|h| *h == name);
     let shown = [
         "name",

@@ -146,7 +146,10 @@ class Output:
             if os.path.exists(path):
                 os.remove(path)
         self._fresh = old is None or self.restart
-        self._ck, done = _core.Checkpoint.open(self.dir, self.manifest, old is not None and not self.restart)
+        kept = old is not None
+        self._ck, done = _core.Checkpoint.open(
+            self.dir, self.manifest, resume=kept and not self.restart, restart=kept and self.restart
+        )
         self.done = dict(done)
 
     def record(self, i: int, text: str) -> None:
