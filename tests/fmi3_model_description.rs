@@ -208,7 +208,7 @@ fn check_committed<M: FmuModel>() {
     let dir = generated::model_folder(M::info().model_identifier);
     generated::check_committed(
         &format!("{dir}/modelDescription3.xml"),
-        &model_description::<M>(),
+        &beveloid_gear::fmi3::model_description::regenerated_model_description::<M>(),
         REGENERATE,
     );
 }

@@ -11,7 +11,9 @@
 use beveloid_gear::drivetrain::motor::MotorFmu;
 use beveloid_gear::drivetrain::propeller::PropellerFmu;
 use beveloid_gear::drivetrain::shaft::ShaftFmu;
-use beveloid_gear::fmi::model_description::{format_real, guid_of, model_description};
+use beveloid_gear::fmi::model_description::{
+    format_real, guid_of, model_description, regenerated_model_description,
+};
 use beveloid_gear::fmi::variables::{Access, Causality, Unit, VarType, Variable};
 use beveloid_gear::fmi::{docs, FmuModel};
 use beveloid_gear::stepper::fmu::GearFmu;
@@ -21,7 +23,8 @@ use std::path::{Path, PathBuf};
 mod generated;
 use generated::{elements, Element};
 
-const REGENERATE: &str = "UPDATE_MODEL_DESCRIPTION=1 cargo test --test model_description";
+const REGENERATE: &str =
+    "UPDATE_MODEL_DESCRIPTION=1 cargo test --test model_description --test fmi3_model_description";
 
 /// Runs a generic check for every FMU of the crate.
 macro_rules! every_fmu {
@@ -90,7 +93,7 @@ fn check_committed_files<M: FmuModel>(found: &mut BTreeMap<String, String>) {
     let at = found.remove(id::<M>());
     generated::check_committed(
         &format!("{dir}/modelDescription.xml"),
-        &model_description::<M>(),
+        &regenerated_model_description::<M>(),
         REGENERATE,
     );
     generated::check_committed(
@@ -363,10 +366,24 @@ fn real_formatting_is_shortest_round_trip() {
     assert_eq!(format_real(1e-11), "1e-11");
 }
 
-/// The GUID is the hash of the interface, given in the XML, the same on every call.
+/// The GUID compiled in (a constant read from the committed description) is the hash of the
+/// interface rendered now, given in the XML, the same on every call: the committed file and
+/// the rendering cannot drift apart.
 fn check_guid<M: FmuModel>() {
     let guid = M::guid();
-    assert_eq!(guid, guid_of::<M>(), "{}", id::<M>());
+    if std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_none() {
+        assert_eq!(
+            guid,
+            guid_of::<M>(),
+            "{}: the GUID compiled in is not the hash of the current interface; regenerate \
+             with `{REGENERATE}`",
+            id::<M>()
+        );
+        assert_eq!(
+            model_description::<M>(),
+            regenerated_model_description::<M>()
+        );
+    }
     assert_eq!(guid, M::guid());
     assert_eq!(guid.len(), 38, "{guid}");
     assert!(guid.starts_with('{') && guid.ends_with('}'), "{guid}");

@@ -134,14 +134,15 @@ pub trait FmuModel: Sized + 'static {
     fn info() -> &'static ModelInfo;
     /// The variable table, in value-reference order.
     fn variables() -> &'static [Variable<Self::Params, Self::Outputs>];
-    /// The model description's GUID: cache [`model_description::guid_of`] in a
-    /// [`model_description::GuidCell`] (a `OnceLock<String>` would be lost at `dlclose`);
-    /// [`fmu_guid!`](crate::fmu_guid) writes this method.
+    /// The model description's GUID: a constant read at compile time from the committed
+    /// `modelDescription.xml` ([`model_description::guid_in`]; it equals
+    /// [`model_description::guid_of`] while that file is current, which `tests/model_description.rs`
+    /// checks); [`fmu_guid!`](crate::fmu_guid) writes this method.
     fn guid() -> &'static str;
     /// The tag of this model's instances and FMU states, checked on every FMI call:
-    /// FNV-1a-64 of [`FmuModel::guid`], never 0. [`fmu_guid!`](crate::fmu_guid) caches it
-    /// beside the GUID (hashing the GUID on every call cost ~40 ns per `fmi2DoStep`); this
-    /// default computes it.
+    /// FNV-1a-64 of [`FmuModel::guid`], never 0. [`fmu_guid!`](crate::fmu_guid) makes it a
+    /// constant beside the GUID (hashing the GUID on every call cost ~40 ns per `fmi2DoStep`);
+    /// this default computes it.
     fn tag() -> u64 {
         model_description::tag_of::<Self>()
     }

@@ -118,54 +118,88 @@ pub const COPYRIGHT: &str = "Copyright 2026 the beveloid-gear-fmu developers";
 /// The `license` attribute (the crate's licence, SPDX).
 pub const LICENSE: &str = "MIT OR Apache-2.0";
 
-/// A model's GUID cached in static memory without a heap allocation, so that unloading the FMU
-/// library leaves nothing behind: `static GUID: GuidCell = GuidCell::new();` and
-/// `GUID.get(guid_of::<Self>)` in [`FmuModel::guid`].
-pub struct GuidCell(std::sync::OnceLock<[u8; 38]>);
-
-impl GuidCell {
-    /// An empty cell.
-    pub const fn new() -> Self {
-        Self(std::sync::OnceLock::new())
+/// The `guid` attribute of a model description, evaluated at compile time: [`fmu_guid!`]
+/// reads it from the committed `modelDescription.xml` beside the model's code
+/// (`include_str!`), so the GUID an FMU checks in `fmi2Instantiate` (and `fmi3Instantiate...`)
+/// is a constant of the binary, never recomputed under the importer's floating-point
+/// environment (rendering the description under another rounding mode gave other start values,
+/// so another hash). A document without a `guid="{...}"` of 38 characters does not compile.
+pub const fn guid_in(xml: &str) -> &str {
+    const KEY: &[u8] = b" guid=\"";
+    let b = xml.as_bytes();
+    let mut i = 0;
+    while i + KEY.len() + 39 <= b.len() {
+        let mut j = 0;
+        while j < KEY.len() && b[i + j] == KEY[j] {
+            j += 1;
+        }
+        if j == KEY.len() {
+            let (_, rest) = b.split_at(i + KEY.len());
+            let (guid, after) = rest.split_at(38);
+            assert!(
+                guid[0] == b'{' && guid[37] == b'}' && after[0] == b'"',
+                "the guid attribute is not 8-4-4-4-12 hex digits in braces"
+            );
+            return match std::str::from_utf8(guid) {
+                Ok(s) => s,
+                Err(_) => panic!("the guid attribute is not ASCII"),
+            };
+        }
+        i += 1;
     }
-
-    /// The GUID, computed by `make` on first use (`{8-4-4-4-12}`: 38 ASCII characters).
-    pub fn get(&'static self, make: fn() -> String) -> &'static str {
-        let bytes = self.0.get_or_init(|| {
-            let guid = make();
-            guid.as_bytes().try_into().expect("a GUID of 38 characters")
-        });
-        std::str::from_utf8(bytes).unwrap_or("")
-    }
+    panic!("the model description has no guid attribute")
 }
 
-/// [`FmuModel::guid`] for a model, cached in a [`GuidCell`], and [`FmuModel::tag`] cached
-/// beside it: `fmu_guid!();` inside the impl.
+/// [`FmuModel::guid`] and [`FmuModel::tag`] of a model as constants read from its committed
+/// model description ([`guid_in`], [`tag_of_guid`]): `fmu_guid!(include_str!("modelDescription.xml"));`
+/// inside the impl. After an interface change `UPDATE_MODEL_DESCRIPTION=1 cargo test --test
+/// model_description --test fmi3_model_description` commits the new description with its new
+/// GUID ([`regenerated_model_description`]), and the next build compiles that GUID in.
 #[macro_export]
 macro_rules! fmu_guid {
-    () => {
+    ($xml:expr) => {
         fn guid() -> &'static str {
-            static GUID: $crate::fmi::model_description::GuidCell =
-                $crate::fmi::model_description::GuidCell::new();
-            GUID.get($crate::fmi::model_description::guid_of::<Self>)
+            const GUID: &str = $crate::fmi::model_description::guid_in($xml);
+            GUID
         }
         fn tag() -> u64 {
-            static TAG: ::std::sync::OnceLock<u64> = ::std::sync::OnceLock::new();
-            *TAG.get_or_init($crate::fmi::model_description::tag_of::<Self>)
+            const TAG: u64 = $crate::fmi::model_description::tag_of_guid(
+                $crate::fmi::model_description::guid_in($xml),
+            );
+            TAG
         }
     };
-}
-
-impl Default for GuidCell {
-    fn default() -> Self {
-        Self::new()
-    }
 }
 
 /// The tag of model `M`'s instances and FMU states ([`FmuModel::tag`]): FNV-1a-64 of its GUID,
 /// never 0.
 pub fn tag_of<M: FmuModel>() -> u64 {
-    crate::framing::fnv1a(M::guid().as_bytes()).max(1)
+    tag_of_guid(M::guid())
+}
+
+/// FNV-1a-64 of `guid` ([`crate::framing::fnv1a`] as a `const fn`), never 0.
+pub const fn tag_of_guid(guid: &str) -> u64 {
+    let b = guid.as_bytes();
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut i = 0;
+    while i < b.len() {
+        h ^= b[i] as u64;
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+        i += 1;
+    }
+    if h == 0 {
+        1
+    } else {
+        h
+    }
+}
+
+/// The model description with the GUID its contents hash to now ([`guid_of`]): what
+/// `UPDATE_MODEL_DESCRIPTION=1` commits after an interface change. It equals
+/// [`model_description`] exactly when the GUID compiled in ([`FmuModel::guid`], read from the
+/// committed file) is current.
+pub fn regenerated_model_description<M: FmuModel>() -> String {
+    render::<M>(&guid_of::<M>(), None)
 }
 
 /// The GUID: FNV-1a-128 of the model description written with an empty GUID, as

@@ -30,7 +30,14 @@ use std::io;
 /// The FMI 3.0 model description as committed beside the model (without
 /// `generationDateAndTime`, so that it changes only with the interface).
 pub fn model_description<M: FmuModel>() -> String {
-    render::<M>(None)
+    render::<M>(M::guid(), None)
+}
+
+/// [`model_description`] with the token the variable table hashes to now
+/// ([`guid_of`](crate::fmi::model_description::guid_of)): what `UPDATE_MODEL_DESCRIPTION=1`
+/// commits after an interface change (the build then compiles that token in).
+pub fn regenerated_model_description<M: FmuModel>() -> String {
+    render::<M>(&crate::fmi::model_description::guid_of::<M>(), None)
 }
 
 /// The FMI 3.0 model description as packed into the `.fmu`: [`model_description`] with
@@ -39,7 +46,7 @@ pub fn packed_model_description<M: FmuModel>() -> String {
     let epoch = std::env::var("SOURCE_DATE_EPOCH")
         .ok()
         .and_then(|s| s.trim().parse::<i64>().ok());
-    render::<M>(epoch.map(xml_date_time).as_deref())
+    render::<M>(M::guid(), epoch.map(xml_date_time).as_deref())
 }
 
 /// The FMI 3.0 element name of a variable type.
@@ -51,9 +58,9 @@ pub fn element_name(ty: VarType) -> &'static str {
     }
 }
 
-fn render<M: FmuModel>(generated: Option<&str>) -> String {
+fn render<M: FmuModel>(token: &str, generated: Option<&str>) -> String {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    write_document::<M>(&mut w, generated).expect("writing to a Vec cannot fail");
+    write_document::<M>(&mut w, token, generated).expect("writing to a Vec cannot fail");
     let mut xml = String::from_utf8(w.into_inner()).expect("quick-xml writes UTF-8");
     xml.push('\n');
     xml
@@ -71,14 +78,18 @@ fn used_units<P, O>(vars: &[Variable<P, O>]) -> Vec<Unit> {
         .collect()
 }
 
-fn write_document<M: FmuModel>(w: &mut Writer<Vec<u8>>, generated: Option<&str>) -> io::Result<()> {
+fn write_document<M: FmuModel>(
+    w: &mut Writer<Vec<u8>>,
+    token: &str,
+    generated: Option<&str>,
+) -> io::Result<()> {
     let info = M::info();
     let vars = M::variables();
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
     let mut attrs = vec![
         ("fmiVersion", "3.0"),
         ("modelName", info.model_name),
-        ("instantiationToken", M::guid()),
+        ("instantiationToken", token),
         ("description", info.description),
         ("author", AUTHOR),
         ("version", VERSION),

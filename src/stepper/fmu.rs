@@ -133,7 +133,7 @@ impl FmuModel for GearFmu {
         variables::variables()
     }
 
-    crate::fmu_guid!();
+    crate::fmu_guid!(include_str!("modelDescription.xml"));
 
     /// The tolerance of `fmi2SetupExperiment` becomes `solver.rel_tol` (a later `fmi2SetReal`
     /// of `solver.rel_tol` overrides it).

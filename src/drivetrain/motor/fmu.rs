@@ -113,7 +113,7 @@ impl FmuModel for MotorFmu {
         variables::variables()
     }
 
-    crate::fmu_guid!();
+    crate::fmu_guid!(include_str!("modelDescription.xml"));
 
     fn exit_initialization(
         params: MotorFmuParams,

@@ -93,7 +93,7 @@ impl FmuModel for PropellerFmu {
         variables::variables()
     }
 
-    crate::fmu_guid!();
+    crate::fmu_guid!(include_str!("modelDescription.xml"));
 
     fn exit_initialization(
         params: PropellerFmuParams,

@@ -118,7 +118,7 @@ impl FmuModel for ShaftFmu {
         variables::variables()
     }
 
-    crate::fmu_guid!();
+    crate::fmu_guid!(include_str!("modelDescription.xml"));
 
     fn exit_initialization(
         params: ShaftFmuParams,
