@@ -928,7 +928,9 @@ fn me_state_rows() -> Vec<(&'static str, Call, &'static [MeState])> {
         (
             "fmi3GetContinuousStateDerivatives",
             |i| i.derivatives().0,
-            &[Event, Continuous, MeTerminated],
+            // FMI 3.0.2, section 2.3.3 (Initialization Mode), 2.3.5 (Event Mode), 3.2.1
+            // (Continuous-Time Mode), 2.3.10 (Terminated): allowed in all four.
+            &[MeInitialization, Event, Continuous, MeTerminated],
         ),
         (
             "fmi3GetEventIndicators",
@@ -941,7 +943,9 @@ fn me_state_rows() -> Vec<(&'static str, Call, &'static [MeState])> {
                 let mut v = vec![0.0; n_states()];
                 unsafe { (i.fmu.f.fmi3GetNominalsOfContinuousStates)(i.c, v.as_mut_ptr(), v.len()) }
             },
-            &[MeInstantiated, Event, Continuous, MeTerminated],
+            // FMI 3.0.2: listed in Initialization Mode, the Initialized super state (Event and
+            // Continuous-Time Mode) and Terminated, not in Instantiated.
+            &[MeInitialization, Event, Continuous, MeTerminated],
         ),
         (
             "fmi3GetNumberOfContinuousStates",

@@ -82,10 +82,15 @@ fn states_and_derivatives_are_the_equations_of_motion_bit_for_bit() {
             inst.get_real("der(state.pinion.vx)").to_bits(),
             dx[8].to_bits()
         );
-        // Nominals: from the table, also before initialization.
+        // Nominals: from the table, already in initialization mode; not in instantiated (FMI
+        // 2.0.4's table; FMI 2.0.0 to 2.0.2 had it the other way round).
         let fresh = fmu.exchange_instance("nominals");
         let mut nominals = [0.0; NX];
         // SAFETY: a live instance and a live buffer of the length passed.
+        let s = unsafe { (fmu.f.get_nominals)(fresh.c, nominals.as_mut_ptr(), NX) };
+        assert_eq!(s, ERROR);
+        assert_eq!((fresh.setup(None), fresh.enter()), (OK, OK));
+        // SAFETY: as above.
         let s = unsafe { (fmu.f.get_nominals)(fresh.c, nominals.as_mut_ptr(), NX) };
         assert_eq!(s, OK);
         assert_eq!((nominals[0], nominals[3], nominals[15]), (1e-5, 1e-4, 1.0));

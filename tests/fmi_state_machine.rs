@@ -266,7 +266,7 @@ fn rows() -> Vec<Row> {
         (Event, |i| unsafe { (i.fmu.f.set_input_derivatives)(i.c, &vr("drive.torque"), 1, &1, &1.0) }, Error, Same, "fmi2SetRealInputDerivatives", &["a Co-Simulation function, but this instance was instantiated for Model Exchange"]),
         (Initialization, |i| i.states(NX).0, Error, Same, "fmi2GetContinuousStates", &["a Model Exchange function, but this instance was instantiated for Co-Simulation"]),
         (Terminated, |i| i.indicators(NZ).0, Error, Same, "fmi2GetEventIndicators", &["a Model Exchange function"]),
-        (Instantiated, |i| unsafe { (i.fmu.f.get_nominals)(i.c, [0.0; NX].as_mut_ptr(), NX) }, Error, Same, "fmi2GetNominalsOfContinuousStates", &["instantiated for Co-Simulation"]),
+        (Initialization, |i| unsafe { (i.fmu.f.get_nominals)(i.c, [0.0; NX].as_mut_ptr(), NX) }, Error, Same, "fmi2GetNominalsOfContinuousStates", &["instantiated for Co-Simulation"]),
         (StepComplete, |i| i.derivatives(NX).0, Error, Same, "fmi2GetDerivatives", &["not allowed in state stepComplete"]),
         (Continuous, cs_state_into_exchange, Error, Same, "fmi2SetFMUstate", &["saved in state stepComplete of Co-Simulation, this instance is a Model Exchange instance"]),
         // Model Exchange arguments: lengths, NULL arrays and pointers, non-finite values.
@@ -769,4 +769,91 @@ fn outputs_are_available_in_initialization_mode_and_follow_inputs() {
     );
     assert_eq!(a.exit(), OK);
     assert_eq!(a.get_real("mesh.force"), f400);
+}
+
+/// The Model Exchange getters in every state of the Model Exchange state machine, from FMI
+/// 2.0.4's table of allowed calls (section 3.2.3), written from the standard, not from
+/// `src/fmi/mode.rs`: fmi2GetDerivatives, fmi2GetEventIndicators, fmi2GetContinuousStates and
+/// fmi2GetNominalsOfContinuousStates are allowed in initializationMode, eventMode,
+/// continuousTimeMode and terminated, and not in instantiated (fmi2GetNominalsOfContinuousStates
+/// moved from instantiated to initializationMode in 2.0.3). The derivatives an importer reads in
+/// initializationMode are those it reads in eventMode right after, bit for bit.
+#[test]
+fn model_exchange_getters_are_allowed_exactly_where_fmi_2_0_4_allows_them() {
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    enum S {
+        Instantiated,
+        Initialization,
+        Event,
+        Continuous,
+        Terminated,
+    }
+    use S::*;
+    const AFTER_INSTANTIATED: &[S] = &[Initialization, Event, Continuous, Terminated];
+    // SAFETY (the nominals row): a live instance and a live buffer of the length passed.
+    let rows: [(&str, Call, &[S]); 5] = [
+        (
+            "fmi2GetDerivatives",
+            |i| i.derivatives(NX).0,
+            AFTER_INSTANTIATED,
+        ),
+        (
+            "fmi2GetEventIndicators",
+            |i| i.indicators(NZ).0,
+            AFTER_INSTANTIATED,
+        ),
+        (
+            "fmi2GetContinuousStates",
+            |i| i.states(NX).0,
+            AFTER_INSTANTIATED,
+        ),
+        (
+            "fmi2GetNominalsOfContinuousStates",
+            |i| unsafe { (i.fmu.f.get_nominals)(i.c, [0.0; NX].as_mut_ptr(), NX) },
+            AFTER_INSTANTIATED,
+        ),
+        (
+            "fmi2GetReal",
+            |i| i.get_reals(&[vr("mesh.force")]).0,
+            AFTER_INSTANTIATED,
+        ),
+    ];
+    let fmu = Fmu::load();
+    for (function, call, allowed) in rows {
+        for state in [Instantiated, Initialization, Event, Continuous, Terminated] {
+            let inst = fmu.exchange_instance("me-table");
+            cheap(&inst);
+            if state != Instantiated {
+                assert_eq!((inst.setup(None), inst.enter()), (OK, OK));
+            }
+            if matches!(state, Event | Continuous | Terminated) {
+                assert_eq!(inst.exit(), OK);
+            }
+            match state {
+                Continuous => assert_eq!(inst.enter_continuous(), OK),
+                // SAFETY: a live instance.
+                Terminated => assert_eq!(unsafe { (inst.fmu.f.terminate)(inst.c) }, OK),
+                _ => {}
+            }
+            let status = call(&inst);
+            let what = format!("{function} in {state:?}: {:?}", inst.log.messages());
+            if allowed.contains(&state) {
+                assert_eq!(status, OK, "{what}");
+            } else {
+                assert_eq!(status, ERROR, "{what}");
+                assert!(
+                    inst.logged(&[function, "not allowed in state instantiated"]),
+                    "{what}"
+                );
+            }
+        }
+    }
+    let inst = fmu.exchange_instance("consistent-initial-derivatives");
+    cheap(&inst);
+    assert_eq!((inst.setup(None), inst.enter()), (OK, OK));
+    let (s, in_initialization) = inst.derivatives(NX);
+    assert_eq!(s, OK);
+    assert!(in_initialization.iter().all(|v| v.is_finite()));
+    assert_eq!(inst.exit(), OK);
+    assert!(same_bits(&inst.derivatives(NX).1, &in_initialization));
 }

@@ -796,7 +796,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// `fmi2GetNominalsOfContinuousStates`: the table's nominal values (also the `nominal`
-    /// attributes of the model description), available before initialization.
+    /// attributes of the model description), in initialization mode and after it.
     pub fn nominals(&mut self, nominals: &mut [f64]) -> FmiResult {
         self.require(Interface::ModelExchange)?;
         let table = variables::state_nominals(M::variables());

@@ -1,6 +1,7 @@
 //! The states of an FMU instance and which functions each state allows: the Co-Simulation
-//! state table of FMI 2.0 (section 4.2.4) and the Model Exchange one (section 3.2.3); the
-//! masks are those of the standard's tables (as the Reference-FMUs apply them). An instance
+//! state table of FMI 2.0 (section 4.2.4) and the Model Exchange one (section 3.2.3), as FMI
+//! 2.0.4 gives them (the Model Exchange getters of states, derivatives, event indicators and
+//! nominals in initializationMode; nominals not in instantiated, a 2.0.3 correction). An instance
 //! instantiated for one interface never reaches the other's states, so one set of masks serves
 //! both.
 //!
@@ -168,7 +169,8 @@ pub const EVENT_OR_CONTINUOUS: u16 = mask(&[EventMode, ContinuousTimeMode]);
 pub const EVENT: u16 = mask(&[EventMode]);
 /// `fmi2CompletedIntegratorStep`, `fmi2SetContinuousStates`.
 pub const CONTINUOUS: u16 = mask(&[ContinuousTimeMode]);
-/// `fmi2GetEventIndicators`, `fmi2GetContinuousStates`.
+/// `fmi2GetEventIndicators`, `fmi2GetContinuousStates` (initializationMode, eventMode,
+/// continuousTimeMode, terminated, error).
 pub const GET_STATES: u16 = mask(&[
     InitializationMode,
     EventMode,
@@ -176,16 +178,13 @@ pub const GET_STATES: u16 = mask(&[
     Terminated,
     Error,
 ]);
-/// `fmi2GetDerivatives`.
-pub const GET_DERIVATIVES: u16 = mask(&[EventMode, ContinuousTimeMode, Terminated, Error]);
-/// `fmi2GetNominalsOfContinuousStates`.
-pub const GET_NOMINALS: u16 = mask(&[
-    Instantiated,
-    EventMode,
-    ContinuousTimeMode,
-    Terminated,
-    Error,
-]);
+/// `fmi2GetDerivatives`: allowed in initializationMode by every FMI 2.0 version (the table of
+/// section 3.2.3; 2.0.4 keeps it), as in FMI 3.0 (`fmi3GetContinuousStateDerivatives`).
+pub const GET_DERIVATIVES: u16 = GET_STATES;
+/// `fmi2GetNominalsOfContinuousStates`: FMI 2.0.4's table (since 2.0.3: allowed in
+/// initializationMode, no longer in instantiated, as FMI 3.0's
+/// `fmi3GetNominalsOfContinuousStates`).
+pub const GET_NOMINALS: u16 = GET_STATES;
 
 /// The interface an instance was instantiated for (`fmuType` of `fmi2Instantiate`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

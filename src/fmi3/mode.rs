@@ -84,9 +84,12 @@ pub const EVENT_OR_CONTINUOUS: u16 = mode2::EVENT_OR_CONTINUOUS;
 pub const EVENT: u16 = mode2::EVENT;
 /// `fmi3CompletedIntegratorStep`, `fmi3SetContinuousStates`.
 pub const CONTINUOUS: u16 = mode2::CONTINUOUS;
-/// `fmi3GetEventIndicators`, `fmi3GetContinuousStates`.
+/// `fmi3GetEventIndicators`, `fmi3GetContinuousStates`: Initialization Mode, Event Mode,
+/// Continuous-Time Mode, Terminated (FMI 3.0.2, section 2.3) and error.
 pub const GET_STATES: u16 = mode2::GET_STATES;
-/// `fmi3GetContinuousStateDerivatives`.
+/// `fmi3GetContinuousStateDerivatives`: as [`GET_STATES`] (FMI 3.0.2 lists it in Initialization
+/// Mode, Event Mode, Continuous-Time Mode and Terminated).
 pub const GET_DERIVATIVES: u16 = mode2::GET_DERIVATIVES;
-/// `fmi3GetNominalsOfContinuousStates`.
+/// `fmi3GetNominalsOfContinuousStates`: as [`GET_STATES`] (FMI 3.0.2: Initialization Mode, the
+/// Initialized super state, Terminated; not Instantiated).
 pub const GET_NOMINALS: u16 = mode2::GET_NOMINALS;
