@@ -1,10 +1,14 @@
 //! Overhead of one `fmi2DoStep` through the C ABI (the built cdylib, loaded with libloading)
 //! against `Simulation::advance_to` called directly, with a tiny step so that the integrator
-//! mostly interpolates its dense output and the call itself dominates. `cargo bench`.
+//! mostly interpolates its dense output and the call itself dominates; the same call with the
+//! caller in upward rounding with flush-to-zero (the floating-point guard then writes MXCSR on
+//! entry and return); and the floating-point guard alone (`fmi::fpenv::FpGuard`, entered and
+//! dropped) in both cases. `cargo bench --bench fmi_overhead`.
 
 #[path = "../tests/common/mod.rs"]
 mod common;
 
+use beveloid_gear::fmi::fpenv::FpGuard;
 use beveloid_gear::params::Params;
 use beveloid_gear::stepper::Simulation;
 use std::hint::black_box;
@@ -36,6 +40,55 @@ fn through_abi(fmu: &common::Fmu) -> f64 {
     ns
 }
 
+/// MXCSR of a caller in upward rounding with flush-to-zero (exceptions masked).
+#[cfg(target_arch = "x86_64")]
+const HOSTILE_MXCSR: u32 = 0x1F80 | 0x4000 | 0x8000;
+
+/// Sets MXCSR (x86-64; elsewhere nothing) and returns the previous value.
+fn set_mxcsr(v: u32) -> u32 {
+    #[cfg(target_arch = "x86_64")]
+    {
+        let mut old = 0u32;
+        // SAFETY: stores and loads MXCSR with valid values (reserved bits clear).
+        unsafe {
+            std::arch::asm!("stmxcsr [{}]", in(reg) &mut old, options(nostack));
+            std::arch::asm!("ldmxcsr [{}]", in(reg) &v, options(nostack, readonly));
+        }
+        old
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        v
+    }
+}
+
+/// fmi2DoStep with the caller's MXCSR set to `mxcsr` around the loop.
+fn through_abi_under(fmu: &common::Fmu, mxcsr: u32) -> f64 {
+    let inst = fmu.instance("bench", false);
+    inst.initialize(None);
+    let times: Vec<f64> = (0..N).map(|k| k as f64 * H).collect();
+    let old = set_mxcsr(mxcsr);
+    let start = Instant::now();
+    for &t in &times {
+        black_box(inst.do_step(t, H));
+    }
+    let elapsed = start.elapsed();
+    set_mxcsr(old);
+    elapsed.as_secs_f64() * 1e9 / N as f64
+}
+
+/// The guard alone, entered and dropped `10 N` times with the caller's MXCSR at `mxcsr`.
+fn guard_alone(mxcsr: u32) -> f64 {
+    let old = set_mxcsr(mxcsr);
+    let start = Instant::now();
+    for _ in 0..10 * N {
+        drop(black_box(FpGuard::enter()));
+    }
+    let elapsed = start.elapsed();
+    set_mxcsr(old);
+    elapsed.as_secs_f64() * 1e9 / (10 * N) as f64
+}
+
 fn main() {
     let fmu = common::Fmu::load();
     // Warm up both paths once, then take the best of three runs of each.
@@ -49,4 +102,21 @@ fn main() {
     println!("Simulation::advance_to (direct): {d:8.1} ns/call");
     println!("fmi2DoStep through the C ABI:    {a:8.1} ns/call");
     println!("ratio ABI/direct:                {:8.3}", a / d);
+    #[cfg(target_arch = "x86_64")]
+    {
+        let best = |f: &dyn Fn() -> f64| (0..3).map(|_| f()).fold(f64::INFINITY, f64::min);
+        let hostile = best(&|| through_abi_under(&fmu, HOSTILE_MXCSR));
+        let (quiet, written) = (
+            best(&|| guard_alone(0x1F80)),
+            best(&|| guard_alone(HOSTILE_MXCSR)),
+        );
+        println!("fmi2DoStep, caller upward + FTZ: {hostile:8.1} ns/call");
+        println!("FP guard alone, caller default:  {quiet:8.1} ns/call");
+        println!("FP guard alone, caller upward:   {written:8.1} ns/call");
+        println!(
+            "FP guard / fmi2DoStep overhead (ABI - direct): {:.3} (default caller), {:.3} (upward caller)",
+            quiet / (a - d),
+            written / (a - d)
+        );
+    }
 }

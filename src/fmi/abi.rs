@@ -6,7 +6,9 @@
 //! 16-byte [`Header`](super::instance::Header) of magic number and model tag), the state
 //! against the standard's table ([`super::mode`]), NULL arrays with a non-zero length, value
 //! references, types and values; refusals are logged as "fmi2Xxx: reason". The body runs inside `catch_unwind`: a panic never
-//! crosses the C boundary, it puts the instance in state `error` and returns `fmi2Error`.
+//! crosses the C boundary, it puts the instance in state `error` and returns `fmi2Error`. Every
+//! call runs under the model's floating-point environment and gives the caller's back
+//! ([`FpGuard`]).
 //!
 //! # Safety
 //! These functions are meant to be called from C through [`export_fmi2!`](crate::export_fmi2): pointers must be NULL
@@ -15,6 +17,7 @@
 #![allow(clippy::missing_safety_doc, clippy::too_many_arguments)]
 
 use super::args::guarded;
+use super::fpenv::FpGuard;
 use super::instance::{is_live, Instance};
 use super::logger::{Category, Logger};
 use super::mode::{self, Interface, Mode};
@@ -38,6 +41,7 @@ pub(super) unsafe fn call<M: FmuModel>(
     allowed: u16,
     body: impl FnOnce(&mut Instance<M>) -> FmiResult,
 ) -> fmi2Status {
+    let _fp = FpGuard::enter();
     if !is_live::<M>(c) {
         return ERROR;
     }
@@ -65,6 +69,7 @@ pub unsafe fn instantiate<M: FmuModel>(
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
+    let _fp = FpGuard::enter();
     let result = catch_unwind(AssertUnwindSafe(|| {
         let functions = functions.as_ref()?;
         let name = string(instance_name, "instanceName").unwrap_or("");
@@ -123,6 +128,7 @@ pub unsafe fn instantiate<M: FmuModel>(
 
 /// `fmi2FreeInstance`: frees the instance and every FMU state it handed out.
 pub unsafe fn free_instance<M: FmuModel>(c: fmi2Component) {
+    let _fp = FpGuard::enter();
     if !is_live::<M>(c) {
         return;
     }

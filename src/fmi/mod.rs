@@ -7,7 +7,7 @@
 //! - [`abi`], [`abi_me`]: the generic bodies of the C functions (common and Co-Simulation;
 //!   Model Exchange) and [`export_fmi2!`](crate::export_fmi2), which exports them for one model;
 //! - [`args`]: the checked pointer arguments and the guarded call body that the FMI 2.0 and
-//!   FMI 3.0 layers share;
+//!   FMI 3.0 layers share; [`fpenv`]: the floating-point environment every call runs under;
 //! - [`instance`], [`mode`], [`session`], [`state`]: the instance state machine, the standard's
 //!   table of allowed calls, what an instance and a saved state share, and FMU states with their
 //!   byte form;
@@ -24,6 +24,7 @@ mod abi_state;
 pub mod args;
 pub mod docs;
 mod export_macro;
+pub mod fpenv;
 pub mod instance;
 pub mod logger;
 pub mod mode;

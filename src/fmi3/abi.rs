@@ -8,7 +8,9 @@
 //! FMI 3.0 types (Float64, Int32, Boolean) onto the shared [`Instance`], which does the state
 //! machine, get/set, validation and FMU states exactly as for FMI 2.0. Refusals are logged as
 //! "fmi3Xxx: reason". The body runs inside `catch_unwind`: a panic never crosses the C
-//! boundary, it puts the instance in state `error` and returns `fmi3Error`. Model Exchange
+//! boundary, it puts the instance in state `error` and returns `fmi3Error`. Every call runs
+//! under the model's floating-point environment and gives the caller's back
+//! ([`FpGuard`](crate::fmi::fpenv::FpGuard)). Model Exchange
 //! functions act on the shared instance's Model Exchange methods (as `fmi2` Model Exchange does)
 //! and are refused on a Co-Simulation instance, and the Co-Simulation ones on a Model Exchange
 //! instance. Functions of features this FMU does not have (other variable types, Clocks, Event
@@ -27,6 +29,7 @@ use super::mode;
 use super::types::*;
 use crate::fmi::abi as abi2;
 use crate::fmi::args::{guarded, out, slice, slice_mut, string};
+use crate::fmi::fpenv::FpGuard;
 use crate::fmi::instance::Instance;
 use crate::fmi::logger::{Category, Logger};
 use crate::fmi::mode::Interface as Kind;
@@ -46,6 +49,7 @@ pub unsafe fn call<M: FmuModel>(
     allowed: u16,
     body: impl FnOnce(&mut Instance<M>) -> FmiResult,
 ) -> fmi3Status {
+    let _fp = FpGuard::enter();
     if !is_live::<M>(c) {
         return ERROR;
     }
@@ -137,6 +141,7 @@ pub unsafe fn instantiate<M: FmuModel>(
     log: fmi3LogMessageCallback,
     cs: Option<CoSimulationOptions>,
 ) -> fmi3Instance {
+    let _fp = FpGuard::enter();
     let result = catch_unwind(AssertUnwindSafe(|| {
         let name = string(instance_name, "instanceName").unwrap_or("");
         let logger = Logger::new_fmi3(log, env, name, logging_on != 0);
@@ -211,6 +216,7 @@ pub unsafe fn instantiate<M: FmuModel>(
 
 /// `fmi3FreeInstance`: frees the instance and every FMU state it handed out.
 pub unsafe fn free_instance<M: FmuModel>(c: fmi3Instance) {
+    let _fp = FpGuard::enter();
     if !is_live::<M>(c) {
         return;
     }
