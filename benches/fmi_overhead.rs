@@ -3,12 +3,14 @@
 //! mostly interpolates its dense output and the call itself dominates; the same call with the
 //! caller in upward rounding with flush-to-zero (the floating-point guard then writes MXCSR on
 //! entry and return); and the floating-point guard alone (`fmi::fpenv::FpGuard`, entered and
-//! dropped) in both cases. `cargo bench --bench fmi_overhead`.
+//! dropped) in both cases; the lookup of a handle in the registry of live instances alone
+//! (`fmi::registry::lookup`, with 100 instances live). `cargo bench --bench fmi_overhead`.
 
 #[path = "../tests/common/mod.rs"]
 mod common;
 
 use beveloid_gear::fmi::fpenv::FpGuard;
+use beveloid_gear::fmi::registry::{self, Kind};
 use beveloid_gear::params::Params;
 use beveloid_gear::stepper::Simulation;
 use std::hint::black_box;
@@ -89,6 +91,29 @@ fn guard_alone(mxcsr: u32) -> f64 {
     elapsed.as_secs_f64() * 1e9 / (10 * N) as f64
 }
 
+/// One registry lookup, `10 N` times, with 100 instances of a dummy kind registered.
+fn lookup_alone() -> f64 {
+    let kind = Kind {
+        standard: 2,
+        tag: 0x5eed_0000_0000_0001,
+    };
+    let mut cells = [0u8; 100];
+    let handles: Vec<_> = cells
+        .iter_mut()
+        .map(|c| registry::register(kind, c as *mut u8 as *mut std::ffi::c_void))
+        .collect();
+    let h = handles[37];
+    let start = Instant::now();
+    for _ in 0..10 * N {
+        black_box(registry::lookup(black_box(h), kind));
+    }
+    let ns = start.elapsed().as_secs_f64() * 1e9 / (10 * N) as f64;
+    for h in handles {
+        registry::remove(h, kind);
+    }
+    ns
+}
+
 fn main() {
     let fmu = common::Fmu::load();
     // Warm up both paths once, then take the best of three runs of each.
@@ -102,6 +127,12 @@ fn main() {
     println!("Simulation::advance_to (direct): {d:8.1} ns/call");
     println!("fmi2DoStep through the C ABI:    {a:8.1} ns/call");
     println!("ratio ABI/direct:                {:8.3}", a / d);
+    let lookup = (0..3).map(|_| lookup_alone()).fold(f64::INFINITY, f64::min);
+    println!("registry lookup alone (100 live): {lookup:7.1} ns/call");
+    println!(
+        "registry lookup / fmi2DoStep overhead (ABI - direct): {:.3}",
+        lookup / (a - d)
+    );
     #[cfg(target_arch = "x86_64")]
     {
         let best = |f: &dyn Fn() -> f64| (0..3).map(|_| f()).fold(f64::INFINITY, f64::min);

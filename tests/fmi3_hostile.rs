@@ -9,7 +9,8 @@
 //!   values, step sizes, FMU states, refused features), each `fmi3Error` (or `fmi3Discard`)
 //!   with "fmi3Xxx: reason" logged and the instance working on;
 //! - every function of the signature table, generically: with a NULL instance, with pointers
-//!   that are no FMI 3.0 instance (zeroed memory, a live FMI 2.0 instance of the same library,
+//!   that are no FMI 3.0 instance (zeroed memory, a forged instance header, a freed instance,
+//!   a live FMI 2.0 instance of the same library,
 //!   and the reverse: an FMI 3.0 instance given to the fmi2 functions), and with a live
 //!   instance in every state with all arguments NULL/0 and NULL/1: never a crash or a panic,
 //!   only valid statuses, nothing written through foreign pointers;
@@ -597,6 +598,32 @@ fn every_function_refuses_a_null_or_foreign_instance_without_touching_it() {
             all_refused(&call_all(&fmu3.f, c, args, &NO_INSTANCE), "zeroed memory");
             (fmu3.f.fmi3FreeInstance)(c);
             assert!(fake.iter().all(|&w| w == 0), "nothing written");
+            // What used to be an instance's header (the FMI 3.0 magic and the model tag): no
+            // instance either (fmi3GetFMUState and fmi3Reset took it, fmi3FreeInstance crashed).
+            let tag = <beveloid_gear::stepper::fmu::GearFmu as beveloid_gear::fmi::FmuModel>::tag();
+            let mut forged = [0u64; 64];
+            forged[..2].copy_from_slice(&[0x464d_4933_494e_5354, tag]);
+            let c = forged.as_mut_ptr() as fmi3Instance;
+            all_refused(&call_all(&fmu3.f, c, args, &NO_INSTANCE), "a forged header");
+            (fmu3.f.fmi3FreeInstance)(c);
+            assert_eq!(
+                &forged[..2],
+                &[0x464d_4933_494e_5354, tag],
+                "nothing written"
+            );
+            assert!(forged[2..].iter().all(|&w| w == 0), "nothing written");
+            // A freed instance, while the next one is live (it may have the same memory).
+            let freed = fmu3.instance("freed");
+            let stale = freed.c;
+            drop(freed);
+            let next = fmu3.instance("next");
+            all_refused(
+                &call_all(&fmu3.f, stale, args, &NO_INSTANCE),
+                "a freed instance",
+            );
+            (fmu3.f.fmi3FreeInstance)(stale);
+            next.initialize(None);
+            assert_eq!(next.do_step(0.0, H), OK, "the next instance is untouched");
             // An FMI 2.0 instance of the same model is no FMI 3.0 instance ...
             let i2 = fmu2.instance("fmi2", false);
             all_refused(

@@ -595,21 +595,55 @@ fn null_instance_is_an_error_for_every_function() {
     }
 }
 
+/// Handles that are no live instance are refused without a read of their memory (the registry
+/// of live instances is consulted first): zeroed memory, a buffer carrying what used to be an
+/// instance's header (the FMI 2.0 magic and the model tag), a freed instance (also after the next
+/// instance may have got its memory: that instance is left alone), an instance freed twice.
 #[test]
-fn pointers_that_are_no_instance_are_refused_without_a_dereference_beyond_the_magic() {
+fn handles_that_are_no_live_instance_are_refused_without_a_read() {
+    use beveloid_gear::fmi::FmuModel;
     let fmu = Fmu::load();
-    let mut fake = [0u64; 64];
-    let c = fake.as_mut_ptr() as fmi2Component;
-    // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live local,
-    // NULL or a handle the instance does not own, and the FMI layer must refuse the last two (what
-    // the row tests).
-    unsafe {
-        assert_eq!((fmu.f.do_step)(c, 0.0, H, fmi2True), ERROR);
-        assert_eq!((fmu.f.get_real)(c, &0, 1, &mut 0.0), ERROR);
-        assert_eq!((fmu.f.terminate)(c), ERROR);
-        (fmu.f.free_instance)(c);
+    let tag = beveloid_gear::stepper::fmu::GearFmu::tag();
+    let mut zeroed = [0u64; 64];
+    let mut forged = [0u64; 64];
+    forged[0] = 0x464d_4932_494e_5354; // "FMI2INST"
+    forged[1] = tag;
+    let freed = fmu.instance("freed", false);
+    let stale = freed.c;
+    // SAFETY: a live instance, freed once here (Inst's Drop is skipped below).
+    unsafe { (fmu.f.free_instance)(stale) };
+    std::mem::forget(freed);
+    let next = fmu.instance("next", false);
+    cheap(&next);
+    next.initialize(None);
+    for (what, c) in [
+        ("zeroed memory", zeroed.as_mut_ptr() as fmi2Component),
+        ("a forged header", forged.as_mut_ptr() as fmi2Component),
+        ("a freed instance", stale),
+    ] {
+        // SAFETY: handles the FMU must refuse without reading through them; argument pointers
+        // are live locals.
+        unsafe {
+            assert_eq!((fmu.f.do_step)(c, 0.0, H, fmi2True), ERROR, "{what}");
+            assert_eq!((fmu.f.get_real)(c, &0, 1, &mut 0.0), ERROR, "{what}");
+            assert_eq!((fmu.f.reset)(c), ERROR, "{what}");
+            let mut state = null_mut();
+            assert_eq!((fmu.f.get_state)(c, &mut state), ERROR, "{what}");
+            assert!(state.is_null(), "{what}");
+            assert_eq!((fmu.f.terminate)(c), ERROR, "{what}");
+            (fmu.f.free_instance)(c);
+        }
     }
-    assert!(fake.iter().all(|&w| w == 0), "nothing written");
+    assert!(zeroed.iter().all(|&w| w == 0), "nothing written");
+    assert_eq!(
+        &forged[..2],
+        &[0x464d_4932_494e_5354, tag],
+        "nothing written"
+    );
+    assert!(forged[2..].iter().all(|&w| w == 0), "nothing written");
+    // The next instance was not driven by the stale handle: it is in stepComplete at 0.
+    assert!(next.log.messages().iter().all(|m| m.status == OK));
+    assert_eq!(next.do_step(0.0, H), OK, "{:?}", next.log.messages());
 }
 
 #[test]

@@ -1,9 +1,10 @@
 //! The bodies of the FMI 2.0 C functions, generic over the model; [`export_fmi2!`](crate::export_fmi2) exports them
 //! under the standard's names for one model.
 //!
-//! Every function checks the instance pointer (NULL, or not a live instance of this model — e.g.
-//! an instance of a sibling FMU built by this layer: `fmi2Error`, nothing is read beyond the
-//! 16-byte [`Header`](super::instance::Header) of magic number and model tag), the state
+//! Every function looks the instance handle up in the registry of live instances
+//! ([`super::registry`]) before it reads any memory (NULL, freed, forged, wild, an FMI 3.0
+//! instance or an instance of a sibling FMU built by this layer: `fmi2Error`, nothing read
+//! through the handle), the state
 //! against the standard's table ([`super::mode`]), NULL arrays with a non-zero length, value
 //! references, types and values; refusals are logged as "fmi2Xxx: reason". The body runs inside `catch_unwind`: a panic never
 //! crosses the C boundary, it puts the instance in state `error` and returns `fmi2Error`. Every
@@ -18,9 +19,10 @@
 
 use super::args::guarded;
 use super::fpenv::FpGuard;
-use super::instance::{is_live, Instance};
+use super::instance::{kind, Instance};
 use super::logger::{Category, Logger};
 use super::mode::{self, Interface, Mode};
+use super::registry;
 use super::status::{Failure, FmiResult, Status};
 use super::types::*;
 use super::FmuModel;
@@ -42,11 +44,11 @@ pub(super) unsafe fn call<M: FmuModel>(
     body: impl FnOnce(&mut Instance<M>) -> FmiResult,
 ) -> fmi2Status {
     let _fp = FpGuard::enter();
-    if !is_live::<M>(c) {
+    let Some(inst) = registry::lookup(c, kind::<M>()) else {
         return ERROR;
-    }
+    };
     let check = |inst: &Instance<M>| inst.check_mode(allowed);
-    guarded(c as *mut Instance<M>, function, Mode::name, check, body)
+    guarded(inst as *mut Instance<M>, function, Mode::name, check, body)
 }
 
 /// `fmi2GetTypesPlatform`.
@@ -121,7 +123,8 @@ pub unsafe fn instantiate<M: FmuModel>(
             )
         });
         let instance = Instance::<M>::new(name, logger, interface);
-        Some(Box::into_raw(Box::new(instance)) as fmi2Component)
+        let address = Box::into_raw(Box::new(instance)) as *mut std::ffi::c_void;
+        Some(registry::register(kind::<M>(), address))
     }));
     result.ok().flatten().unwrap_or(std::ptr::null_mut())
 }
@@ -129,13 +132,12 @@ pub unsafe fn instantiate<M: FmuModel>(
 /// `fmi2FreeInstance`: frees the instance and every FMU state it handed out.
 pub unsafe fn free_instance<M: FmuModel>(c: fmi2Component) {
     let _fp = FpGuard::enter();
-    if !is_live::<M>(c) {
+    let Some(address) = registry::remove(c, kind::<M>()) else {
         return;
-    }
-    let ptr = c as *mut Instance<M>;
+    };
+    let ptr = address as *mut Instance<M>;
     let _ = catch_unwind(AssertUnwindSafe(|| {
         (*ptr).logger.trace(|| "fmi2FreeInstance".into());
-        (*ptr).invalidate();
         drop(Box::from_raw(ptr));
     }));
 }

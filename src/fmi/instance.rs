@@ -4,6 +4,7 @@
 
 use super::logger::{Category, Logger, Number};
 use super::mode::{Interface, Mode};
+use super::registry;
 pub use super::session::{Experiment, Session};
 use super::state::FmuState;
 use super::status::{Failure, FmiResult, Status};
@@ -12,37 +13,18 @@ use super::FmuModel;
 use crate::fmi::variables::{self, Access, Causality, VarType, Variable};
 use std::sync::atomic::{AtomicU64, Ordering};
 
-const MAGIC: u64 = 0x464d_4932_494e_5354; // "FMI2INST"
-
-/// The first bytes of every instance of every FMU built with this layer: the common magic and
-/// the model's tag ([`model_tag`]). A pointer is taken for a live instance of model `M` only if
-/// both match, so an instance of a sibling FMU (same layer, other model, loaded in the same
-/// process) is refused without reading past these 16 bytes.
-#[repr(C)]
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Header {
-    magic: u64,
-    tag: u64,
-}
-
 /// The tag of model `M`'s instances and FMU states: FNV-1a-64 of its GUID (never 0), so each
-/// FMU, and each interface version of it, has its own.
+/// FMU has its own; it is part of every handle the registry ([`super::registry`]) issues.
 pub fn model_tag<M: FmuModel>() -> u64 {
     M::tag()
 }
 
-/// Whether `ptr` points at a live instance of model `M`: non-NULL, aligned, and its [`Header`]
-/// carries the magic and `M`'s tag. Only the header is read.
-///
-/// # Safety
-/// `ptr` must be NULL or point at 16 readable bytes (as the FMI standard requires of an
-/// `fmi2Component` the importer passes: one returned by some `fmi2Instantiate`).
-pub unsafe fn is_live<M: FmuModel>(ptr: *const std::ffi::c_void) -> bool {
-    if ptr.is_null() || (ptr as usize) % std::mem::align_of::<Header>() != 0 {
-        return false;
+/// The registry's kind of an FMI 2.0 instance of model `M`.
+pub fn kind<M: FmuModel>() -> registry::Kind {
+    registry::Kind {
+        standard: 2,
+        tag: model_tag::<M>(),
     }
-    let header = std::ptr::read(ptr as *const Header);
-    header.magic == MAGIC && header.tag == model_tag::<M>()
 }
 
 /// Source of FMU-state handles in this library: every handle handed out is new, never reused
@@ -99,10 +81,9 @@ pub fn type_name(ty: VarType) -> &'static str {
     }
 }
 
-/// An FMU instance. `#[repr(C)]` keeps the [`Header`] first, where the C functions look for it.
-#[repr(C)]
+/// An FMU instance. The importer holds a handle of the registry ([`super::registry`]), never its
+/// address.
 pub struct Instance<M: FmuModel> {
-    header: Header,
     /// The instance name given to `fmi2Instantiate`.
     pub name: String,
     /// The logger.
@@ -125,10 +106,6 @@ impl<M: FmuModel> Instance<M> {
     /// A freshly instantiated instance of `interface` with the default parameters.
     pub fn new(name: &str, logger: Logger, interface: Interface) -> Self {
         Self {
-            header: Header {
-                magic: MAGIC,
-                tag: model_tag::<M>(),
-            },
             name: name.to_string(),
             logger,
             interface,
@@ -139,11 +116,6 @@ impl<M: FmuModel> Instance<M> {
             outputs: None,
             states: Vec::new(),
         }
-    }
-
-    /// Marks the instance dead (before it is freed): [`is_live`] is false for it from now on.
-    pub fn invalidate(&mut self) {
-        self.header = Header { magic: 0, tag: 0 };
     }
 
     /// Current state.

@@ -8,6 +8,7 @@
 //!   Model Exchange) and [`export_fmi2!`](crate::export_fmi2), which exports them for one model;
 //! - [`args`]: the checked pointer arguments and the guarded call body that the FMI 2.0 and
 //!   FMI 3.0 layers share; [`fpenv`]: the floating-point environment every call runs under;
+//! - [`registry`]: the live instances, looked up before any memory behind a handle is read;
 //! - [`instance`], [`mode`], [`session`], [`state`]: the instance state machine, the standard's
 //!   table of allowed calls, what an instance and a saved state share, and FMU states with their
 //!   byte form;
@@ -31,6 +32,7 @@ pub mod mode;
 pub mod model_description;
 pub mod pack;
 pub mod plain_state;
+pub mod registry;
 pub mod session;
 pub mod signatures;
 pub mod state;

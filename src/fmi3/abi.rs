@@ -1,8 +1,9 @@
 //! The bodies of the FMI 3.0 C functions, generic over the model; [`export_fmi3!`](crate::export_fmi3)
 //! exports them under the standard's names for one model.
 //!
-//! The layer is thin: every function checks the instance pointer (NULL, or not a live FMI 3.0
-//! instance of this model: `fmi3Error`, nothing read beyond the 16-byte header), the state
+//! The layer is thin: every function looks the instance handle up in the registry of live
+//! instances (NULL, freed, forged, wild, an FMI 2.0 instance, a sibling FMU's: `fmi3Error`,
+//! nothing read through the handle), the state
 //! against the FMI 3.0 table ([`super::mode`]), NULL arrays with a non-zero length and the
 //! lengths (`nValues` must equal `nValueReferences`: every variable is a scalar), then maps the
 //! FMI 3.0 types (Float64, Int32, Boolean) onto the shared [`Instance`], which does the state
@@ -24,7 +25,7 @@
 
 #![allow(clippy::missing_safety_doc, clippy::too_many_arguments)]
 
-use super::instance::{is_live, time_vr, Instance3};
+use super::instance::{kind, time_vr, Instance3};
 use super::mode;
 use super::types::*;
 use crate::fmi::abi as abi2;
@@ -33,6 +34,7 @@ use crate::fmi::fpenv::FpGuard;
 use crate::fmi::instance::Instance;
 use crate::fmi::logger::{Category, Logger};
 use crate::fmi::mode::Interface as Kind;
+use crate::fmi::registry;
 use crate::fmi::status::{Failure, FmiResult, Status};
 use crate::fmi::variables::{self, Causality, VarType};
 use crate::fmi::FmuModel;
@@ -50,10 +52,10 @@ pub unsafe fn call<M: FmuModel>(
     body: impl FnOnce(&mut Instance<M>) -> FmiResult,
 ) -> fmi3Status {
     let _fp = FpGuard::enter();
-    if !is_live::<M>(c) {
+    let Some(address) = registry::lookup(c, kind::<M>()) else {
         return ERROR;
-    }
-    let inst = &mut (*(c as *mut Instance3<M>)).inner as *mut Instance<M>;
+    };
+    let inst = &mut (*(address as *mut Instance3<M>)).inner as *mut Instance<M>;
     let check = |inst: &Instance<M>| check_mode(inst, allowed);
     guarded(inst, function, mode::name, check, body)
 }
@@ -209,7 +211,8 @@ pub unsafe fn instantiate<M: FmuModel>(
             )
         });
         let inst = Instance3::new(Instance::<M>::new(name, logger, kind));
-        Some(Box::into_raw(Box::new(inst)) as fmi3Instance)
+        let address = Box::into_raw(Box::new(inst)) as *mut std::ffi::c_void;
+        Some(registry::register(self::kind::<M>(), address))
     }));
     result.ok().flatten().unwrap_or(std::ptr::null_mut())
 }
@@ -217,13 +220,12 @@ pub unsafe fn instantiate<M: FmuModel>(
 /// `fmi3FreeInstance`: frees the instance and every FMU state it handed out.
 pub unsafe fn free_instance<M: FmuModel>(c: fmi3Instance) {
     let _fp = FpGuard::enter();
-    if !is_live::<M>(c) {
+    let Some(address) = registry::remove(c, kind::<M>()) else {
         return;
-    }
-    let ptr = c as *mut Instance3<M>;
+    };
+    let ptr = address as *mut Instance3<M>;
     let _ = catch_unwind(AssertUnwindSafe(|| {
         (*ptr).inner.logger.trace(|| "fmi3FreeInstance".into());
-        (*ptr).invalidate();
         drop(Box::from_raw(ptr));
     }));
 }

@@ -9,10 +9,12 @@
  * state saved, serialized, deserialized, restored and freed; refused calls (their messages are
  * allocated and freed too); every third instance frees its states itself, the others leave
  * them to fmi2FreeInstance, and every fifth is freed without fmi2Terminate. A wrong GUID and a
- * corrupted serialized state are refused. With "forget" the last instance is not freed: the leak
+ * corrupted serialized state are refused, and so are a forged handle (a heap block with an old
+ * instance header), the same block after free() and every freed instance's handle. With "forget" the last instance is not freed: the leak
  * check's self-test, which valgrind must report as lost. Exits non-zero on any unexpected status.
  */
 #include <dlfcn.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -76,6 +78,20 @@ int main(int argc, char **argv) {
         fprintf(stderr, "a wrong GUID was accepted\n");
         return 4;
     }
+    /* Handles that were never instances: a heap block carrying what used to be an instance's
+     * header (the FMI 2.0 magic and the model tag, FNV-1a-64 of the GUID), then the same block
+     * freed: refused without a read of either (valgrind would report an invalid read). */
+    unsigned long long *forged = calloc(8, sizeof *forged), tag = 0xcbf29ce484222325ULL;
+    for (const char *p = argv[2]; *p; p++) tag = (tag ^ (unsigned char)*p) * 0x100000001b3ULL;
+    forged[0] = 0x464d4932494e5354ULL; /* "FMI2INST" */
+    forged[1] = tag;
+    EXPECT(do_step((fmi2Component)forged, 0.0, h, fmi2True), fmi2Error);
+    EXPECT(setup((fmi2Component)forged, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2Error);
+    free_instance((fmi2Component)forged);
+    uintptr_t dangling = (uintptr_t)forged;
+    free(forged);
+    EXPECT(do_step((fmi2Component)dangling, 0.0, h, fmi2True), fmi2Error);
+    free_instance((fmi2Component)dangling);
     for (k = 0; k < n; k++) {
         fmi2Component c = instantiate("leak", fmi2CoSimulation, argv[2], "", &cb, fmi2False,
                                       k % 7 == 0 ? fmi2True : fmi2False);
@@ -112,6 +128,11 @@ int main(int argc, char **argv) {
         }
         if (k % 5 != 0) EXPECT(terminate(c), fmi2OK);
         if (argc == 10 && k == n - 1) continue; /* self-test: forget the last instance */
+        free_instance(c);
+        /* The freed handle: refused without a read of the freed memory (valgrind would report
+         * one), and freeing it again does nothing. */
+        EXPECT(do_step(c, t, h, fmi2True), fmi2Error);
+        EXPECT(terminate(c), fmi2Error);
         free_instance(c);
     }
     dlclose(lib);
