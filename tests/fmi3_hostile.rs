@@ -288,7 +288,7 @@ fn bad_rows() -> Vec<BadRow> {
             Step,
             |i| i.get_float64s(&[vr("mesh.contact")]).0,
             ERROR,
-            &["mesh.contact of type Integer, not Real"],
+            &["mesh.contact of type Int32, not Float64"],
         ),
         (
             Instantiated,
@@ -527,9 +527,35 @@ fn bad_rows() -> Vec<BadRow> {
             Step,
             |i| i.step(2.0 * H, 1e6).0,
             DISCARD,
-            &["fmi3DoStep: ", "too many solver steps"],
+            &[
+                "fmi3DoStep: ",
+                "too many solver steps",
+                "the work budget of one fmi3DoStep",
+                "terminateSimulation stays false: roll back with fmi3SetFMUState",
+            ],
         ),
     ]
+}
+
+/// FMI 3.0 messages speak FMI 3.0: no FMI 2.0 function, type or state name in any of them.
+fn speaks_fmi3(inst: &Inst3, what: &str) {
+    const FMI2_WORDS: [&str; 10] = [
+        "fmi2",
+        "stepComplete",
+        "stepFailed",
+        "initializationMode",
+        "eventMode",
+        "continuousTimeMode",
+        "of type Real",
+        "of type Integer",
+        "not Real",
+        "not Integer",
+    ];
+    for m in inst.log.messages() {
+        for word in FMI2_WORDS {
+            assert!(!m.text.contains(word), "{what}: {word} in {:?}", m.text);
+        }
+    }
 }
 
 #[test]
@@ -541,6 +567,7 @@ fn every_bad_argument_is_refused_with_a_logged_reason_and_the_instance_works_on(
         let what = format!("row {k} ({state:?}, {parts:?}): {:?}", inst.log.messages());
         assert_eq!(s, status, "{what}");
         assert!(inst.logged(parts), "{what}");
+        speaks_fmi3(&inst, &what);
         let category = if status == DISCARD {
             "logStatusDiscard"
         } else {
@@ -1117,7 +1144,7 @@ fn me_bad_rows() -> Vec<(MeState, Call, &'static [&'static str])> {
                 assert_eq!(st, OK);
                 i.set_state(restored)
             },
-            &["fmi3SetFMUState: the FMU state was saved in state stepComplete of Co-Simulation"],
+            &["fmi3SetFMUState: the FMU state was saved in state Step Mode of Co-Simulation"],
         ),
     ]
 }
@@ -1131,6 +1158,7 @@ fn every_bad_model_exchange_argument_is_refused_and_the_instance_works_on() {
         let what = format!("row {k} ({state:?}, {parts:?}): {:?}", inst.log.messages());
         assert_eq!(s, ERROR, "{what}");
         assert!(inst.logged(parts), "{what}");
+        speaks_fmi3(&inst, &what);
         me_works_on(&inst, state);
     }
 }
@@ -1187,6 +1215,13 @@ fn model_exchange_absurd_states_and_times_give_an_answer_not_a_crash() {
         let logged = |i: &Inst3| !i.log.messages().is_empty();
         let what = format!("{name}: derivatives");
         let answered = common::finite_or_refused(&what, s, &dx, logged(&inst));
+        // Finite states that overflow the model: a Discard (the importer may retry from a
+        // smaller step), never an Error.
+        assert_ne!(
+            s,
+            common::ERROR,
+            "{name}: derivatives refused with Error, not Discard"
+        );
         refused += !answered as usize;
         if !answered && t == 1e300 {
             assert!(inst.logged(&["at t = 1e300 s", "outside the model's range"]));
@@ -1201,4 +1236,25 @@ fn model_exchange_absurd_states_and_times_give_an_answer_not_a_crash() {
     }
     let cases = common::ABSURD_INPUTS.len();
     assert!(refused >= 2, "{refused} of {cases} cases refused");
+}
+
+/// The messages of the shared instance name FMI 3.0's functions, types and states on an FMI 3.0
+/// instance: a step past the stop time, a fixed parameter set after initialization, a wrong
+/// type, a state of the other interface's machine.
+#[test]
+fn fmi3_messages_name_fmi3_functions_types_and_states() {
+    let fmu = Fmu3::load();
+    let inst = fmu.instance("words");
+    inst.cheap();
+    inst.initialize(Some(1e-4));
+    assert_eq!(inst.do_step(0.0, 2e-4), ERROR);
+    assert!(inst.logged(&[
+        "fmi3DoStep: ",
+        "ends after stopTime = 0.0001 s of fmi3EnterInitializationMode"
+    ]));
+    assert_eq!(inst.set_float64("pinion.Ra", 1e-6), ERROR);
+    assert!(inst.logged(&["it can be set only before fmi3ExitInitializationMode"]));
+    assert_eq!(inst.get_int32s(&[vr("mesh.force")]).0, ERROR);
+    assert!(inst.logged(&["mesh.force of type Float64, not Int32"]));
+    speaks_fmi3(&inst, "words");
 }

@@ -454,3 +454,45 @@ fn random_call_sequences_never_crash_hang_or_panic() {
         calls.get()
     );
 }
+
+/// A restored FMU state must be one the FMU could have reached: re-framed (valid checksums)
+/// states whose time lies after their own stop time, or that were saved in state error, are
+/// refused with a message, and the instance works on.
+#[test]
+fn restored_states_must_be_ones_the_fmu_could_have_reached() {
+    let fmu = Fmu::load();
+    let inst = fmu.instance("reachable", false);
+    cheap(&inst);
+    inst.initialize(Some(1e-4));
+    assert_eq!(
+        (inst.do_step(0.0, 2e-5), inst.do_step(2e-5, 2e-5)),
+        (OK, OK)
+    );
+    let mut saved = std::ptr::null_mut();
+    assert_eq!(inst.get_state(&mut saved), OK);
+    let bytes = inst.serialize(saved);
+    // The frame's 20 bytes and the GUID hash (8), then the body: mode (1 byte), start (8), stop
+    // (flag, 8), tolerance (flag, 8), time (8), last successful time (8).
+    let (mode_at, stop_at) = (28, 38);
+    assert_eq!(bytes[mode_at], 2, "stepComplete");
+    assert_eq!(
+        f64::from_le_bytes(bytes[stop_at..stop_at + 8].try_into().unwrap()),
+        1e-4
+    );
+    let mut beyond = bytes.clone();
+    beyond[stop_at..stop_at + 8].copy_from_slice(&1e-5f64.to_le_bytes());
+    reframe(&mut beyond);
+    let (s, _) = inst.deserialize(&beyond);
+    assert_eq!(s, ERROR);
+    assert!(inst.logged(&["fmi2DeSerializeFMUstate", "time after the stop time"]));
+    let mut error = bytes.clone();
+    error[mode_at] = 7;
+    reframe(&mut error);
+    let (s, state) = inst.deserialize(&error);
+    assert_eq!(s, OK, "{:?}", inst.log.messages());
+    assert_eq!(inst.set_state(state), ERROR);
+    assert!(inst.logged(&["fmi2SetFMUstate", "saved in state error"]));
+    // Unchanged and working: the genuine state restores and the run goes on.
+    assert_eq!(inst.set_state(saved), OK);
+    assert_eq!(inst.do_step(4e-5, 2e-5), OK);
+}

@@ -338,6 +338,12 @@ fn absurd_states_and_times_give_an_answer_not_a_crash() {
         let (s, dx) = inst.derivatives(NX);
         let logged = |i: &Inst| !i.log.messages().is_empty();
         let answered = finite_or_refused(&format!("{name}: derivatives"), s, &dx, logged(&inst));
+        // Finite states that overflow the model: a Discard (the importer may retry from a
+        // smaller step), never an Error.
+        assert_ne!(
+            s, ERROR,
+            "{name}: derivatives refused with Error, not Discard"
+        );
         refused += !answered as usize;
         if !answered && t == 1e300 {
             // The time in the message in scientific notation, not written out in 301 digits.

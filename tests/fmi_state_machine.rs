@@ -284,7 +284,7 @@ fn rows() -> Vec<Row> {
         (Event, |i| i.set_time(-1.0), Error, Same, "fmi2SetTime", &["time = -1 must be finite and not before the start time 0 s"]),
         (Continuous, |i| i.set_real("state.pinion.x", 1e-6), Error, Same, "fmi2SetReal", &["state.pinion.x = 0.000001: is computed by the model (a local variable) and cannot be set"]),
         (Event, |i| i.set_real("pinion.Ra", 1e-6), Error, Same, "fmi2SetReal", &["pinion.Ra is a fixed parameter"]),
-        (Continuous, |i| { i.set_states(&[1e300; NX]); i.derivatives(NX).0 }, Error, Rollback, "fmi2GetDerivatives", &["the derivative of", "outside the model's range"]),
+        (Continuous, |i| { i.set_states(&[1e300; NX]); i.derivatives(NX).0 }, Discard, Rollback, "fmi2GetDerivatives", &["the derivative of", "outside the model's range (retry with a smaller step)"]),
         // Writes to outputs, and to fixed parameters after initialization.
         (Instantiated, |i| i.set_real("mesh.force", 1.0), Error, Same, "fmi2SetReal", &["mesh.force = 1: is an output and cannot be set"]),
         (StepComplete, |i| i.set_real("mesh.force", 1.0), Error, Same, "fmi2SetReal", &["mesh.force = 1: is an output"]),

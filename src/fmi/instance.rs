@@ -81,6 +81,39 @@ pub fn type_name(ty: VarType) -> &'static str {
     }
 }
 
+/// The words of one standard in the shared instance's messages: FMI 2.0's by default
+/// ([`FMI2_WORDS`]), FMI 3.0's for an instance the FMI 3.0 layer made
+/// ([`Instance::set_words`]), so that each importer reads its own standard's functions, types
+/// and states.
+#[derive(Debug)]
+pub struct Words {
+    /// The standard's name of a variable type.
+    pub type_name: fn(VarType) -> &'static str,
+    /// The standard's name of a state.
+    pub mode_name: fn(Mode) -> &'static str,
+    /// The function that sets start, stop time and tolerance.
+    pub setup_experiment: &'static str,
+    /// The function that leaves initialization mode.
+    pub exit_initialization: &'static str,
+    /// The step function.
+    pub do_step: &'static str,
+    /// The function that restores an FMU state.
+    pub set_state: &'static str,
+    /// What tells the importer that retrying a discarded step cannot help.
+    pub terminated: &'static str,
+}
+
+/// FMI 2.0's words.
+pub const FMI2_WORDS: Words = Words {
+    type_name,
+    mode_name: Mode::name,
+    setup_experiment: "fmi2SetupExperiment",
+    exit_initialization: "fmi2ExitInitializationMode",
+    do_step: "fmi2DoStep",
+    set_state: "fmi2SetFMUstate",
+    terminated: "fmi2Terminated",
+};
+
 /// An FMU instance. The importer holds a handle of the registry ([`super::registry`]), never its
 /// address.
 pub struct Instance<M: FmuModel> {
@@ -98,6 +131,8 @@ pub struct Instance<M: FmuModel> {
     outputs: Option<M::Outputs>,
     /// FMU states handed out: handle and state.
     states: Vec<(usize, Box<FmuState<M>>)>,
+    /// The standard's words in messages.
+    words: &'static Words,
 }
 
 type Var<M> = Variable<<M as FmuModel>::Params, <M as FmuModel>::Outputs>;
@@ -115,7 +150,13 @@ impl<M: FmuModel> Instance<M> {
             previous: None,
             outputs: None,
             states: Vec::new(),
+            words: &FMI2_WORDS,
         }
+    }
+
+    /// Makes the instance speak another standard's words in its messages.
+    pub fn set_words(&mut self, words: &'static Words) {
+        self.words = words;
     }
 
     /// Current state.
@@ -240,7 +281,7 @@ impl<M: FmuModel> Instance<M> {
             format!(
                 "initialized at t = {} s, now in {}",
                 Number(self.session.time),
-                self.session.mode.name()
+                (self.words.mode_name)(self.session.mode)
             )
         });
         Ok(Status::Ok)
@@ -306,7 +347,7 @@ impl<M: FmuModel> Instance<M> {
         }
     }
 
-    fn variable(vr: u32, ty: VarType) -> FmiResult<&'static Var<M>> {
+    fn variable(&self, vr: u32, ty: VarType) -> FmiResult<&'static Var<M>> {
         let vars = M::variables();
         let var = vars.get(vr as usize).ok_or_else(|| {
             Failure::error(format!(
@@ -318,8 +359,8 @@ impl<M: FmuModel> Instance<M> {
             return Err(Failure::error(format!(
                 "value reference {vr} is {} of type {}, not {}",
                 var.name,
-                type_name(var.ty),
-                type_name(ty)
+                (self.words.type_name)(var.ty),
+                (self.words.type_name)(ty)
             )));
         }
         Ok(var)
@@ -335,7 +376,7 @@ impl<M: FmuModel> Instance<M> {
                 "value reference {vr} is {} of type {}, not String (this FMU has no String \
                  variables)",
                 var.name,
-                type_name(var.ty)
+                (self.words.type_name)(var.ty)
             ),
             None => format!("unknown value reference {vr} (this FMU has no String variables)"),
         }))
@@ -350,7 +391,7 @@ impl<M: FmuModel> Instance<M> {
     ) -> FmiResult<()> {
         let mut vars = Vec::with_capacity(vrs.len());
         for &vr in vrs {
-            vars.push(Self::variable(vr, ty)?);
+            vars.push(self.variable(vr, ty)?);
         }
         let computed = |v: &&Var<M>| !matches!(v.access, Access::Param { .. });
         if vars.iter().any(computed) && self.model.is_none() {
@@ -362,7 +403,7 @@ impl<M: FmuModel> Instance<M> {
                     return Err(Failure::error(format!(
                         "computed variables are not available in state {} before \
                          initialization",
-                        mode.name()
+                        (self.words.mode_name)(mode)
                     )))
                 }
             }
@@ -414,7 +455,7 @@ impl<M: FmuModel> Instance<M> {
         );
         let mut writes = Vec::with_capacity(vrs.len());
         for (&vr, &value) in vrs.iter().zip(values) {
-            let var = Self::variable(vr, ty)?;
+            let var = self.variable(vr, ty)?;
             let check = |v: f64| var.check(v).map_err(|e| Failure::error(e.to_string()));
             let Access::Param { set, .. } = var.access else {
                 check(value)?;
@@ -422,9 +463,8 @@ impl<M: FmuModel> Instance<M> {
             };
             if !before_init && var.causality == Causality::Parameter {
                 return Err(Failure::error(format!(
-                    "{} = {value}: {} is a fixed parameter, it can be set only before \
-                     fmi2ExitInitializationMode",
-                    var.name, var.name
+                    "{} = {value}: {} is a fixed parameter, it can be set only before {}",
+                    var.name, var.name, self.words.exit_initialization
                 )));
             }
             check(value)?;
@@ -485,16 +525,19 @@ impl<M: FmuModel> Instance<M> {
             return Err(self.refuse_step(format!(
                 "the step from {} s by communicationStepSize = {h:e} s cannot change the time: \
                  it is below the resolution of t (the spacing of doubles there is {:e} s); \
-                 fmi2Terminated is now true: a shorter step cannot advance either (terminate, \
-                 or roll back with fmi2SetFMUstate and take a longer step)",
+                 {} is now true: a shorter step cannot advance either (terminate, or roll back \
+                 with {} and take a longer step)",
                 Number(t),
-                ulp(self.session.time)
+                ulp(self.session.time),
+                self.words.terminated,
+                self.words.set_state
             )));
         }
         if let Some(stop) = self.session.experiment.stop {
             if t_end - stop > time_tolerance(h, t_end, stop) {
                 return Err(Failure::error(format!(
-                    "the step to t = {t_end} s ends after stopTime = {stop} s of fmi2SetupExperiment"
+                    "the step to t = {t_end} s ends after stopTime = {stop} s of {}",
+                    self.words.setup_experiment
                 )));
             }
             t_end = t_end.min(stop).max(self.session.time);
@@ -515,18 +558,23 @@ impl<M: FmuModel> Instance<M> {
                 self.session.last_successful_time = self.session.time;
                 self.session.wants_termination = !e.retryable;
                 self.session.mode = Mode::StepFailed;
+                let w = self.words;
                 let next = match self.session.wants_termination {
-                    true => {
-                        "fmi2Terminated is now true: retrying cannot get past this point \
-                             (terminate, or roll back with fmi2SetFMUstate)"
-                    }
-                    false => {
-                        "fmi2Terminated stays false: roll back with fmi2SetFMUstate and \
-                              retry with a shorter communication step"
-                    }
+                    true => format!(
+                        "{} is now true: retrying cannot get past this point (terminate, or \
+                         roll back with {})",
+                        w.terminated, w.set_state
+                    ),
+                    false => format!(
+                        "{} stays false: roll back with {} and retry with a shorter \
+                         communication step",
+                        w.terminated, w.set_state
+                    ),
                 };
+                // The model names the FMI 2.0 step function in its own messages.
+                let reason = e.message.replace("fmi2DoStep", w.do_step);
                 Err(Failure::discard(format!(
-                    "the step from {} s to {} s failed at t = {} s: {e}; {next}",
+                    "the step from {} s to {} s failed at t = {} s: {reason}; {next}",
                     Number(t),
                     Number(t_end),
                     Number(self.session.time)
@@ -566,10 +614,18 @@ impl<M: FmuModel> Instance<M> {
     /// Restores a saved state (all or nothing); a state of the other interface's state machine
     /// (saved by an instance instantiated for the other interface) is refused.
     pub fn restore_state(&mut self, state: &FmuState<M>) -> FmiResult<()> {
+        let mode_name = self.words.mode_name;
+        if state.session.mode == Mode::Error {
+            return Err(Failure::error(format!(
+                "the FMU state was saved in state {} (after an internal error): restored, the \
+                 instance could not go on; restore a state saved before the error, or reset",
+                mode_name(Mode::Error)
+            )));
+        }
         if !self.interface.has_mode(state.session.mode) {
             return Err(Failure::error(format!(
                 "the FMU state was saved in state {} of {}, this instance is a {} instance",
-                state.session.mode.name(),
+                mode_name(state.session.mode),
                 match self.interface {
                     Interface::CoSimulation => Interface::ModelExchange.name(),
                     Interface::ModelExchange => Interface::CoSimulation.name(),
@@ -590,7 +646,7 @@ impl<M: FmuModel> Instance<M> {
         self.logger.event(|| {
             format!(
                 "FMU state restored: {} at t = {} s",
-                self.session.mode.name(),
+                mode_name(self.session.mode),
                 Number(self.session.time)
             )
         });
@@ -702,13 +758,24 @@ impl<M: FmuModel> Instance<M> {
         Ok(EventInfo::default())
     }
 
-    /// `fmi2SetTime`: a finite time, not before the start time.
+    /// `fmi2SetTime`: a finite time, not before the start time and not after the stop time
+    /// (within the tolerance of [`time_tolerance`]).
     pub fn set_time(&mut self, t: f64) -> FmiResult {
         if !t.is_finite() || t < self.session.experiment.start {
             return Err(Failure::error(format!(
                 "time = {t} must be finite and not before the start time {} s",
                 self.session.experiment.start
             )));
+        }
+        if let Some(stop) = self.session.experiment.stop {
+            if t - stop > time_tolerance(0.0, t, stop) {
+                return Err(Failure::error(format!(
+                    "time = {} s is after stopTime = {} s of {}",
+                    Number(t),
+                    Number(stop),
+                    self.words.setup_experiment
+                )));
+            }
         }
         self.exchange_model()?.set_time(t);
         self.session.time = t;
@@ -748,9 +815,11 @@ impl<M: FmuModel> Instance<M> {
         Self::check_length("derivatives[]", dx.len(), n)?;
         self.exchange_model()?.derivatives(dx);
         if let Some(i) = dx.iter().position(|v| !v.is_finite()) {
-            return Err(Failure::error(format!(
+            // The states are finite (checked when set): they overflow the model. Discard, as
+            // the standards suggest: the importer may retry from a smaller step.
+            return Err(Failure::discard(format!(
                 "the derivative of {} is {} at t = {} s: the states are outside the model's \
-                 range",
+                 range (retry with a smaller step)",
                 state_name::<M>(i),
                 dx[i],
                 Number(self.session.time)

@@ -8,6 +8,7 @@
 //! parameter values in value-reference order (u32 count + f64 each), the model snapshot (u8 flag
 //! + u64 length + [`FmuModel::snapshot_to_bytes`], itself versioned and checksummed).
 
+use super::instance::time_tolerance;
 use super::mode::{self, Mode};
 use super::session::{Experiment, Session};
 use super::FmuModel;
@@ -156,7 +157,8 @@ impl<M: FmuModel> FmuState<M> {
 }
 
 /// What a state saved by this layer always satisfies: a state `fmi2GetFMUstate` can be called
-/// in, finite times inside the experiment, and a model from initialization on.
+/// in, finite times inside the experiment (from the start time, not after the stop time), and a
+/// model from initialization on.
 fn check_consistent(
     mode: Mode,
     experiment: &Experiment,
@@ -176,10 +178,16 @@ fn check_consistent(
     let stop_ok = stop.map_or(true, |s| s.is_finite() && s >= start);
     let tol_ok = tolerance.map_or(true, |t| t.is_finite() && t > 0.0);
     if !start.is_finite() || !stop_ok || !tol_ok {
-        return bad("invalid fmi2SetupExperiment settings");
+        return bad("invalid experiment settings (start time, stop time, tolerance)");
     }
     if !time.is_finite() || !last_successful_time.is_finite() || time < start {
         return bad("time is not finite or before the start time");
+    }
+    // The FMU never passes its stop time: a step ending within the tolerance after it ends on
+    // it, fmi2SetTime/fmi3SetTime beyond it is refused.
+    let after_stop = |t: f64| stop.is_some_and(|s| t - s > time_tolerance(0.0, t, s));
+    if after_stop(time) || after_stop(last_successful_time) {
+        return bad("time after the stop time");
     }
     let initialized = !matches!(mode, Mode::Instantiated | Mode::InitializationMode);
     if initialized && !has_model {

@@ -31,7 +31,7 @@ use super::types::*;
 use crate::fmi::abi as abi2;
 use crate::fmi::args::{guarded, out, slice, slice_mut, string};
 use crate::fmi::fpenv::FpGuard;
-use crate::fmi::instance::Instance;
+use crate::fmi::instance::{Instance, Words};
 use crate::fmi::logger::{Category, Logger};
 use crate::fmi::mode::Interface as Kind;
 use crate::fmi::registry;
@@ -102,6 +102,17 @@ pub fn type_name(ty: VarType) -> &'static str {
         VarType::Boolean => "Boolean",
     }
 }
+
+/// FMI 3.0's words in the shared instance's messages.
+pub const FMI3_WORDS: Words = Words {
+    type_name,
+    mode_name: mode::name,
+    setup_experiment: "fmi3EnterInitializationMode",
+    exit_initialization: "fmi3ExitInitializationMode",
+    do_step: "fmi3DoStep",
+    set_state: "fmi3SetFMUState",
+    terminated: "terminateSimulation",
+};
 
 /// `fmi3GetVersion`.
 pub fn get_version() -> *const c_char {
@@ -210,7 +221,9 @@ pub unsafe fn instantiate<M: FmuModel>(
                 kind.name()
             )
         });
-        let inst = Instance3::new(Instance::<M>::new(name, logger, kind));
+        let mut inner = Instance::<M>::new(name, logger, kind);
+        inner.set_words(&FMI3_WORDS);
+        let inst = Instance3::new(inner);
         let address = Box::into_raw(Box::new(inst)) as *mut std::ffi::c_void;
         Some(registry::register(self::kind::<M>(), address))
     }));

@@ -543,9 +543,10 @@ pub fn scale_states(x: &mut [f64], scale: f64) {
     }
 }
 
-/// One answer to absurd input, under either standard (both status types are C ints, OK = 0
-/// and Error = 3 in FMI 2.0 and 3.0): OK with finite numbers (true), or Error with a logged
-/// reason (false); anything else (a non-finite number reported as OK, another status) fails.
+/// One answer to absurd input, under either standard (both status types are C ints, OK = 0,
+/// Discard = 2 and Error = 3 in FMI 2.0 and 3.0): OK with finite numbers (true), or Discard or
+/// Error with a logged reason (false); anything else (a non-finite number reported as OK,
+/// another status) fails.
 pub fn finite_or_refused(what: &str, status: fmi2Status, values: &[f64], logged: bool) -> bool {
     match status {
         OK => {
@@ -555,8 +556,8 @@ pub fn finite_or_refused(what: &str, status: fmi2Status, values: &[f64], logged:
             );
             true
         }
-        ERROR => {
-            assert!(logged, "{what}: Error without a log message");
+        DISCARD | ERROR => {
+            assert!(logged, "{what}: status {status} without a log message");
             false
         }
         s => panic!("{what}: status {s}"),
