@@ -496,3 +496,20 @@ fn restored_states_must_be_ones_the_fmu_could_have_reached() {
     assert_eq!(inst.set_state(saved), OK);
     assert_eq!(inst.do_step(4e-5, 2e-5), OK);
 }
+
+/// Model Exchange may pass the stop time (CVode evaluates beyond the end of an interval and
+/// interpolates back): fmi2SetTime there is accepted, and a state saved there restores.
+#[test]
+fn a_model_exchange_state_after_the_stop_time_is_one_the_fmu_reaches() {
+    let fmu = Fmu::load();
+    let inst = fmu.exchange_instance("beyond");
+    cheap(&inst);
+    inst.initialize(Some(1e-4));
+    assert_eq!(inst.enter_continuous(), OK);
+    assert_eq!(inst.set_time(1.5e-4), OK, "{:?}", inst.log.messages());
+    let mut saved = std::ptr::null_mut();
+    assert_eq!(inst.get_state(&mut saved), OK);
+    let (s, copy) = inst.deserialize(&inst.serialize(saved));
+    assert_eq!(s, OK, "{:?}", inst.log.messages());
+    assert_eq!(inst.set_state(copy), OK, "{:?}", inst.log.messages());
+}

@@ -1,6 +1,6 @@
 //! One FMU instance: the Co-Simulation and Model Exchange state machines over an [`FmuModel`],
-//! in safe Rust. The C functions of [`super::abi`] and [`super::abi_me`] check their pointers
-//! and call these methods.
+//! in safe Rust. The C functions of [`super::abi`] and [`super::abi_me`] look their handles up
+//! in [`super::registry`], check their pointer arguments and call these methods.
 
 use super::logger::{Category, Logger, Number};
 use super::mode::{Interface, Mode};
@@ -758,24 +758,15 @@ impl<M: FmuModel> Instance<M> {
         Ok(EventInfo::default())
     }
 
-    /// `fmi2SetTime`: a finite time, not before the start time and not after the stop time
-    /// (within the tolerance of [`time_tolerance`]).
+    /// `fmi2SetTime`: a finite time, not before the start time. A time after the stop time is
+    /// accepted: variable-step solvers (CVode through fmpy) evaluate the right-hand side beyond
+    /// the end of the interval and interpolate back.
     pub fn set_time(&mut self, t: f64) -> FmiResult {
         if !t.is_finite() || t < self.session.experiment.start {
             return Err(Failure::error(format!(
                 "time = {t} must be finite and not before the start time {} s",
                 self.session.experiment.start
             )));
-        }
-        if let Some(stop) = self.session.experiment.stop {
-            if t - stop > time_tolerance(0.0, t, stop) {
-                return Err(Failure::error(format!(
-                    "time = {} s is after stopTime = {} s of {}",
-                    Number(t),
-                    Number(stop),
-                    self.words.setup_experiment
-                )));
-            }
         }
         self.exchange_model()?.set_time(t);
         self.session.time = t;

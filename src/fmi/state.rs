@@ -157,8 +157,8 @@ impl<M: FmuModel> FmuState<M> {
 }
 
 /// What a state saved by this layer always satisfies: a state `fmi2GetFMUstate` can be called
-/// in, finite times inside the experiment (from the start time, not after the stop time), and a
-/// model from initialization on.
+/// in, finite times inside the experiment (from the start time; not after the stop time but in
+/// Model Exchange), and a model from initialization on.
 fn check_consistent(
     mode: Mode,
     experiment: &Experiment,
@@ -183,10 +183,15 @@ fn check_consistent(
     if !time.is_finite() || !last_successful_time.is_finite() || time < start {
         return bad("time is not finite or before the start time");
     }
-    // The FMU never passes its stop time: a step ending within the tolerance after it ends on
-    // it, fmi2SetTime/fmi3SetTime beyond it is refused.
+    // Co-Simulation never passes the stop time (a step ending within the tolerance after it
+    // ends on it), nor does an instance before initialization. (Model Exchange may: the
+    // importer's solver sets times beyond it and interpolates back.)
+    let before_the_end = matches!(
+        mode,
+        Mode::Instantiated | Mode::InitializationMode | Mode::StepComplete | Mode::StepFailed
+    );
     let after_stop = |t: f64| stop.is_some_and(|s| t - s > time_tolerance(0.0, t, s));
-    if after_stop(time) || after_stop(last_successful_time) {
+    if before_the_end && (after_stop(time) || after_stop(last_successful_time)) {
         return bad("time after the stop time");
     }
     let initialized = !matches!(mode, Mode::Instantiated | Mode::InitializationMode);
