@@ -9,7 +9,8 @@
 //!   values, step sizes, FMU states, refused features), each `fmi3Error` (or `fmi3Discard`)
 //!   with "fmi3Xxx: reason" logged and the instance working on;
 //! - every function of the signature table, generically: with a NULL instance, with pointers
-//!   that are no FMI 3.0 instance (zeroed memory, a live FMI 2.0 instance of the same library,
+//!   that are no FMI 3.0 instance (zeroed memory, a forged instance header, a freed instance,
+//!   a live FMI 2.0 instance of the same library,
 //!   and the reverse: an FMI 3.0 instance given to the fmi2 functions), and with a live
 //!   instance in every state with all arguments NULL/0 and NULL/1: never a crash or a panic,
 //!   only valid statuses, nothing written through foreign pointers;
@@ -287,7 +288,7 @@ fn bad_rows() -> Vec<BadRow> {
             Step,
             |i| i.get_float64s(&[vr("mesh.contact")]).0,
             ERROR,
-            &["mesh.contact of type Integer, not Real"],
+            &["mesh.contact of type Int32, not Float64"],
         ),
         (
             Instantiated,
@@ -526,9 +527,35 @@ fn bad_rows() -> Vec<BadRow> {
             Step,
             |i| i.step(2.0 * H, 1e6).0,
             DISCARD,
-            &["fmi3DoStep: ", "too many solver steps"],
+            &[
+                "fmi3DoStep: ",
+                "too many solver steps",
+                "the work budget of one fmi3DoStep",
+                "terminateSimulation stays false: roll back with fmi3SetFMUState",
+            ],
         ),
     ]
+}
+
+/// FMI 3.0 messages speak FMI 3.0: no FMI 2.0 function, type or state name in any of them.
+fn speaks_fmi3(inst: &Inst3, what: &str) {
+    const FMI2_WORDS: [&str; 10] = [
+        "fmi2",
+        "stepComplete",
+        "stepFailed",
+        "initializationMode",
+        "eventMode",
+        "continuousTimeMode",
+        "of type Real",
+        "of type Integer",
+        "not Real",
+        "not Integer",
+    ];
+    for m in inst.log.messages() {
+        for word in FMI2_WORDS {
+            assert!(!m.text.contains(word), "{what}: {word} in {:?}", m.text);
+        }
+    }
 }
 
 #[test]
@@ -540,6 +567,7 @@ fn every_bad_argument_is_refused_with_a_logged_reason_and_the_instance_works_on(
         let what = format!("row {k} ({state:?}, {parts:?}): {:?}", inst.log.messages());
         assert_eq!(s, status, "{what}");
         assert!(inst.logged(parts), "{what}");
+        speaks_fmi3(&inst, &what);
         let category = if status == DISCARD {
             "logStatusDiscard"
         } else {
@@ -597,6 +625,32 @@ fn every_function_refuses_a_null_or_foreign_instance_without_touching_it() {
             all_refused(&call_all(&fmu3.f, c, args, &NO_INSTANCE), "zeroed memory");
             (fmu3.f.fmi3FreeInstance)(c);
             assert!(fake.iter().all(|&w| w == 0), "nothing written");
+            // What used to be an instance's header (the FMI 3.0 magic and the model tag): no
+            // instance either (fmi3GetFMUState and fmi3Reset took it, fmi3FreeInstance crashed).
+            let tag = <beveloid_gear::stepper::fmu::GearFmu as beveloid_gear::fmi::FmuModel>::tag();
+            let mut forged = [0u64; 64];
+            forged[..2].copy_from_slice(&[0x464d_4933_494e_5354, tag]);
+            let c = forged.as_mut_ptr() as fmi3Instance;
+            all_refused(&call_all(&fmu3.f, c, args, &NO_INSTANCE), "a forged header");
+            (fmu3.f.fmi3FreeInstance)(c);
+            assert_eq!(
+                &forged[..2],
+                &[0x464d_4933_494e_5354, tag],
+                "nothing written"
+            );
+            assert!(forged[2..].iter().all(|&w| w == 0), "nothing written");
+            // A freed instance, while the next one is live (it may have the same memory).
+            let freed = fmu3.instance("freed");
+            let stale = freed.c;
+            drop(freed);
+            let next = fmu3.instance("next");
+            all_refused(
+                &call_all(&fmu3.f, stale, args, &NO_INSTANCE),
+                "a freed instance",
+            );
+            (fmu3.f.fmi3FreeInstance)(stale);
+            next.initialize(None);
+            assert_eq!(next.do_step(0.0, H), OK, "the next instance is untouched");
             // An FMI 2.0 instance of the same model is no FMI 3.0 instance ...
             let i2 = fmu2.instance("fmi2", false);
             all_refused(
@@ -928,7 +982,9 @@ fn me_state_rows() -> Vec<(&'static str, Call, &'static [MeState])> {
         (
             "fmi3GetContinuousStateDerivatives",
             |i| i.derivatives().0,
-            &[Event, Continuous, MeTerminated],
+            // FMI 3.0.2, section 2.3.3 (Initialization Mode), 2.3.5 (Event Mode), 3.2.1
+            // (Continuous-Time Mode), 2.3.10 (Terminated): allowed in all four.
+            &[MeInitialization, Event, Continuous, MeTerminated],
         ),
         (
             "fmi3GetEventIndicators",
@@ -941,7 +997,9 @@ fn me_state_rows() -> Vec<(&'static str, Call, &'static [MeState])> {
                 let mut v = vec![0.0; n_states()];
                 unsafe { (i.fmu.f.fmi3GetNominalsOfContinuousStates)(i.c, v.as_mut_ptr(), v.len()) }
             },
-            &[MeInstantiated, Event, Continuous, MeTerminated],
+            // FMI 3.0.2: listed in Initialization Mode, the Initialized super state (Event and
+            // Continuous-Time Mode) and Terminated, not in Instantiated.
+            &[MeInitialization, Event, Continuous, MeTerminated],
         ),
         (
             "fmi3GetNumberOfContinuousStates",
@@ -1086,7 +1144,7 @@ fn me_bad_rows() -> Vec<(MeState, Call, &'static [&'static str])> {
                 assert_eq!(st, OK);
                 i.set_state(restored)
             },
-            &["fmi3SetFMUState: the FMU state was saved in state stepComplete of Co-Simulation"],
+            &["fmi3SetFMUState: the FMU state was saved in state Step Mode of Co-Simulation"],
         ),
     ]
 }
@@ -1100,6 +1158,7 @@ fn every_bad_model_exchange_argument_is_refused_and_the_instance_works_on() {
         let what = format!("row {k} ({state:?}, {parts:?}): {:?}", inst.log.messages());
         assert_eq!(s, ERROR, "{what}");
         assert!(inst.logged(parts), "{what}");
+        speaks_fmi3(&inst, &what);
         me_works_on(&inst, state);
     }
 }
@@ -1156,6 +1215,13 @@ fn model_exchange_absurd_states_and_times_give_an_answer_not_a_crash() {
         let logged = |i: &Inst3| !i.log.messages().is_empty();
         let what = format!("{name}: derivatives");
         let answered = common::finite_or_refused(&what, s, &dx, logged(&inst));
+        // Finite states that overflow the model: a Discard (the importer may retry from a
+        // smaller step), never an Error.
+        assert_ne!(
+            s,
+            common::ERROR,
+            "{name}: derivatives refused with Error, not Discard"
+        );
         refused += !answered as usize;
         if !answered && t == 1e300 {
             assert!(inst.logged(&["at t = 1e300 s", "outside the model's range"]));
@@ -1170,4 +1236,25 @@ fn model_exchange_absurd_states_and_times_give_an_answer_not_a_crash() {
     }
     let cases = common::ABSURD_INPUTS.len();
     assert!(refused >= 2, "{refused} of {cases} cases refused");
+}
+
+/// The messages of the shared instance name FMI 3.0's functions, types and states on an FMI 3.0
+/// instance: a step past the stop time, a fixed parameter set after initialization, a wrong
+/// type, a state of the other interface's machine.
+#[test]
+fn fmi3_messages_name_fmi3_functions_types_and_states() {
+    let fmu = Fmu3::load();
+    let inst = fmu.instance("words");
+    inst.cheap();
+    inst.initialize(Some(1e-4));
+    assert_eq!(inst.do_step(0.0, 2e-4), ERROR);
+    assert!(inst.logged(&[
+        "fmi3DoStep: ",
+        "ends after stopTime = 0.0001 s of fmi3EnterInitializationMode"
+    ]));
+    assert_eq!(inst.set_float64("pinion.Ra", 1e-6), ERROR);
+    assert!(inst.logged(&["it can be set only before fmi3ExitInitializationMode"]));
+    assert_eq!(inst.get_int32s(&[vr("mesh.force")]).0, ERROR);
+    assert!(inst.logged(&["mesh.force of type Float64, not Int32"]));
+    speaks_fmi3(&inst, "words");
 }

@@ -266,7 +266,7 @@ fn rows() -> Vec<Row> {
         (Event, |i| unsafe { (i.fmu.f.set_input_derivatives)(i.c, &vr("drive.torque"), 1, &1, &1.0) }, Error, Same, "fmi2SetRealInputDerivatives", &["a Co-Simulation function, but this instance was instantiated for Model Exchange"]),
         (Initialization, |i| i.states(NX).0, Error, Same, "fmi2GetContinuousStates", &["a Model Exchange function, but this instance was instantiated for Co-Simulation"]),
         (Terminated, |i| i.indicators(NZ).0, Error, Same, "fmi2GetEventIndicators", &["a Model Exchange function"]),
-        (Instantiated, |i| unsafe { (i.fmu.f.get_nominals)(i.c, [0.0; NX].as_mut_ptr(), NX) }, Error, Same, "fmi2GetNominalsOfContinuousStates", &["instantiated for Co-Simulation"]),
+        (Initialization, |i| unsafe { (i.fmu.f.get_nominals)(i.c, [0.0; NX].as_mut_ptr(), NX) }, Error, Same, "fmi2GetNominalsOfContinuousStates", &["instantiated for Co-Simulation"]),
         (StepComplete, |i| i.derivatives(NX).0, Error, Same, "fmi2GetDerivatives", &["not allowed in state stepComplete"]),
         (Continuous, cs_state_into_exchange, Error, Same, "fmi2SetFMUstate", &["saved in state stepComplete of Co-Simulation, this instance is a Model Exchange instance"]),
         // Model Exchange arguments: lengths, NULL arrays and pointers, non-finite values.
@@ -284,7 +284,7 @@ fn rows() -> Vec<Row> {
         (Event, |i| i.set_time(-1.0), Error, Same, "fmi2SetTime", &["time = -1 must be finite and not before the start time 0 s"]),
         (Continuous, |i| i.set_real("state.pinion.x", 1e-6), Error, Same, "fmi2SetReal", &["state.pinion.x = 0.000001: is computed by the model (a local variable) and cannot be set"]),
         (Event, |i| i.set_real("pinion.Ra", 1e-6), Error, Same, "fmi2SetReal", &["pinion.Ra is a fixed parameter"]),
-        (Continuous, |i| { i.set_states(&[1e300; NX]); i.derivatives(NX).0 }, Error, Rollback, "fmi2GetDerivatives", &["the derivative of", "outside the model's range"]),
+        (Continuous, |i| { i.set_states(&[1e300; NX]); i.derivatives(NX).0 }, Discard, Rollback, "fmi2GetDerivatives", &["the derivative of", "outside the model's range (retry with a smaller step)"]),
         // Writes to outputs, and to fixed parameters after initialization.
         (Instantiated, |i| i.set_real("mesh.force", 1.0), Error, Same, "fmi2SetReal", &["mesh.force = 1: is an output and cannot be set"]),
         (StepComplete, |i| i.set_real("mesh.force", 1.0), Error, Same, "fmi2SetReal", &["mesh.force = 1: is an output"]),
@@ -595,21 +595,55 @@ fn null_instance_is_an_error_for_every_function() {
     }
 }
 
+/// Handles that are no live instance are refused without a read of their memory (the registry
+/// of live instances is consulted first): zeroed memory, a buffer carrying what used to be an
+/// instance's header (the FMI 2.0 magic and the model tag), a freed instance (also after the next
+/// instance may have got its memory: that instance is left alone), an instance freed twice.
 #[test]
-fn pointers_that_are_no_instance_are_refused_without_a_dereference_beyond_the_magic() {
+fn handles_that_are_no_live_instance_are_refused_without_a_read() {
+    use beveloid_gear::fmi::FmuModel;
     let fmu = Fmu::load();
-    let mut fake = [0u64; 64];
-    let c = fake.as_mut_ptr() as fmi2Component;
-    // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live local,
-    // NULL or a handle the instance does not own, and the FMI layer must refuse the last two (what
-    // the row tests).
-    unsafe {
-        assert_eq!((fmu.f.do_step)(c, 0.0, H, fmi2True), ERROR);
-        assert_eq!((fmu.f.get_real)(c, &0, 1, &mut 0.0), ERROR);
-        assert_eq!((fmu.f.terminate)(c), ERROR);
-        (fmu.f.free_instance)(c);
+    let tag = beveloid_gear::stepper::fmu::GearFmu::tag();
+    let mut zeroed = [0u64; 64];
+    let mut forged = [0u64; 64];
+    forged[0] = 0x464d_4932_494e_5354; // "FMI2INST"
+    forged[1] = tag;
+    let freed = fmu.instance("freed", false);
+    let stale = freed.c;
+    // SAFETY: a live instance, freed once here (Inst's Drop is skipped below).
+    unsafe { (fmu.f.free_instance)(stale) };
+    std::mem::forget(freed);
+    let next = fmu.instance("next", false);
+    cheap(&next);
+    next.initialize(None);
+    for (what, c) in [
+        ("zeroed memory", zeroed.as_mut_ptr() as fmi2Component),
+        ("a forged header", forged.as_mut_ptr() as fmi2Component),
+        ("a freed instance", stale),
+    ] {
+        // SAFETY: handles the FMU must refuse without reading through them; argument pointers
+        // are live locals.
+        unsafe {
+            assert_eq!((fmu.f.do_step)(c, 0.0, H, fmi2True), ERROR, "{what}");
+            assert_eq!((fmu.f.get_real)(c, &0, 1, &mut 0.0), ERROR, "{what}");
+            assert_eq!((fmu.f.reset)(c), ERROR, "{what}");
+            let mut state = null_mut();
+            assert_eq!((fmu.f.get_state)(c, &mut state), ERROR, "{what}");
+            assert!(state.is_null(), "{what}");
+            assert_eq!((fmu.f.terminate)(c), ERROR, "{what}");
+            (fmu.f.free_instance)(c);
+        }
     }
-    assert!(fake.iter().all(|&w| w == 0), "nothing written");
+    assert!(zeroed.iter().all(|&w| w == 0), "nothing written");
+    assert_eq!(
+        &forged[..2],
+        &[0x464d_4932_494e_5354, tag],
+        "nothing written"
+    );
+    assert!(forged[2..].iter().all(|&w| w == 0), "nothing written");
+    // The next instance was not driven by the stale handle: it is in stepComplete at 0.
+    assert!(next.log.messages().iter().all(|m| m.status == OK));
+    assert_eq!(next.do_step(0.0, H), OK, "{:?}", next.log.messages());
 }
 
 #[test]
@@ -769,4 +803,91 @@ fn outputs_are_available_in_initialization_mode_and_follow_inputs() {
     );
     assert_eq!(a.exit(), OK);
     assert_eq!(a.get_real("mesh.force"), f400);
+}
+
+/// The Model Exchange getters in every state of the Model Exchange state machine, from FMI
+/// 2.0.4's table of allowed calls (section 3.2.3), written from the standard, not from
+/// `src/fmi/mode.rs`: fmi2GetDerivatives, fmi2GetEventIndicators, fmi2GetContinuousStates and
+/// fmi2GetNominalsOfContinuousStates are allowed in initializationMode, eventMode,
+/// continuousTimeMode and terminated, and not in instantiated (fmi2GetNominalsOfContinuousStates
+/// moved from instantiated to initializationMode in 2.0.3). The derivatives an importer reads in
+/// initializationMode are those it reads in eventMode right after, bit for bit.
+#[test]
+fn model_exchange_getters_are_allowed_exactly_where_fmi_2_0_4_allows_them() {
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    enum S {
+        Instantiated,
+        Initialization,
+        Event,
+        Continuous,
+        Terminated,
+    }
+    use S::*;
+    const AFTER_INSTANTIATED: &[S] = &[Initialization, Event, Continuous, Terminated];
+    // SAFETY (the nominals row): a live instance and a live buffer of the length passed.
+    let rows: [(&str, Call, &[S]); 5] = [
+        (
+            "fmi2GetDerivatives",
+            |i| i.derivatives(NX).0,
+            AFTER_INSTANTIATED,
+        ),
+        (
+            "fmi2GetEventIndicators",
+            |i| i.indicators(NZ).0,
+            AFTER_INSTANTIATED,
+        ),
+        (
+            "fmi2GetContinuousStates",
+            |i| i.states(NX).0,
+            AFTER_INSTANTIATED,
+        ),
+        (
+            "fmi2GetNominalsOfContinuousStates",
+            |i| unsafe { (i.fmu.f.get_nominals)(i.c, [0.0; NX].as_mut_ptr(), NX) },
+            AFTER_INSTANTIATED,
+        ),
+        (
+            "fmi2GetReal",
+            |i| i.get_reals(&[vr("mesh.force")]).0,
+            AFTER_INSTANTIATED,
+        ),
+    ];
+    let fmu = Fmu::load();
+    for (function, call, allowed) in rows {
+        for state in [Instantiated, Initialization, Event, Continuous, Terminated] {
+            let inst = fmu.exchange_instance("me-table");
+            cheap(&inst);
+            if state != Instantiated {
+                assert_eq!((inst.setup(None), inst.enter()), (OK, OK));
+            }
+            if matches!(state, Event | Continuous | Terminated) {
+                assert_eq!(inst.exit(), OK);
+            }
+            match state {
+                Continuous => assert_eq!(inst.enter_continuous(), OK),
+                // SAFETY: a live instance.
+                Terminated => assert_eq!(unsafe { (inst.fmu.f.terminate)(inst.c) }, OK),
+                _ => {}
+            }
+            let status = call(&inst);
+            let what = format!("{function} in {state:?}: {:?}", inst.log.messages());
+            if allowed.contains(&state) {
+                assert_eq!(status, OK, "{what}");
+            } else {
+                assert_eq!(status, ERROR, "{what}");
+                assert!(
+                    inst.logged(&[function, "not allowed in state instantiated"]),
+                    "{what}"
+                );
+            }
+        }
+    }
+    let inst = fmu.exchange_instance("consistent-initial-derivatives");
+    cheap(&inst);
+    assert_eq!((inst.setup(None), inst.enter()), (OK, OK));
+    let (s, in_initialization) = inst.derivatives(NX);
+    assert_eq!(s, OK);
+    assert!(in_initialization.iter().all(|v| v.is_finite()));
+    assert_eq!(inst.exit(), OK);
+    assert!(same_bits(&inst.derivatives(NX).1, &in_initialization));
 }

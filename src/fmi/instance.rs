@@ -1,9 +1,10 @@
 //! One FMU instance: the Co-Simulation and Model Exchange state machines over an [`FmuModel`],
-//! in safe Rust. The C functions of [`super::abi`] and [`super::abi_me`] check their pointers
-//! and call these methods.
+//! in safe Rust. The C functions of [`super::abi`] and [`super::abi_me`] look their handles up
+//! in [`super::registry`], check their pointer arguments and call these methods.
 
 use super::logger::{Category, Logger, Number};
 use super::mode::{Interface, Mode};
+use super::registry;
 pub use super::session::{Experiment, Session};
 use super::state::FmuState;
 use super::status::{Failure, FmiResult, Status};
@@ -12,37 +13,18 @@ use super::FmuModel;
 use crate::fmi::variables::{self, Access, Causality, VarType, Variable};
 use std::sync::atomic::{AtomicU64, Ordering};
 
-const MAGIC: u64 = 0x464d_4932_494e_5354; // "FMI2INST"
-
-/// The first bytes of every instance of every FMU built with this layer: the common magic and
-/// the model's tag ([`model_tag`]). A pointer is taken for a live instance of model `M` only if
-/// both match, so an instance of a sibling FMU (same layer, other model, loaded in the same
-/// process) is refused without reading past these 16 bytes.
-#[repr(C)]
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Header {
-    magic: u64,
-    tag: u64,
-}
-
 /// The tag of model `M`'s instances and FMU states: FNV-1a-64 of its GUID (never 0), so each
-/// FMU, and each interface version of it, has its own.
+/// FMU has its own; it is part of every handle the registry ([`super::registry`]) issues.
 pub fn model_tag<M: FmuModel>() -> u64 {
     M::tag()
 }
 
-/// Whether `ptr` points at a live instance of model `M`: non-NULL, aligned, and its [`Header`]
-/// carries the magic and `M`'s tag. Only the header is read.
-///
-/// # Safety
-/// `ptr` must be NULL or point at 16 readable bytes (as the FMI standard requires of an
-/// `fmi2Component` the importer passes: one returned by some `fmi2Instantiate`).
-pub unsafe fn is_live<M: FmuModel>(ptr: *const std::ffi::c_void) -> bool {
-    if ptr.is_null() || (ptr as usize) % std::mem::align_of::<Header>() != 0 {
-        return false;
+/// The registry's kind of an FMI 2.0 instance of model `M`.
+pub fn kind<M: FmuModel>() -> registry::Kind {
+    registry::Kind {
+        standard: 2,
+        tag: model_tag::<M>(),
     }
-    let header = std::ptr::read(ptr as *const Header);
-    header.magic == MAGIC && header.tag == model_tag::<M>()
 }
 
 /// Source of FMU-state handles in this library: every handle handed out is new, never reused
@@ -99,10 +81,42 @@ pub fn type_name(ty: VarType) -> &'static str {
     }
 }
 
-/// An FMU instance. `#[repr(C)]` keeps the [`Header`] first, where the C functions look for it.
-#[repr(C)]
+/// The words of one standard in the shared instance's messages: FMI 2.0's by default
+/// ([`FMI2_WORDS`]), FMI 3.0's for an instance the FMI 3.0 layer made
+/// ([`Instance::set_words`]), so that each importer reads its own standard's functions, types
+/// and states.
+#[derive(Debug)]
+pub struct Words {
+    /// The standard's name of a variable type.
+    pub type_name: fn(VarType) -> &'static str,
+    /// The standard's name of a state.
+    pub mode_name: fn(Mode) -> &'static str,
+    /// The function that sets start, stop time and tolerance.
+    pub setup_experiment: &'static str,
+    /// The function that leaves initialization mode.
+    pub exit_initialization: &'static str,
+    /// The step function.
+    pub do_step: &'static str,
+    /// The function that restores an FMU state.
+    pub set_state: &'static str,
+    /// What tells the importer that retrying a discarded step cannot help.
+    pub terminated: &'static str,
+}
+
+/// FMI 2.0's words.
+pub const FMI2_WORDS: Words = Words {
+    type_name,
+    mode_name: Mode::name,
+    setup_experiment: "fmi2SetupExperiment",
+    exit_initialization: "fmi2ExitInitializationMode",
+    do_step: "fmi2DoStep",
+    set_state: "fmi2SetFMUstate",
+    terminated: "fmi2Terminated",
+};
+
+/// An FMU instance. The importer holds a handle of the registry ([`super::registry`]), never its
+/// address.
 pub struct Instance<M: FmuModel> {
-    header: Header,
     /// The instance name given to `fmi2Instantiate`.
     pub name: String,
     /// The logger.
@@ -117,6 +131,8 @@ pub struct Instance<M: FmuModel> {
     outputs: Option<M::Outputs>,
     /// FMU states handed out: handle and state.
     states: Vec<(usize, Box<FmuState<M>>)>,
+    /// The standard's words in messages.
+    words: &'static Words,
 }
 
 type Var<M> = Variable<<M as FmuModel>::Params, <M as FmuModel>::Outputs>;
@@ -125,10 +141,6 @@ impl<M: FmuModel> Instance<M> {
     /// A freshly instantiated instance of `interface` with the default parameters.
     pub fn new(name: &str, logger: Logger, interface: Interface) -> Self {
         Self {
-            header: Header {
-                magic: MAGIC,
-                tag: model_tag::<M>(),
-            },
             name: name.to_string(),
             logger,
             interface,
@@ -138,12 +150,13 @@ impl<M: FmuModel> Instance<M> {
             previous: None,
             outputs: None,
             states: Vec::new(),
+            words: &FMI2_WORDS,
         }
     }
 
-    /// Marks the instance dead (before it is freed): [`is_live`] is false for it from now on.
-    pub fn invalidate(&mut self) {
-        self.header = Header { magic: 0, tag: 0 };
+    /// Makes the instance speak another standard's words in its messages.
+    pub fn set_words(&mut self, words: &'static Words) {
+        self.words = words;
     }
 
     /// Current state.
@@ -268,7 +281,7 @@ impl<M: FmuModel> Instance<M> {
             format!(
                 "initialized at t = {} s, now in {}",
                 Number(self.session.time),
-                self.session.mode.name()
+                (self.words.mode_name)(self.session.mode)
             )
         });
         Ok(Status::Ok)
@@ -339,7 +352,7 @@ impl<M: FmuModel> Instance<M> {
         }
     }
 
-    fn variable(vr: u32, ty: VarType) -> FmiResult<&'static Var<M>> {
+    fn variable(&self, vr: u32, ty: VarType) -> FmiResult<&'static Var<M>> {
         let vars = M::variables();
         let var = vars.get(vr as usize).ok_or_else(|| {
             Failure::error(format!(
@@ -351,8 +364,8 @@ impl<M: FmuModel> Instance<M> {
             return Err(Failure::error(format!(
                 "value reference {vr} is {} of type {}, not {}",
                 var.name,
-                type_name(var.ty),
-                type_name(ty)
+                (self.words.type_name)(var.ty),
+                (self.words.type_name)(ty)
             )));
         }
         Ok(var)
@@ -368,7 +381,7 @@ impl<M: FmuModel> Instance<M> {
                 "value reference {vr} is {} of type {}, not String (this FMU has no String \
                  variables)",
                 var.name,
-                type_name(var.ty)
+                (self.words.type_name)(var.ty)
             ),
             None => format!("unknown value reference {vr} (this FMU has no String variables)"),
         }))
@@ -383,7 +396,7 @@ impl<M: FmuModel> Instance<M> {
     ) -> FmiResult<()> {
         let mut vars = Vec::with_capacity(vrs.len());
         for &vr in vrs {
-            vars.push(Self::variable(vr, ty)?);
+            vars.push(self.variable(vr, ty)?);
         }
         let computed =
             |v: &&Var<M>| !matches!(v.access, Access::Param { .. } | Access::Calculated { .. });
@@ -396,7 +409,7 @@ impl<M: FmuModel> Instance<M> {
                     return Err(Failure::error(format!(
                         "computed variables are not available in state {} before \
                          initialization",
-                        mode.name()
+                        (self.words.mode_name)(mode)
                     )))
                 }
             }
@@ -448,7 +461,7 @@ impl<M: FmuModel> Instance<M> {
         );
         let mut writes = Vec::with_capacity(vrs.len());
         for (&vr, &value) in vrs.iter().zip(values) {
-            let var = Self::variable(vr, ty)?;
+            let var = self.variable(vr, ty)?;
             let check = |v: f64| var.check(v).map_err(|e| Failure::error(e.to_string()));
             let Access::Param { set, .. } = var.access else {
                 check(value)?;
@@ -456,9 +469,8 @@ impl<M: FmuModel> Instance<M> {
             };
             if !before_init && var.causality == Causality::Parameter {
                 return Err(Failure::error(format!(
-                    "{} = {value}: {} is a fixed parameter, it can be set only before \
-                     fmi2ExitInitializationMode",
-                    var.name, var.name
+                    "{} = {value}: {} is a fixed parameter, it can be set only before {}",
+                    var.name, var.name, self.words.exit_initialization
                 )));
             }
             check(value)?;
@@ -519,16 +531,19 @@ impl<M: FmuModel> Instance<M> {
             return Err(self.refuse_step(format!(
                 "the step from {} s by communicationStepSize = {h:e} s cannot change the time: \
                  it is below the resolution of t (the spacing of doubles there is {:e} s); \
-                 fmi2Terminated is now true: a shorter step cannot advance either (terminate, \
-                 or roll back with fmi2SetFMUstate and take a longer step)",
+                 {} is now true: a shorter step cannot advance either (terminate, or roll back \
+                 with {} and take a longer step)",
                 Number(t),
-                ulp(self.session.time)
+                ulp(self.session.time),
+                self.words.terminated,
+                self.words.set_state
             )));
         }
         if let Some(stop) = self.session.experiment.stop {
             if t_end - stop > time_tolerance(h, t_end, stop) {
                 return Err(Failure::error(format!(
-                    "the step to t = {t_end} s ends after stopTime = {stop} s of fmi2SetupExperiment"
+                    "the step to t = {t_end} s ends after stopTime = {stop} s of {}",
+                    self.words.setup_experiment
                 )));
             }
             t_end = t_end.min(stop).max(self.session.time);
@@ -549,18 +564,23 @@ impl<M: FmuModel> Instance<M> {
                 self.session.last_successful_time = self.session.time;
                 self.session.wants_termination = !e.retryable;
                 self.session.mode = Mode::StepFailed;
+                let w = self.words;
                 let next = match self.session.wants_termination {
-                    true => {
-                        "fmi2Terminated is now true: retrying cannot get past this point \
-                             (terminate, or roll back with fmi2SetFMUstate)"
-                    }
-                    false => {
-                        "fmi2Terminated stays false: roll back with fmi2SetFMUstate and \
-                              retry with a shorter communication step"
-                    }
+                    true => format!(
+                        "{} is now true: retrying cannot get past this point (terminate, or \
+                         roll back with {})",
+                        w.terminated, w.set_state
+                    ),
+                    false => format!(
+                        "{} stays false: roll back with {} and retry with a shorter \
+                         communication step",
+                        w.terminated, w.set_state
+                    ),
                 };
+                // The model names the FMI 2.0 step function in its own messages.
+                let reason = e.message.replace("fmi2DoStep", w.do_step);
                 Err(Failure::discard(format!(
-                    "the step from {} s to {} s failed at t = {} s: {e}; {next}",
+                    "the step from {} s to {} s failed at t = {} s: {reason}; {next}",
                     Number(t),
                     Number(t_end),
                     Number(self.session.time)
@@ -600,10 +620,18 @@ impl<M: FmuModel> Instance<M> {
     /// Restores a saved state (all or nothing); a state of the other interface's state machine
     /// (saved by an instance instantiated for the other interface) is refused.
     pub fn restore_state(&mut self, state: &FmuState<M>) -> FmiResult<()> {
+        let mode_name = self.words.mode_name;
+        if state.session.mode == Mode::Error {
+            return Err(Failure::error(format!(
+                "the FMU state was saved in state {} (after an internal error): restored, the \
+                 instance could not go on; restore a state saved before the error, or reset",
+                mode_name(Mode::Error)
+            )));
+        }
         if !self.interface.has_mode(state.session.mode) {
             return Err(Failure::error(format!(
                 "the FMU state was saved in state {} of {}, this instance is a {} instance",
-                state.session.mode.name(),
+                mode_name(state.session.mode),
                 match self.interface {
                     Interface::CoSimulation => Interface::ModelExchange.name(),
                     Interface::ModelExchange => Interface::CoSimulation.name(),
@@ -624,7 +652,7 @@ impl<M: FmuModel> Instance<M> {
         self.logger.event(|| {
             format!(
                 "FMU state restored: {} at t = {} s",
-                self.session.mode.name(),
+                mode_name(self.session.mode),
                 Number(self.session.time)
             )
         });
@@ -736,7 +764,9 @@ impl<M: FmuModel> Instance<M> {
         Ok(EventInfo::default())
     }
 
-    /// `fmi2SetTime`: a finite time, not before the start time.
+    /// `fmi2SetTime`: a finite time, not before the start time. A time after the stop time is
+    /// accepted: variable-step solvers (CVode through fmpy) evaluate the right-hand side beyond
+    /// the end of the interval and interpolate back.
     pub fn set_time(&mut self, t: f64) -> FmiResult {
         if !t.is_finite() || t < self.session.experiment.start {
             return Err(Failure::error(format!(
@@ -782,9 +812,11 @@ impl<M: FmuModel> Instance<M> {
         Self::check_length("derivatives[]", dx.len(), n)?;
         self.exchange_model()?.derivatives(dx);
         if let Some(i) = dx.iter().position(|v| !v.is_finite()) {
-            return Err(Failure::error(format!(
+            // The states are finite (checked when set): they overflow the model. Discard, as
+            // the standards suggest: the importer may retry from a smaller step.
+            return Err(Failure::discard(format!(
                 "the derivative of {} is {} at t = {} s: the states are outside the model's \
-                 range",
+                 range (retry with a smaller step)",
                 state_name::<M>(i),
                 dx[i],
                 Number(self.session.time)
@@ -802,7 +834,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// `fmi2GetNominalsOfContinuousStates`: the table's nominal values (also the `nominal`
-    /// attributes of the model description), available before initialization.
+    /// attributes of the model description), in initialization mode and after it.
     pub fn nominals(&mut self, nominals: &mut [f64]) -> FmiResult {
         self.require(Interface::ModelExchange)?;
         let table = variables::state_nominals(M::variables());

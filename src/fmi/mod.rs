@@ -7,7 +7,8 @@
 //! - [`abi`], [`abi_me`]: the generic bodies of the C functions (common and Co-Simulation;
 //!   Model Exchange) and [`export_fmi2!`](crate::export_fmi2), which exports them for one model;
 //! - [`args`]: the checked pointer arguments and the guarded call body that the FMI 2.0 and
-//!   FMI 3.0 layers share;
+//!   FMI 3.0 layers share; [`fpenv`]: the floating-point environment every call runs under;
+//! - [`registry`]: the live instances, looked up before any memory behind a handle is read;
 //! - [`instance`], [`mode`], [`session`], [`state`]: the instance state machine, the standard's
 //!   table of allowed calls, what an instance and a saved state share, and FMU states with their
 //!   byte form;
@@ -24,12 +25,14 @@ mod abi_state;
 pub mod args;
 pub mod docs;
 mod export_macro;
+pub mod fpenv;
 pub mod instance;
 pub mod logger;
 pub mod mode;
 pub mod model_description;
 pub mod pack;
 pub mod plain_state;
+pub mod registry;
 pub mod session;
 pub mod signatures;
 pub mod state;
@@ -134,14 +137,15 @@ pub trait FmuModel: Sized + 'static {
     fn info() -> &'static ModelInfo;
     /// The variable table, in value-reference order.
     fn variables() -> &'static [Variable<Self::Params, Self::Outputs>];
-    /// The model description's GUID: cache [`model_description::guid_of`] in a
-    /// [`model_description::GuidCell`] (a `OnceLock<String>` would be lost at `dlclose`);
-    /// [`fmu_guid!`](crate::fmu_guid) writes this method.
+    /// The model description's GUID: a constant read at compile time from the committed
+    /// `modelDescription.xml` ([`model_description::guid_in`]; it equals
+    /// [`model_description::guid_of`] while that file is current, which `tests/model_description.rs`
+    /// checks); [`fmu_guid!`](crate::fmu_guid) writes this method.
     fn guid() -> &'static str;
     /// The tag of this model's instances and FMU states, checked on every FMI call:
-    /// FNV-1a-64 of [`FmuModel::guid`], never 0. [`fmu_guid!`](crate::fmu_guid) caches it
-    /// beside the GUID (hashing the GUID on every call cost ~40 ns per `fmi2DoStep`); this
-    /// default computes it.
+    /// FNV-1a-64 of [`FmuModel::guid`], never 0. [`fmu_guid!`](crate::fmu_guid) makes it a
+    /// constant beside the GUID (hashing the GUID on every call cost ~40 ns per `fmi2DoStep`);
+    /// this default computes it.
     fn tag() -> u64 {
         model_description::tag_of::<Self>()
     }

@@ -1,14 +1,17 @@
 //! The bodies of the FMI 3.0 C functions, generic over the model; [`export_fmi3!`](crate::export_fmi3)
 //! exports them under the standard's names for one model.
 //!
-//! The layer is thin: every function checks the instance pointer (NULL, or not a live FMI 3.0
-//! instance of this model: `fmi3Error`, nothing read beyond the 16-byte header), the state
+//! The layer is thin: every function looks the instance handle up in the registry of live
+//! instances (NULL, freed, forged, wild, an FMI 2.0 instance, a sibling FMU's: `fmi3Error`,
+//! nothing read through the handle), the state
 //! against the FMI 3.0 table ([`super::mode`]), NULL arrays with a non-zero length and the
 //! lengths (`nValues` must equal `nValueReferences`: every variable is a scalar), then maps the
 //! FMI 3.0 types (Float64, Int32, Boolean) onto the shared [`Instance`], which does the state
 //! machine, get/set, validation and FMU states exactly as for FMI 2.0. Refusals are logged as
 //! "fmi3Xxx: reason". The body runs inside `catch_unwind`: a panic never crosses the C
-//! boundary, it puts the instance in state `error` and returns `fmi3Error`. Model Exchange
+//! boundary, it puts the instance in state `error` and returns `fmi3Error`. Every call runs
+//! under the model's floating-point environment and gives the caller's back
+//! ([`FpGuard`](crate::fmi::fpenv::FpGuard)). Model Exchange
 //! functions act on the shared instance's Model Exchange methods (as `fmi2` Model Exchange does)
 //! and are refused on a Co-Simulation instance, and the Co-Simulation ones on a Model Exchange
 //! instance. Functions of features this FMU does not have (other variable types, Clocks, Event
@@ -22,14 +25,16 @@
 
 #![allow(clippy::missing_safety_doc, clippy::too_many_arguments)]
 
-use super::instance::{is_live, time_vr, Instance3};
+use super::instance::{kind, time_vr, Instance3};
 use super::mode;
 use super::types::*;
 use crate::fmi::abi as abi2;
 use crate::fmi::args::{guarded, out, slice, slice_mut, string};
-use crate::fmi::instance::Instance;
+use crate::fmi::fpenv::FpGuard;
+use crate::fmi::instance::{Instance, Words};
 use crate::fmi::logger::{Category, Logger};
 use crate::fmi::mode::Interface as Kind;
+use crate::fmi::registry;
 use crate::fmi::status::{Failure, FmiResult, Status};
 use crate::fmi::variables::{self, Causality, VarType};
 use crate::fmi::FmuModel;
@@ -46,10 +51,11 @@ pub unsafe fn call<M: FmuModel>(
     allowed: u16,
     body: impl FnOnce(&mut Instance<M>) -> FmiResult,
 ) -> fmi3Status {
-    if !is_live::<M>(c) {
+    let _fp = FpGuard::enter();
+    let Some(address) = registry::lookup(c, kind::<M>()) else {
         return ERROR;
-    }
-    let inst = &mut (*(c as *mut Instance3<M>)).inner as *mut Instance<M>;
+    };
+    let inst = &mut (*(address as *mut Instance3<M>)).inner as *mut Instance<M>;
     let check = |inst: &Instance<M>| check_mode(inst, allowed);
     guarded(inst, function, mode::name, check, body)
 }
@@ -97,6 +103,17 @@ pub fn type_name(ty: VarType) -> &'static str {
     }
 }
 
+/// FMI 3.0's words in the shared instance's messages.
+pub const FMI3_WORDS: Words = Words {
+    type_name,
+    mode_name: mode::name,
+    setup_experiment: "fmi3EnterInitializationMode",
+    exit_initialization: "fmi3ExitInitializationMode",
+    do_step: "fmi3DoStep",
+    set_state: "fmi3SetFMUState",
+    terminated: "terminateSimulation",
+};
+
 /// `fmi3GetVersion`.
 pub fn get_version() -> *const c_char {
     c"3.0".as_ptr()
@@ -137,6 +154,7 @@ pub unsafe fn instantiate<M: FmuModel>(
     log: fmi3LogMessageCallback,
     cs: Option<CoSimulationOptions>,
 ) -> fmi3Instance {
+    let _fp = FpGuard::enter();
     let result = catch_unwind(AssertUnwindSafe(|| {
         let name = string(instance_name, "instanceName").unwrap_or("");
         let logger = Logger::new_fmi3(log, env, name, logging_on != 0);
@@ -203,21 +221,24 @@ pub unsafe fn instantiate<M: FmuModel>(
                 kind.name()
             )
         });
-        let inst = Instance3::new(Instance::<M>::new(name, logger, kind));
-        Some(Box::into_raw(Box::new(inst)) as fmi3Instance)
+        let mut inner = Instance::<M>::new(name, logger, kind);
+        inner.set_words(&FMI3_WORDS);
+        let inst = Instance3::new(inner);
+        let address = Box::into_raw(Box::new(inst)) as *mut std::ffi::c_void;
+        Some(registry::register(self::kind::<M>(), address))
     }));
     result.ok().flatten().unwrap_or(std::ptr::null_mut())
 }
 
 /// `fmi3FreeInstance`: frees the instance and every FMU state it handed out.
 pub unsafe fn free_instance<M: FmuModel>(c: fmi3Instance) {
-    if !is_live::<M>(c) {
+    let _fp = FpGuard::enter();
+    let Some(address) = registry::remove(c, kind::<M>()) else {
         return;
-    }
-    let ptr = c as *mut Instance3<M>;
+    };
+    let ptr = address as *mut Instance3<M>;
     let _ = catch_unwind(AssertUnwindSafe(|| {
         (*ptr).inner.logger.trace(|| "fmi3FreeInstance".into());
-        (*ptr).invalidate();
         drop(Box::from_raw(ptr));
     }));
 }
