@@ -21,10 +21,11 @@ use std::time::Instant;
 mod cpu_time;
 use cpu_time::cpu_seconds;
 
-fn bench(label: &str, params: Params, periods: f64) {
+/// Simulated s per CPU s of one case (None when BENCH_CASE leaves it out).
+fn bench(label: &str, params: Params, periods: f64) -> Option<f64> {
     if let Ok(case) = std::env::var("BENCH_CASE") {
         if !label.contains(case.as_str()) {
-            return;
+            return None;
         }
     }
     let mesh_period = std::f64::consts::TAU / (params.operating.speed * params.pinion.teeth as f64);
@@ -47,6 +48,26 @@ fn bench(label: &str, params: Params, periods: f64) {
         sim.evaluations() as f64 / t_end,
         cpu * 1e9 / sim.evaluations() as f64
     );
+    Some(t_end / cpu)
+}
+
+/// The machine the absolute figures are of: processor, cores and load.
+fn machine() -> String {
+    let cpu = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("model name"))
+                .and_then(|l| l.split(':').nth(1))
+                .map(|m| m.trim().to_string())
+        })
+        .unwrap_or_else(|| std::env::consts::ARCH.to_string());
+    let cores = std::thread::available_parallelism().map_or(0, |n| n.get());
+    let load = std::fs::read_to_string("/proc/loadavg")
+        .ok()
+        .and_then(|s| s.split_whitespace().next().map(str::to_string))
+        .unwrap_or_else(|| "?".into());
+    format!("{cpu}, {cores} cores, load average {load}")
 }
 
 /// The DTE at 16 communication points per mesh period over `periods` mesh periods, and the
@@ -160,6 +181,7 @@ fn main() {
         .and_then(|v| v.parse().ok())
         .unwrap_or(2000.0);
     println!("{periods} mesh periods at the default operating point (2500 rpm), outputs every 1/16 mesh period");
+    println!("machine: {}", machine());
     let overrides: Vec<String> = OVERRIDES
         .iter()
         .filter_map(|k| std::env::var(k).ok().map(|v| format!("{k}={v}")))
@@ -171,17 +193,28 @@ fn main() {
     harmonic.mesh.stiffness_model = StiffnessModel::Harmonic;
     harmonic.model.roughness = false;
     harmonic.model.friction = false;
-    bench("harmonic stiffness (core)", harmonic.clone(), periods);
+    let cheap = bench("harmonic stiffness (core)", harmonic.clone(), periods);
     let mut rk4 = harmonic.clone();
     rk4.solver.method = SolverMethod::Rk4;
     bench("harmonic stiffness, RK4", rk4, periods);
     let mut pe = Params::default();
     pe.model.roughness = false;
     pe.model.friction = false;
-    bench("potential-energy stiffness", pe.clone(), periods);
+    let smooth = bench("potential-energy stiffness", pe.clone(), periods);
     pe.model.friction = true;
-    bench("PE stiffness + friction", pe, periods);
-    bench("full model (PE+rough+fric)", full_model(), periods);
+    let friction = bench("PE stiffness + friction", pe, periods);
+    let full = bench("full model (PE+rough+fric)", full_model(), periods);
+    // Ratios of simulated s per CPU s within this run: they carry over between machines, the
+    // absolute rates above do not.
+    let ratio = |label: &str, a: Option<f64>, b: Option<f64>| {
+        if let (Some(a), Some(b)) = (a, b) {
+            println!("ratio {label:<46} {:>6.3}", a / b);
+        }
+    };
+    ratio("PE smooth / harmonic smooth", smooth, cheap);
+    ratio("PE + friction / PE smooth", friction, smooth);
+    ratio("full model / PE smooth", full, smooth);
+    ratio("full model / harmonic smooth", full, cheap);
     let accuracy_periods: f64 = std::env::var("BENCH_ACCURACY_PERIODS")
         .ok()
         .and_then(|v| v.parse().ok())
