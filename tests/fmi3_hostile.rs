@@ -658,6 +658,12 @@ fn every_function_refuses_a_null_or_foreign_instance_without_touching_it() {
                 "an FMI 2.0 instance",
             );
             (fmu3.f.fmi3FreeInstance)(i2.c);
+            // Its logger is reachable: the refusals are logged there, in the fmi3 functions'
+            // names.
+            assert!(i2.logged(&[
+                "fmi3DoStep: this is an FMI 2.0 instance of this FMU (made by fmi2Instantiate)"
+            ]));
+            assert!(i2.logged(&["fmi3FreeInstance: this is an FMI 2.0 instance"]));
             assert_eq!(
                 i2.setup(None),
                 common::OK,
@@ -672,6 +678,8 @@ fn every_function_refuses_a_null_or_foreign_instance_without_touching_it() {
             assert_eq!((fmu2.f.do_step)(i3.c, 0.0, H, 0), common::ERROR);
             assert_eq!((fmu2.f.get_real)(i3.c, &0, 1, &mut 0.0), common::ERROR);
             (fmu2.f.free_instance)(i3.c);
+            assert!(i3.logged(&["fmi2DoStep: this is an FMI 3.0 instance of this FMU"]));
+            assert!(i3.logged(&["fmi2FreeInstance: this is an FMI 3.0 instance"]));
             i3.initialize(None);
             assert_eq!(i3.do_step(0.0, H), OK, "the FMI 3.0 instance is untouched");
         }

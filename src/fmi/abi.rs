@@ -19,7 +19,7 @@
 
 use super::args::guarded;
 use super::fpenv::FpGuard;
-use super::instance::{kind, Instance};
+use super::instance::{kind, report_other_standard, Instance};
 use super::logger::{Category, Logger};
 use super::mode::{self, Interface, Mode};
 use super::registry;
@@ -45,6 +45,7 @@ pub(super) unsafe fn call<M: FmuModel>(
 ) -> fmi2Status {
     let _fp = FpGuard::enter();
     let Some(inst) = registry::lookup(c, kind::<M>()) else {
+        report_other_standard::<M>(c, 2, function);
         return ERROR;
     };
     let check = |inst: &Instance<M>| inst.check_mode(allowed);
@@ -133,6 +134,7 @@ pub unsafe fn instantiate<M: FmuModel>(
 pub unsafe fn free_instance<M: FmuModel>(c: fmi2Component) {
     let _fp = FpGuard::enter();
     let Some(address) = registry::remove(c, kind::<M>()) else {
+        report_other_standard::<M>(c, 2, "fmi2FreeInstance");
         return;
     };
     let ptr = address as *mut Instance<M>;

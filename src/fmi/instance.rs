@@ -27,6 +27,40 @@ pub fn kind<M: FmuModel>() -> registry::Kind {
     }
 }
 
+/// When `handle`, refused by a function of FMI `standard`, is a live instance of model `M` of the
+/// other standard (an `fmi2Component` given to an fmi3 function or the reverse), logs the
+/// refusal through that instance's logger: the one case of a refused handle with a reachable
+/// logger. The registry stores the address of the shared [`Instance`] for both standards (the
+/// FMI 3.0 instance is a transparent wrapper).
+///
+/// # Safety
+/// Called from an exported function, with no other call on that instance running (as FMI
+/// requires of the importer).
+pub unsafe fn report_other_standard<M: FmuModel>(
+    handle: *const std::ffi::c_void,
+    standard: u8,
+    function: &str,
+) {
+    let other = registry::Kind {
+        standard: if standard == 2 { 3 } else { 2 },
+        tag: model_tag::<M>(),
+    };
+    let Some(address) = registry::lookup(handle, other) else {
+        return;
+    };
+    let inst = &*(address as *const Instance<M>);
+    let instantiate = match other.standard {
+        2 => "fmi2Instantiate",
+        _ => "an fmi3Instantiate function",
+    };
+    let message = format!(
+        "this is an FMI {}.0 instance of this FMU (made by {instantiate}), not an instance of \
+         the FMI {standard}.0 function called",
+        other.standard
+    );
+    inst.report(function, &Failure::error(message));
+}
+
 /// Source of FMU-state handles in this library: every handle handed out is new, never reused
 /// (a plain atomic, no heap: nothing is left behind at `dlclose`).
 static NEXT_STATE: AtomicU64 = AtomicU64::new(1);

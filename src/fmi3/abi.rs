@@ -31,7 +31,7 @@ use super::types::*;
 use crate::fmi::abi as abi2;
 use crate::fmi::args::{guarded, out, slice, slice_mut, string};
 use crate::fmi::fpenv::FpGuard;
-use crate::fmi::instance::{Instance, Words};
+use crate::fmi::instance::{report_other_standard, Instance, Words};
 use crate::fmi::logger::{Category, Logger};
 use crate::fmi::mode::Interface as Kind;
 use crate::fmi::registry;
@@ -53,6 +53,7 @@ pub unsafe fn call<M: FmuModel>(
 ) -> fmi3Status {
     let _fp = FpGuard::enter();
     let Some(address) = registry::lookup(c, kind::<M>()) else {
+        report_other_standard::<M>(c, 3, function);
         return ERROR;
     };
     let inst = &mut (*(address as *mut Instance3<M>)).inner as *mut Instance<M>;
@@ -234,6 +235,7 @@ pub unsafe fn instantiate<M: FmuModel>(
 pub unsafe fn free_instance<M: FmuModel>(c: fmi3Instance) {
     let _fp = FpGuard::enter();
     let Some(address) = registry::remove(c, kind::<M>()) else {
+        report_other_standard::<M>(c, 3, "fmi3FreeInstance");
         return;
     };
     let ptr = address as *mut Instance3<M>;

@@ -9,7 +9,10 @@ use crate::fmi::registry::Kind;
 use crate::fmi::FmuModel;
 
 /// An FMI 3.0 instance of model `M`: the shared instance, registered with its own kind
-/// ([`kind`]), so that neither layer takes the other's handles.
+/// ([`kind`]), so that neither layer takes the other's handles. Transparent: its address is the
+/// shared instance's, which the FMI 2.0 layer logs through when it is handed one
+/// ([`crate::fmi::instance::report_other_standard`]).
+#[repr(transparent)]
 pub struct Instance3<M: FmuModel> {
     /// The shared instance the FMI 3.0 functions act on.
     pub inner: Instance<M>,
