@@ -96,6 +96,28 @@ pub struct Packing<'a> {
     pub binaries: Vec<(&'a str, &'a str, &'a [u8])>,
 }
 
+impl<'a> Packing<'a> {
+    /// The packing of `libraries` (archive path, bytes), the i-th built for `systems[i]`.
+    pub fn of(
+        standard: &'a str,
+        model_description: &'a str,
+        type_name: fn(VarType) -> &'static str,
+        libraries: &'a [(String, Vec<u8>)],
+        systems: impl IntoIterator<Item = &'a str>,
+    ) -> Self {
+        Self {
+            standard,
+            model_description,
+            type_name,
+            binaries: libraries
+                .iter()
+                .zip(systems)
+                .map(|((name, data), system)| (name.as_str(), system, data.as_slice()))
+                .collect(),
+        }
+    }
+}
+
 /// The interfaces a model description declares, in the standard's words.
 pub fn interfaces(model_description: &str) -> Vec<&'static str> {
     [

@@ -111,23 +111,25 @@ pub fn pack_platforms<M: FmuModel>(
     }
     let xml = model_description::packed_model_description::<M>();
     let systems = binaries.iter().map(|(p, _)| p.system);
-    let packing = docs::Packing {
-        standard: "FMI 2.0",
-        model_description: &xml,
-        type_name: super::instance::type_name,
-        binaries: libraries
-            .iter()
-            .zip(systems)
-            .map(|((name, data), system)| (name.as_str(), system, data.as_slice()))
-            .collect(),
-    };
-    write_archive(
-        out_dir,
-        id,
+    let packing = docs::Packing::of(
+        "FMI 2.0",
         &xml,
-        &docs::index_html::<M>(&packing),
+        super::instance::type_name,
         &libraries,
-    )
+        systems,
+    );
+    write_documented::<M>(out_dir, &packing, &libraries)
+}
+
+/// [`write_archive`] with the model description and the `documentation/index.html` of
+/// `packing` ([`docs::index_html`]). Shared by the FMI 2.0 and FMI 3.0 packers.
+pub fn write_documented<M: FmuModel>(
+    out_dir: &Path,
+    packing: &docs::Packing,
+    libraries: &[(String, Vec<u8>)],
+) -> io::Result<PathBuf> {
+    let (id, html) = (M::info().model_identifier, docs::index_html::<M>(packing));
+    write_archive(out_dir, id, packing.model_description, &html, libraries)
 }
 
 /// Writes `<out_dir>/<id>.fmu` (through a temporary file, renamed when complete): the model
