@@ -5,7 +5,7 @@
 //! ([`crate::fmi::pack::write_archive`]).
 
 use super::model_description;
-use crate::fmi::{docs, pack::write_archive, FmuModel};
+use crate::fmi::{docs, pack::write_documented, FmuModel};
 use std::io;
 use std::path::{Path, PathBuf};
 
@@ -109,21 +109,12 @@ pub fn pack_platforms<M: FmuModel>(
     }
     let xml = model_description::packed_model_description::<M>();
     let systems = binaries.iter().map(|(p, _)| p.system);
-    let packing = docs::Packing {
-        standard: "FMI 3.0",
-        model_description: &xml,
-        type_name: model_description::element_name,
-        binaries: libraries
-            .iter()
-            .zip(systems)
-            .map(|((name, data), system)| (name.as_str(), system, data.as_slice()))
-            .collect(),
-    };
-    write_archive(
-        out_dir,
-        id,
+    let packing = docs::Packing::of(
+        "FMI 3.0",
         &xml,
-        &docs::index_html::<M>(&packing),
+        model_description::element_name,
         &libraries,
-    )
+        systems,
+    );
+    write_documented::<M>(out_dir, &packing, &libraries)
 }
