@@ -120,6 +120,8 @@ fn the_packed_documentation_lists_the_standard_interfaces_and_binaries() {
     let so = b"\x7fELF..GLIBC_2.2.5\0GLIBC_2.17\0GLIBC_2.3\0libc.so.6\0GLIBC_PRIVATE\0".to_vec();
     assert_eq!(glibc_requirement(&so).as_deref(), Some("2.17"));
     assert_eq!(glibc_requirement(b"MZ no glibc here GLIBC_x"), None);
+    // A DLL may carry such a string among its data: not ELF, no glibc.
+    assert_eq!(glibc_requirement(b"MZ\0\0GLIBC_2.1\0"), None);
     let xml = "<fmiModelDescription><CoSimulation/></fmiModelDescription>";
     let dll = b"MZ".to_vec();
     let packing = docs::Packing {

@@ -155,7 +155,12 @@ pub fn bifurcation_header(unit: &str) -> String {
 pub fn bifurcation_rows(p: &SweepPoint, factor: f64) -> String {
     let mut s = String::new();
     for (k, q) in p.poincare.iter().enumerate() {
-        s += &format!("{:e},{k},{:e},{:e}\n", p.value * factor, q[0] * 1e6, q[1]);
+        s += &format!(
+            "{:e},{k},{:e},{:e}\n",
+            crate::analysis::units::to_display(p.value, factor),
+            q[0] * 1e6,
+            q[1]
+        );
     }
     s
 }
@@ -181,7 +186,7 @@ pub fn classification_row(p: &SweepPoint, factor: f64) -> String {
     let lambda = p.lyapunov.map(|l| format!("{l:e}")).unwrap_or_default();
     format!(
         "{:e},{},{lambda}\n",
-        p.value * factor,
+        crate::analysis::units::to_display(p.value, factor),
         outcome_fields(&p.outcome)
     )
 }

@@ -181,12 +181,19 @@ fn sweep_record_of(pt: &SweepPoint, unit: &str, factor: f64) -> String {
         Ok(k) => match pt.lyapunov {
             Some(l) => format!(
                 "{:12.5} {unit}: {}, λ₁ = {l:.4} 1/s",
-                pt.value * factor,
+                crate::analysis::units::to_display(pt.value, factor),
                 k.describe()
             ),
-            None => format!("{:12.5} {unit}: {}", pt.value * factor, k.describe()),
+            None => format!(
+                "{:12.5} {unit}: {}",
+                crate::analysis::units::to_display(pt.value, factor),
+                k.describe()
+            ),
         },
-        Err(e) => format!("{:12.5} {unit}: failed: {e}", pt.value * factor),
+        Err(e) => format!(
+            "{:12.5} {unit}: failed: {e}",
+            crate::analysis::units::to_display(pt.value, factor)
+        ),
     };
     serde_json::json!({
         "classification": export::classification_row(pt, factor),

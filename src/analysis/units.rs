@@ -21,6 +21,25 @@ fn power_of_ten(d: &DisplayUnit) -> Option<i32> {
     (format!("1e{k}").parse::<f64>() == Ok(d.factor)).then_some(k)
 }
 
+/// The SI value `v` in a display unit of factor `factor` (display = factor × SI, offset 0): for
+/// a power-of-ten factor the decimal exponent of v's shortest representation is shifted, so that
+/// the display value is the double nearest the decimal number the SI value reads as (4e-7 m is
+/// 0.4 um, not v × 1e6 = 0.39999999999999997); otherwise v × factor.
+pub fn to_display(v: f64, factor: f64) -> f64 {
+    let k = factor.log10().round() as i32;
+    if v.is_finite() && factor > 0.0 && format!("1e{k}").parse::<f64>() == Ok(factor) {
+        let text = format!("{v:e}");
+        if let Some((mantissa, e)) = text.split_once('e') {
+            if let Ok(e) = e.parse::<i64>() {
+                if let Ok(x) = format!("{mantissa}e{}", e + i64::from(k)).parse() {
+                    return x;
+                }
+            }
+        }
+    }
+    v * factor
+}
+
 /// The whole number `c` of a display unit whose factor is the double nearest c/π (rpm: 30,
 /// deg: 180) and whose offset is 0.
 fn over_pi(d: &DisplayUnit) -> Option<f64> {
@@ -177,6 +196,21 @@ pub fn range_message(
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn display_values_are_the_decimal_numbers_the_si_values_read_as() {
+        assert_eq!(to_display(4e-7, 1e6), 0.4);
+        assert_ne!(4e-7 * 1e6, 0.4, "the naive product is one ulp off");
+        assert_eq!(to_display(2e-7, 1e6), 0.2);
+        assert_eq!(to_display(0.0123, 1e3), 12.3);
+        assert_eq!(to_display(1.5, 1.0), 1.5);
+        let rpm = 30.0 / std::f64::consts::PI;
+        assert_eq!(to_display(261.8, rpm), 261.8 * rpm);
+        for v in [1.7250000000000001e-7, 3e-6, 1e-10, -2.5e-5] {
+            let d = to_display(v, 1e6);
+            assert!((d / (v * 1e6) - 1.0).abs() < 4e-16, "{v}: {d}");
+        }
+    }
+
     use super::*;
     use crate::stepper::variables::by_name;
 

@@ -131,9 +131,13 @@ pub fn interfaces(model_description: &str) -> Vec<&'static str> {
 }
 
 /// The newest glibc symbol version an ELF library references (`GLIBC_2.17` gives "2.17"), read
-/// from its version strings: the oldest glibc it runs on. None for a library that names none.
+/// from its version strings: the oldest glibc it runs on. None for a library that names none
+/// and for a file that is not ELF.
 pub fn glibc_requirement(library: &[u8]) -> Option<String> {
     const TAG: &[u8] = b"GLIBC_2.";
+    if !library.starts_with(b"\x7fELF") {
+        return None; // a Windows DLL or a Mach-O library needs no glibc
+    }
     let mut newest: Option<Vec<u32>> = None;
     let starts =
         (0..library.len().saturating_sub(TAG.len())).filter(|&i| library[i..].starts_with(TAG));

@@ -12,8 +12,15 @@
  * stop time, takes <steps> equal communication steps up to it, and prints "t v1 v2 ..."
  * (%.17g, the Float64 outputs given after "--") at t = 0 and after every <every>-th step.
  * Exits non-zero on any status other than fmi3OK.
+ *
+ * FMI3_MASTER_FPENV (upward, downward, towardzero, ftz or a combination such as upward-ftz)
+ * makes every FMI call under that floating-point environment, as a hostile host would leave it
+ * (aarch64: FPCR's rounding mode and FZ; x86_64: MXCSR's rounding, FTZ and DAZ), while the
+ * master's own arithmetic and printing stay in round-to-nearest; after each call the master
+ * checks that the FMU gave the environment back unchanged (exit 5 otherwise).
  */
 #include <dlfcn.h>
+#include <fenv.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -31,8 +38,76 @@ static void logger(fmi3InstanceEnvironment env, fmi3Status status, fmi3String ca
     type *var = (type *)dlsym(lib, name);                                      \
     if (!var) { fprintf(stderr, "missing %s\n", name); return 2; }
 
-#define EXPECT(call)                                                           \
-    if ((call) != fmi3OK) { fprintf(stderr, "%s: status is not fmi3OK\n", #call); return 3; }
+/* The FP control register: FPCR on aarch64, MXCSR's control bits on x86_64. */
+static unsigned long long fp_control(void) {
+#if defined(__aarch64__)
+    unsigned long long v;
+    __asm__ volatile("mrs %0, fpcr" : "=r"(v));
+    return v;
+#elif defined(__x86_64__)
+    unsigned int v;
+    __asm__ volatile("stmxcsr %0" : "=m"(v));
+    return v & 0xFFC0u;
+#else
+    return 0;
+#endif
+}
+
+static void set_fp_control(unsigned long long v) {
+#if defined(__aarch64__)
+    __asm__ volatile("msr fpcr, %0" : : "r"(v));
+#elif defined(__x86_64__)
+    unsigned int w = (unsigned int)v;
+    __asm__ volatile("ldmxcsr %0" : : "m"(w));
+#else
+    (void)v;
+#endif
+}
+
+/* The master's environment, the one its FMI calls are made under, and whether they differ. */
+static unsigned long long own_env, host_env;
+static int hostile;
+
+static int setup_fp_environment(void) {
+    const char *e = getenv("FMI3_MASTER_FPENV");
+    own_env = host_env = fp_control();
+    if (!e || !*e) return 0;
+    int mode = strstr(e, "upward") ? FE_UPWARD
+             : strstr(e, "downward") ? FE_DOWNWARD
+             : strstr(e, "towardzero") ? FE_TOWARDZERO : FE_TONEAREST;
+    if (fesetround(mode) != 0) return -1;
+    unsigned long long v = fp_control();
+    if (strstr(e, "ftz")) {
+#if defined(__aarch64__)
+        v |= 1ull << 24; /* FZ */
+#elif defined(__x86_64__)
+        v |= 0x8040u; /* FTZ, DAZ */
+#endif
+    }
+    host_env = v;
+    fesetround(FE_TONEAREST);
+    set_fp_control(own_env);
+    hostile = host_env != own_env;
+    return hostile ? 0 : -1;
+}
+
+#define EXPECT(call)                                                               \
+    do {                                                                           \
+        if (hostile) set_fp_control(host_env);                                     \
+        fmi3Status status_ = (call);                                               \
+        if (hostile) {                                                             \
+            unsigned long long now_ = fp_control();                                \
+            set_fp_control(own_env);                                               \
+            if (now_ != host_env) {                                                \
+                fprintf(stderr, "%s changed the caller's FP environment\n", #call);\
+                return 5;                                                          \
+            }                                                                      \
+        }                                                                          \
+        if (status_ != fmi3OK) {                                                   \
+            fprintf(stderr, "%s: status is not fmi3OK\n", #call);                  \
+            return 3;                                                              \
+        }                                                                          \
+    } while (0)
 
 int main(int argc, char **argv) {
     if (argc < 7) {
@@ -58,6 +133,7 @@ int main(int argc, char **argv) {
     long every = strtol(argv[5], NULL, 10);
     if (!(stop > 0.0) || steps <= 0 || every <= 0) { fprintf(stderr, "bad stop/steps/every\n"); return 1; }
 
+    if (setup_fp_environment() != 0) { fprintf(stderr, "bad FMI3_MASTER_FPENV\n"); return 1; }
     fmi3Instance c = instantiate("fmi3_master", token, "", fmi3False, fmi3False, fmi3False,
                                  fmi3False, NULL, 0, NULL, logger, NULL);
     if (!c) { fprintf(stderr, "fmi3InstantiateCoSimulation returned NULL\n"); return 4; }
@@ -103,9 +179,11 @@ int main(int argc, char **argv) {
         }
         if (k < steps) {
             double next = (double)(k + 1) * h;
+            /* Computed here, in the master's own environment, not in the one of the call. */
+            double step = next - t;
             fmi3Boolean event, terminate_now, early;
             fmi3Float64 last;
-            EXPECT(do_step(c, t, next - t, fmi3True, &event, &terminate_now, &early, &last));
+            EXPECT(do_step(c, t, step, fmi3True, &event, &terminate_now, &early, &last));
         }
     }
     EXPECT(terminate(c));

@@ -470,18 +470,19 @@ def test_the_rust_core_releases_the_gil():
     assert seen > 100, seen  # about 8000 here; 1 with a call that holds the GIL (sum(range(10**8)))
 
 
-def test_calculated_parameters_are_the_fmus_bodies_and_follow_the_geometry():
+def test_calculated_parameters_are_the_fmus_bodies_and_follow_the_geometry(tmp_path):
     """The bodies in use, as the FMU reads them out after initialization (fmpy), for the
     default pair and a 25/60 pair; a body given explicitly is used as given."""
-    from fmpy import instantiate_fmu, read_model_description
+    from fmpy import extract, instantiate_fmu, read_model_description
 
     names = ["pinion.body_mass", "pinion.body_inertia", "gear.body_mass", "gear.body_inertia"]
     md = read_model_description(str(FMU))
     vrs = {v.name: v.valueReference for v in md.modelVariables}
+    unzipped = extract(str(FMU), unzipdir=str(tmp_path / "fmu"))
     for start in [{}, {"pinion.teeth": 25, "gear.teeth": 60, "load.torque": 1920.0}]:
         calculated = beveloid.calculated_parameters(start)
         assert list(calculated) == names
-        fmu = instantiate_fmu(str(FMU), md, fmi_type="CoSimulation")
+        fmu = instantiate_fmu(unzipped, md, fmi_type="CoSimulation")
         try:
             fmu.setupExperiment(startTime=0.0)
             fmu.enterInitializationMode()

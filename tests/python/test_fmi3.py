@@ -90,13 +90,13 @@ def aarch64(tmp_path_factory):
                     z.read(f"binaries/{tuple_}/{model}.so"))
     flags = ["-std=c11", "-O2", "-Wall", "-Wextra", "-Werror", "-I", str(ROOT / "fmi_headers")]
     src = str(ROOT / "tests" / "c_master" / "fmi3_master.c")
-    subprocess.run(["cc", *flags, "-o", str(d / "master"), src, "-ldl"], check=True)
+    subprocess.run(["cc", *flags, "-o", str(d / "master"), src, "-ldl", "-lm"], check=True)
     zigbuild = shutil.which("cargo-zigbuild")
     if zigbuild is None:
         pytest.fail("cargo-zigbuild (and its zig) is missing: scripts/build-tools.sh installs it")
     zig_python = str(Path(zigbuild).parent / "python")
     subprocess.run([zig_python, "-m", "ziglang", "cc", "-target", "aarch64-linux-gnu.2.17",
-                    *flags, "-o", str(d / "master-aarch64"), src, "-ldl"], check=True)
+                    *flags, "-o", str(d / "master-aarch64"), src, "-ldl", "-lm"], check=True)
     return d
 
 
@@ -126,6 +126,26 @@ def test_aarch64_under_qemu_gives_the_x86_64_bits(aarch64, model, sets, stop, st
     assert x86.shape == arm.shape == (steps // 10 + 1, len(outputs) + 1)
     assert np.abs(x86[:, 1:]).max() > 0
     # Pure-Rust libm and uncontracted IEEE arithmetic: the same bits on both architectures.
+    assert x86.tobytes() == arm.tobytes()
+
+
+@pytest.mark.parametrize("fpenv", ["upward", "downward", "towardzero", "ftz", "upward-ftz"])
+def test_aarch64_under_a_hostile_fp_environment_gives_the_round_to_nearest_bits(aarch64, fpenv):
+    """The full gear model's aarch64 library, every fmi3 call made with FPCR in another rounding
+    mode or flush-to-zero (the master checks FPCR is given back after each call), gives the bits
+    of the x86_64 library in round-to-nearest: the FMU's FP guard on aarch64 (issue 24)."""
+    qemu = shutil.which("qemu-aarch64")
+    if qemu is None or not Path(SYSROOT, "lib", "ld-linux-aarch64.so.1").exists():
+        pytest.fail("qemu-user or Debian's libc6-arm64-cross is missing "
+                    "(scripts/build-tools.sh --test installs them)")
+    model, sets, stop, steps, outputs, _ = WINDOWS_AGREEMENT[0]
+    assert model == "beveloid_gear" and not sets, "the full default model"
+    args = master_args(model, stop, steps, 10, sets, outputs)
+    x86 = run_master([str(aarch64 / "master"), str(aarch64 / f"{model}-x86_64-linux.so"), *args])
+    env = {**os.environ, "FMI3_MASTER_FPENV": fpenv}
+    arm = run_master([qemu, "-L", SYSROOT, str(aarch64 / "master-aarch64"),
+                      str(aarch64 / f"{model}-aarch64-linux.so"), *args], env=env)
+    assert np.abs(x86[:, 1:]).max() > 0
     assert x86.tobytes() == arm.tobytes()
 
 

@@ -45,6 +45,19 @@ def start_values(fmu):
     return {v.name: convert[v.type](v.start) for v in md.modelVariables if v.start is not None}
 
 
+def default_inertias(sv):
+    """The polar inertias J_p, J_g of the default pair's bodies from its geometry (the FMU's
+    pinion.body_inertia, gear.body_inertia), written out: a disc of the reference radius
+    m_n N / (2 cos beta) over the face width less the bore, J = m (r^2 + r_i^2) / 2."""
+    out = []
+    for g in ("pinion", "gear"):
+        r = float(sv["mesh.normal_module"]) * int(sv[f"{g}.teeth"]) / (2 * math.cos(float(sv[f"{g}.helix_angle"])))
+        bore = float(sv[f"{g}.bore_radius"])
+        m = float(sv[f"{g}.density"]) * math.pi * (r * r - bore * bore) * float(sv["mesh.face_width"])
+        out.append(0.5 * m * (r * r + bore * bore))
+    return out
+
+
 def reference_run(stop, interval, sets=None, input_table=None, tolerance=1e-7):
     """The same experiment with Simulation called directly, as a structured array."""
     if not REFERENCE.exists():
@@ -136,12 +149,12 @@ def ks_rhs(zeta, k1, omega, f_mean, f_alt):
 ])
 def test_kahraman_singh_limit_matches_a_scipy_reference(fmu, start_values, case):
     b = 50e-6
-    p = {k: start_values[k] for k in ["pinion.inertia", "gear.inertia", "mesh.k_mean",
-                                        "mesh.normal_module", "mesh.normal_pressure_angle"]}
+    p = {k: start_values[k] for k in ["mesh.k_mean", "mesh.normal_module", "mesh.normal_pressure_angle"]}
     n_p, n_g = start_values["pinion.teeth"], start_values["gear.teeth"]
     rb = [p["mesh.normal_module"] * n / 2 * math.cos(p["mesh.normal_pressure_angle"])
           for n in (n_p, n_g)]
-    m_e = 1.0 / (rb[0] ** 2 / p["pinion.inertia"] + rb[1] ** 2 / p["gear.inertia"])
+    j_p, j_g = default_inertias(start_values)
+    m_e = 1.0 / (rb[0] ** 2 / j_p + rb[1] ** 2 / j_g)
     omega_n = math.sqrt(p["mesh.k_mean"] / m_e)
     force = case["f_mean"] * p["mesh.k_mean"] * b
     sets = {
@@ -154,6 +167,8 @@ def test_kahraman_singh_limit_matches_a_scipy_reference(fmu, start_values, case)
         "mesh.ste_phase": math.pi / 2, "operating.speed": case["omega"] * omega_n / n_p,
         "drive.torque": force * rb[0], "load.torque": force * rb[1],
         "solver.rel_tol": 1e-10, "solver.abs_tol": 1e-15,
+        # The default pair's bodies, given: the spur pair's own (from β = 0) would differ.
+        "pinion.inertia": j_p, "gear.inertia": j_g,
     }
     periods, compare, per_period = 120, 20, 64
     period = 2 * math.pi / (case["omega"] * omega_n)

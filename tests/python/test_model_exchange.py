@@ -22,6 +22,8 @@ import pytest
 from fmpy import read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 
+from test_fmu import default_inertias
+
 ROOT = Path(__file__).resolve().parents[2]
 FMU_DIR = Path(os.environ.get("BEVELOID_FMU_DIR", ROOT / "out"))
 FMU3_DIR = Path(os.environ.get("BEVELOID_FMU3_DIR", FMU_DIR / "fmi3"))
@@ -103,7 +105,8 @@ def kahraman_singh(case):
     n_p, n_g = int(sv["pinion.teeth"]), int(sv["gear.teeth"])
     rb = [f("mesh.normal_module") * n / 2 * math.cos(f("mesh.normal_pressure_angle"))
           for n in (n_p, n_g)]
-    m_e = 1.0 / (rb[0] ** 2 / f("pinion.inertia") + rb[1] ** 2 / f("gear.inertia"))
+    j_p, j_g = default_inertias(sv)
+    m_e = 1.0 / (rb[0] ** 2 / j_p + rb[1] ** 2 / j_g)
     omega_n = math.sqrt(f("mesh.k_mean") / m_e)
     force = case["f_mean"] * f("mesh.k_mean") * b
     sets = {
@@ -114,6 +117,8 @@ def kahraman_singh(case):
         "mesh.ste_amplitude": case["f_alt"] * b, "mesh.ste_phase": math.pi / 2,
         "operating.speed": case["omega"] * omega_n / n_p,
         "drive.torque": force * rb[0], "load.torque": force * rb[1],
+        # The default pair's bodies, given: the spur pair's own (from β = 0) would differ.
+        "pinion.inertia": j_p, "gear.inertia": j_g,
     }
     return sets, 2 * math.pi / (case["omega"] * omega_n)
 
