@@ -179,11 +179,13 @@ int main(int argc, char **argv) {
         }
         if (k < steps) {
             double next = (double)(k + 1) * h;
-            /* Computed here, in the master's own environment, not in the one of the call. */
-            double step = next - t;
+            /* Computed here, in the master's own environment, not in the one of the call: a
+               volatile store is ordered before the FP-control write of EXPECT, where the
+               compiler could move plain arithmetic past it. */
+            volatile double at = t, step = next - t;
             fmi3Boolean event, terminate_now, early;
             fmi3Float64 last;
-            EXPECT(do_step(c, t, step, fmi3True, &event, &terminate_now, &early, &last));
+            EXPECT(do_step(c, at, step, fmi3True, &event, &terminate_now, &early, &last));
         }
     }
     EXPECT(terminate(c));

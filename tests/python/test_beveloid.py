@@ -310,16 +310,26 @@ BAD_VALUES = [
 def test_a_bad_value_gets_the_fmus_message(start_values, function):
     """The FMU's own log line for the value (fmpy, its logger) is the ValueError's message,
     from parameters(), simulate() and sweep(set=...) alike."""
-    from fmpy import simulate_fmu
-    from fmpy.fmi1 import FMICallException
-
-    messages = []
-
-    def logger(component, instance, status, category, message):
-        messages.append(message.decode())
-
-    with pytest.raises(FMICallException):
-        simulate_fmu(fmu_path(), stop_time=1e-4, start_values=start_values, logger=logger)
+    # In a process of its own: fmpy keeps a custom logger in a global of its logging library
+    # (addLoggerProxy), which dangles once that simulate_fmu call is over, and the next FMU
+    # that logs anything in this process would call into freed memory.
+    script = f"""
+import json, math
+from fmpy import simulate_fmu
+from fmpy.fmi1 import FMICallException
+messages = []
+def logger(component, instance, status, category, message):
+    messages.append(message.decode())
+try:
+    simulate_fmu({str(fmu_path())!r}, stop_time=1e-4, start_values={start_values!r}, logger=logger)
+    raised = False
+except FMICallException:
+    raised = True
+print(json.dumps([raised, messages]))
+""".replace("nan", "math.nan").replace("inf", "math.inf")
+    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, check=True)
+    raised, messages = json.loads(out.stdout.strip().splitlines()[-1])
+    assert raised, messages
     prefix = f"{function}: "
     fmu_said = [m[len(prefix):] for m in messages if m.startswith(prefix)]
     assert len(fmu_said) == 1, messages
