@@ -8,8 +8,9 @@ would and checks the page against the archive itself:
 - the binaries it lists are exactly the files under binaries/, and for each Linux library the
   glibc it states is the newest GLIBC_ version the library needs (read here with readelf -V,
   independently of the generator's byte scan; readelf reads every ELF machine);
-- its variable table has one row per model variable, with the same name, value reference,
-  type element, causality and variability as modelDescription.xml;
+- its variable table has one row per model variable (FMI 3.0's independent `time` aside), with
+  the same name, value reference, type element, causality and variability as
+  modelDescription.xml;
 - it states nothing of another standard's platforms or functions' names in its own prose.
 """
 
@@ -120,6 +121,7 @@ def test_the_page_describes_its_own_archive(directory, model, version, tmp_path)
         variables = [(sv.get("name"), sv.get("valueReference"), sv[0].tag, sv.get("causality"), sv.get("variability"))
                      for sv in xml.find("ModelVariables")]
     else:
+        # FMI 3.0 declares the independent variable `time` too, which no table row describes.
         variables = [(v.get("name"), v.get("valueReference"), v.tag, v.get("causality"), v.get("variability"))
-                     for v in xml.find("ModelVariables")]
+                     for v in xml.find("ModelVariables") if v.get("causality") != "independent"]
     assert [(r[1], r[0], r[2], r[3], r[4]) for r in rows] == variables
