@@ -145,6 +145,12 @@ fn through_abi(fmu: &common::Fmu, p: &Params, omega_n: f64, periods: usize) -> R
         ("operating.speed", p.operating.speed),
         ("drive.torque", p.operating.drive_torque),
         ("load.torque", p.operating.load_torque),
+        // The bodies of `Params::spur_harmonic`, given: with β = 0 the FMU's bodies from the
+        // geometry would be the spur pair's, another system than the C reference's.
+        ("pinion.mass", p.pinion.mass),
+        ("pinion.inertia", p.pinion.inertia),
+        ("gear.mass", p.gear.mass),
+        ("gear.inertia", p.gear.inertia),
     ] {
         assert_eq!(inst.set_real(name, v), ok, "{name}");
     }
