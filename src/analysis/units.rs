@@ -14,11 +14,19 @@ const PI_LO: f64 = 1.2246467991473532e-16;
 /// The power of ten `k` of a display unit whose factor is exactly the double nearest 10^k
 /// (mm, um, MPa, kW, ...) and whose offset is 0.
 fn power_of_ten(d: &DisplayUnit) -> Option<i32> {
-    if d.offset != 0.0 || d.factor.is_nan() || d.factor <= 0.0 {
+    if d.offset != 0.0 {
         return None;
     }
-    let k = d.factor.log10().round() as i32;
-    (format!("1e{k}").parse::<f64>() == Ok(d.factor)).then_some(k)
+    exponent_of(d.factor)
+}
+
+/// The `k` of a factor that is exactly the double nearest 10^k.
+fn exponent_of(factor: f64) -> Option<i32> {
+    if factor.is_nan() || factor <= 0.0 {
+        return None;
+    }
+    let k = factor.log10().round() as i32;
+    (format!("1e{k}").parse::<f64>() == Ok(factor)).then_some(k)
 }
 
 /// The SI value `v` in a display unit of factor `factor` (display = factor × SI, offset 0): for
@@ -26,8 +34,7 @@ fn power_of_ten(d: &DisplayUnit) -> Option<i32> {
 /// the display value is the double nearest the decimal number the SI value reads as (4e-7 m is
 /// 0.4 um, not v × 1e6 = 0.39999999999999997); otherwise v × factor.
 pub fn to_display(v: f64, factor: f64) -> f64 {
-    let k = factor.log10().round() as i32;
-    if v.is_finite() && factor > 0.0 && format!("1e{k}").parse::<f64>() == Ok(factor) {
+    if let Some(k) = exponent_of(factor).filter(|_| v.is_finite()) {
         let text = format!("{v:e}");
         if let Some((mantissa, e)) = text.split_once('e') {
             if let Ok(e) = e.parse::<i64>() {

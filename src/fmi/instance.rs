@@ -365,14 +365,13 @@ impl<M: FmuModel> Instance<M> {
                 self.session.experiment.start,
                 self.session.experiment.stop,
             );
-            let model = match self.previous.take() {
+            let mut model = match self.previous.take() {
                 Some(previous) => M::rebuild(previous, params, start, stop),
                 None => M::exit_initialization(params, start, stop),
             }
             .map_err(|e| {
                 Failure::error(format!("the parameters do not give a valid model: {e}"))
             })?;
-            let mut model = model;
             if let Some(warning) = model.take_warning() {
                 self.logger
                     .log(Status::Warning, Category::StatusWarning, &warning);
