@@ -12,9 +12,9 @@
 //! with abs_tol = rel_tol × 1e-4 m), BENCH_ROUGHNESS=0, BENCH_FRICTION=0, BENCH_DRIVETRAIN=1; and
 //! BENCH_REFERENCE_RTOL the reference's rel_tol (default 1e-10, its abs_tol × 1e-4 m).
 
-use beveloid_gear::params::Params;
-use beveloid_gear::params::{SolverMethod, StiffnessModel};
-use beveloid_gear::stepper::{Method, Simulation};
+use beveloid::params::Params;
+use beveloid::params::{SolverMethod, StiffnessModel};
+use beveloid::simulation::{Method, Simulation};
 use std::time::Instant;
 
 #[path = "support/cpu_time.rs"]
@@ -170,7 +170,7 @@ fn full_model() -> Params {
         p.model.friction = false;
     }
     if env_number("BENCH_DRIVETRAIN") == Some(1.0) {
-        p.model.drive_mode = beveloid_gear::params::DriveMode::Drivetrain;
+        p.model.drive_mode = beveloid::params::DriveMode::Drivetrain;
     }
     p
 }

@@ -7,16 +7,16 @@
 //! times per period, relative to their RMS. `cargo bench --bench friction_accuracy`;
 //! BENCH_PERIODS sets the length (default 200 mesh periods).
 
-use beveloid_gear::dynamics::{GearPair, NDOF, NSTATE, THETA_G, THETA_P, TRANSLATIONS};
-use beveloid_gear::mesh;
-use beveloid_gear::params::Params;
-use beveloid_gear::solver::{Dopri5, Dopri5Options, Integrator, Tolerances};
-use beveloid_gear::stepper::Simulation;
+use beveloid::dynamics::{GearPair, NDOF, NSTATE, THETA_G, THETA_P, TRANSLATIONS};
+use beveloid::mesh;
+use beveloid::params::Params;
+use beveloid::simulation::Simulation;
+use beveloid::solver::{Dopri5, Dopri5Options, Integrator, Tolerances};
 use std::f64::consts::TAU;
 
 const PER_PERIOD: usize = 20;
 
-/// The stepper's tolerances (src/stepper/mod.rs `tolerances`) at rtol, atol.
+/// The stepper's tolerances (src/simulation/mod.rs `tolerances`) at rtol, atol.
 fn tolerances(p: &Params, sys: &GearPair, rtol: f64, atol: f64) -> Tolerances<NSTATE> {
     let omega = p.operating.speed.max(10.0) * p.pinion.teeth as f64;
     let mut tol = Tolerances::uniform(rtol, atol);

@@ -6,8 +6,8 @@
 //! `BENCH_VALUES` (200), `BENCH_TRANSIENT` (200 mesh periods), `BENCH_PERIODS` (300 mesh periods),
 //! e.g. `BENCH_VALUES=20 cargo bench --bench sweep` for a quick run.
 
-use beveloid_gear::analysis::{linspace, sweep, Axis, SweepOptions};
-use beveloid_gear::params::Params;
+use beveloid::analysis::{linspace, sweep, Axis, SweepOptions};
+use beveloid::params::Params;
 use std::time::Instant;
 
 fn env(name: &str, default: usize) -> usize {

@@ -9,11 +9,11 @@
 //! rule for `canHandleVariableCommunicationStepSize`); the input is interpolated linearly at the
 //! start of each step as fmpy does, and held outside the table.
 
-use beveloid_gear::dynamics::Inputs;
-use beveloid_gear::fmi::variables::{Access, Causality};
-use beveloid_gear::params::Params;
-use beveloid_gear::stepper::variables::{set_by_name, variables};
-use beveloid_gear::stepper::Simulation;
+use beveloid::dynamics::Inputs;
+use beveloid::params::Params;
+use beveloid::simulation::variables::{set_by_name, variables};
+use beveloid::simulation::Simulation;
+use beveloid::variables::{Access, Causality};
 
 /// fmpy's interpolation of a continuous input (no repeated times).
 fn interpolate(table: &[(f64, f64)], time: f64) -> f64 {

@@ -1,10 +1,10 @@
 //! Times the once-per-parameter-set model build: `Simulation::new`, the stiffness table alone and
 //! the whole tabulated mesh, for the default parameter set (median of repeated builds, release).
 
-use beveloid_gear::mesh::{pair_spec, HarmonicMesh, TabulatedMesh};
-use beveloid_gear::params::Params;
-use beveloid_gear::stepper::Simulation;
-use beveloid_gear::stiffness::MeshCycleTable;
+use beveloid::mesh::{pair_spec, HarmonicMesh, TabulatedMesh};
+use beveloid::params::Params;
+use beveloid::simulation::Simulation;
+use beveloid::stiffness::MeshCycleTable;
 use std::time::Instant;
 
 /// (best, median) wall time of `reps` calls (ms).

@@ -10,7 +10,8 @@
 #
 #   PATH="$(scripts/build-tools.sh):$PATH" cargo zigbuild --target x86_64-unknown-linux-gnu.2.17 ...
 #
-#   scripts/build-tools.sh --test     # also wine (Debian's wine, wine64), for the win64 tests
+#   scripts/build-tools.sh --test     # also wine (Debian's wine, wine64), for the win64 tests,
+#                                     # qemu-user for aarch64 and llvm (llvm-objdump) for macOS
 #
 # apt-get needs root (or password-less sudo); progress goes to stderr. Idempotent and quick
 # when everything is there.
@@ -46,6 +47,10 @@ fi
 if [ "${1:-}" = --test ] && ! command -v wine >/dev/null 2>&1; then
     apt_install wine wine64
 fi
+# llvm-objdump reads the macOS libraries a second way in tests/python/test_macos.py.
+if [ "${1:-}" = --test ] && ! command -v llvm-objdump >/dev/null 2>&1; then
+    apt_install llvm
+fi
 
 # aarch64 Linux, for the FMI 3.0 FMUs (binaries/aarch64-linux; FMI 2.0 names no folder for
 # it): the Rust target (linked by cargo zigbuild like linux64), and for the tests qemu-user with
@@ -57,6 +62,15 @@ fi
 if [ "${1:-}" = --test ] && { ! command -v qemu-aarch64 >/dev/null 2>&1 || [ ! -e /usr/aarch64-linux-gnu/lib/ld-linux-aarch64.so.1 ]; }; then
     apt_install qemu-user libc6-arm64-cross
 fi
+
+# macOS (x86_64 and arm64), for the darwin binaries: only the Rust targets; cargo zigbuild links
+# them with zig's own libSystem stubs (no Apple SDK).
+for t in x86_64-apple-darwin aarch64-apple-darwin; do
+    if ! rustup target list --installed 2>/dev/null | grep -qx "$t"; then
+        log "rustup target add $t"
+        rustup target add "$t" >&2 || die "rustup target add $t failed"
+    fi
+done
 
 stamp="$venv/.requirements-build.stamp"
 want="$(sha256sum "$req" | cut -d' ' -f1)"

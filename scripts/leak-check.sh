@@ -39,7 +39,7 @@ if [ -z "$lib" ]; then
 fi
 [ -f "$lib" ] || { log "no library $lib"; exit 1; }
 
-xml=src/stepper/modelDescription.xml
+xml=src/simulation/modelDescription.xml
 guid="$(sed -n 's/.*<fmiModelDescription[^>]* guid="\([^"]*\)".*/\1/p' "$xml")"
 vr() { sed -n "s/.*<ScalarVariable name=\"$1\" valueReference=\"\([0-9]*\)\".*/\1/p" "$xml"; }
 

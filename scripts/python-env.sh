@@ -15,7 +15,7 @@
 # Idempotent: a hash of requirements-test.txt and the interpreter version is
 # kept in .venv; when both are unchanged the script only checks that the
 # venv still imports, and prints the path.  Likewise a hash of the sources of
-# `beveloid` (Cargo.toml, Cargo.lock, build.rs, src/, pybeveloid/): the
+# `beveloid` (Cargo.toml, Cargo.lock, src/, crates/interface, crates/fmi, pybeveloid/): the
 # package is rebuilt only when they changed or it does not import.  Delete
 # .venv to start afresh.
 #
@@ -74,8 +74,8 @@ pkg_hash() { # hash of every source file of the extension and its package
 import hashlib, os, sys
 root = sys.argv[1]
 h = hashlib.sha256()
-paths = ["Cargo.toml", "Cargo.lock", "build.rs"]
-for top in ("src", "pybeveloid"):
+paths = ["Cargo.toml", "Cargo.lock"]
+for top in ("src", "crates/interface", "crates/fmi", "pybeveloid"):
     for d, dirs, files in os.walk(os.path.join(root, top)):
         dirs[:] = sorted(x for x in dirs if x not in ("target", "__pycache__"))
         paths += sorted(os.path.relpath(os.path.join(d, f), root) for f in files)
@@ -98,7 +98,7 @@ install_beveloid() {
     log "building the Python package beveloid (maturin build --release -m pybeveloid/Cargo.toml)"
     local wheels
     wheels="$(mktemp -d)"
-    # maturin builds the extension's own package (never the whole workspace: see Cargo.toml).
+    # maturin builds the extension's own package.
     "$venv/bin/maturin" build --release --quiet --interpreter "$vpy" -m "$root/pybeveloid/Cargo.toml" -o "$wheels" >&2 \
         || { rm -rf "$wheels"; die "maturin could not build pybeveloid (see above)"; }
     "$vpy" -m pip install --disable-pip-version-check --no-input -q --no-deps --force-reinstall \

@@ -30,6 +30,8 @@ export BEVELOID_FMU_DIR="$(dirname "$fmu")"
 export BEVELOID_FMU3_DIR="$BEVELOID_FMU_DIR/fmi3"
 export BEVELOID_REFERENCE_RUN="$target/release/examples/reference_run"
 export BEVELOID_CLI="$target/release/beveloid"
+# rust-fmi's fmi-sim 0.7.0 for test_fmi_sim.py, installed pinned on the first run (minutes).
+export BEVELOID_FMI_SIM="$(scripts/fmi-sim.sh)"
 status=0
 "$py" -m pytest tests/python -q "$@" || status=$?
 case "$status" in

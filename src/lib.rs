@@ -1,21 +1,22 @@
-//! Crossed beveloid gear pair: an 8-DOF nonlinear gear-dynamics model (docs/model.md) and its
-//! FMI 2.0 Co-Simulation wrapper.
+//! Crossed beveloid gear pair: an 8-DOF nonlinear gear-dynamics model (docs/model.md), the
+//! drivetrain models around it, and the simulation API the FMUs, the command line and the
+//! Python package all run.
 //!
 //! The physics is pure Rust: [`params`] (the parameter set), [`geometry`] (direction cosines and
 //! beveloid slice geometry), [`mesh`] (the time-varying mesh excitation seen by the dynamics),
-//! [`dynamics`] (the equations of motion), [`solver`] (Runge–Kutta integrators) and [`stepper`]
-//! (the simulation API the FMI layer wraps). [`surface`] holds the fractal (Weierstrass–Mandelbrot)
-//! tooth flanks, their backlash and transmission error; [`friction`] the Xu–Kahraman EHL
-//! friction coefficient.
+//! [`dynamics`] (the equations of motion), [`solver`] (Runge–Kutta integrators) and
+//! [`simulation`] (the gear pair's simulation: state, stepping, saved states, its variable
+//! table). [`surface`] holds the fractal (Weierstrass–Mandelbrot) tooth flanks, their backlash
+//! and transmission error; [`friction`] the Xu–Kahraman EHL friction coefficient; [`drivetrain`]
+//! the motor, propeller and shaft that sit around the pair in co-simulation chains.
 //!
-//! [`fmi`] is the model-free FMI 2.0 Co-Simulation layer (C ABI, state machine, variable-table
-//! types, model description, packer), generic over [`fmi::FmuModel`]; [`fmi3`] the FMI 3.0 one
-//! over the same trait and the same instance state machine. Each FMU is one folder
-//! with its variable table, its `FmuModel` and its generated model description: the gear pair in
-//! [`stepper`] ([`stepper::fmu`], [`stepper::variables`]), the motor, propeller and shaft that sit
-//! around it in co-simulation chains in [`drivetrain`]. [`analysis`] (feature `analysis`) holds
-//! the nonlinear-dynamics tools: Poincaré maps, spectra, motion classification and bifurcation
-//! sweeps.
+//! Features (none by default, so the library alone pulls in no FMI, command-line or plotting
+//! crate): `fmu` adds each model's `FmuModel` adapter for the model-free FMI layer of
+//! `beveloid-fmi` ([`simulation::fmu`], `drivetrain::*::fmu`), which the FMU crates under
+//! `fmus/` export; `analysis` adds [`analysis`], the nonlinear-dynamics tools (Poincaré maps,
+//! spectra, motion classification, bifurcation sweeps), which run the gear through its adapter.
+//! The variable-table types, the state framing and the message number text are
+//! `beveloid-interface`'s, re-exported as [`variables`], [`framing`] and [`text`].
 //!
 //! The physics calls the pure-Rust [`libm`] crate for every transcendental function (exp, log,
 //! pow, sin, cos, ...), never the platform's C math library, so that an FMU gives the same bits
@@ -28,15 +29,13 @@
 pub mod analysis;
 pub mod drivetrain;
 pub mod dynamics;
-pub mod fmi;
-pub mod fmi3;
-pub mod framing;
 pub mod friction;
 pub mod geometry;
 pub mod mesh;
 pub mod params;
+pub mod simulation;
 pub mod solver;
-pub mod stepper;
 pub mod stiffness;
 pub mod surface;
-pub mod text;
+
+pub use beveloid_interface::{framing, text, variables};

@@ -1,5 +1,5 @@
-//! Every file or folder of the repository that README.md or a page of docs/ names exists: the
-//! backticked paths (`src/params/body.rs`, `scripts/test.sh`) and the relative link targets
+//! Every file or folder of the repository that README.md, ARCHITECTURE.md or a page of docs/
+//! names exists: the backticked paths (`src/params/body.rs`, `scripts/test.sh`) and the relative link targets
 //! (issue 25 item 4), so that a renamed or removed file cannot leave a page pointing nowhere.
 //! Paths with placeholders (`<model>`, `{a,b}`, `*`) and generated output (`out/...`) are not
 //! checked.
@@ -7,8 +7,9 @@
 use std::path::Path;
 
 /// The top-level folders of the repository a path in the docs may start with.
-const ROOTS: [&str; 13] = [
+const ROOTS: [&str; 14] = [
     "src/",
+    "crates/",
     "tests/",
     "scripts/",
     "docs/",
@@ -65,7 +66,7 @@ fn named_paths(text: &str) -> Vec<Named> {
 #[test]
 fn every_path_the_readme_and_the_docs_name_exists() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let mut pages = vec![root.join("README.md")];
+    let mut pages = vec![root.join("README.md"), root.join("ARCHITECTURE.md")];
     for entry in std::fs::read_dir(root.join("docs")).unwrap() {
         let path = entry.unwrap().path();
         if path.extension().is_some_and(|e| e == "md") {

@@ -1,9 +1,9 @@
 //! The drivetrain drive mode against analytic rigid-body dynamics and against the nominal-speed
 //! mode.
 
-use beveloid_gear::params::DriveMode;
-use beveloid_gear::params::Params;
-use beveloid_gear::stepper::Simulation;
+use beveloid::params::DriveMode;
+use beveloid::params::Params;
+use beveloid::simulation::Simulation;
 use std::f64::consts::TAU;
 
 fn base() -> Params {

@@ -2,10 +2,10 @@
 //! limit solved by a separate integrator written here, the linear frequency response solved as a
 //! complex linear system, and energy conservation.
 
-use beveloid_gear::dynamics::{State, NDOF, THETA_P};
-use beveloid_gear::params::DriveMode;
-use beveloid_gear::params::Params;
-use beveloid_gear::stepper::Simulation;
+use beveloid::dynamics::{State, NDOF, THETA_P};
+use beveloid::params::DriveMode;
+use beveloid::params::Params;
+use beveloid::simulation::Simulation;
 use nalgebra::{Complex, DMatrix, DVector};
 use std::f64::consts::{PI, TAU};
 
@@ -297,9 +297,7 @@ fn divergence_is_reported_at_the_last_good_time() {
     assert!(
         matches!(
             err,
-            beveloid_gear::stepper::SimError::Solver(
-                beveloid_gear::solver::SolverError::Diverged { .. }
-            )
+            beveloid::simulation::SimError::Solver(beveloid::solver::SolverError::Diverged { .. })
         ),
         "{err}"
     );

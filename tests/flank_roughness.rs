@@ -1,12 +1,12 @@
 //! Each flank's roughness enters the mesh once, on its own side of the dead zone (issue 11).
 
-use beveloid_gear::analysis::spectrum::fft_in_place;
-use beveloid_gear::dynamics::{NDOF, THETA_P};
-use beveloid_gear::mesh::{HarmonicMesh, MeshSample, TabulatedMesh};
-use beveloid_gear::params::{ContactModel, StiffnessModel};
-use beveloid_gear::params::{GearParams, Params};
-use beveloid_gear::stepper::Simulation;
-use beveloid_gear::surface::{Phases, SurfaceSpec, ToothSurfaces};
+use beveloid::analysis::spectrum::fft_in_place;
+use beveloid::dynamics::{NDOF, THETA_P};
+use beveloid::mesh::{HarmonicMesh, MeshSample, TabulatedMesh};
+use beveloid::params::{ContactModel, StiffnessModel};
+use beveloid::params::{GearParams, Params};
+use beveloid::simulation::Simulation;
+use beveloid::surface::{Phases, SurfaceSpec, ToothSurfaces};
 use std::f64::consts::TAU;
 
 fn mesh_period(p: &Params) -> f64 {

@@ -1,21 +1,24 @@
 //! The FMI 3.0 model descriptions of every FMU, against the FMI 2.0 ones of the same variable
 //! table (which tests/model_description.rs checks against the table bit for bit): every
 //! variable has the same name, value reference, description, causality, variability, initial,
-//! unit, display unit, start, min and max, as a `Float64`/`Int32`/`Boolean` element; the unit
-//! definitions are the same (plus `s` for time); `time` is the one independent variable, at the
-//! value reference after the table; `<Output>`/`<InitialUnknown>` list the same unknowns with
+//! unit, display unit, nominal, start, min and max, as a `Float64`/`Int32`/`Boolean` element,
+//! where unit, display unit and nominal come through the variable's `declaredType` from its
+//! `<Float64Type>` in `<TypeDefinitions>` (the Reference-FMUs' form: no variable carries them
+//! itself; each type is used, distinct, and names a defined unit and one of its display
+//! units); the unit definitions are the same (plus `s` for time); `time` is the one independent
+//! variable, of unit `s`, at the value reference after the table; `<Output>`/`<InitialUnknown>` list the same unknowns with
 //! the same dependencies, by value reference where FMI 2.0 uses indices; the
 //! `instantiationToken` is the GUID. The committed `modelDescription3.xml` beside each model is
 //! the generator's (regenerate with `UPDATE_MODEL_DESCRIPTION=1 cargo test --test
 //! model_description --test fmi3_model_description`).
 
-use beveloid_gear::drivetrain::motor::MotorFmu;
-use beveloid_gear::drivetrain::propeller::PropellerFmu;
-use beveloid_gear::drivetrain::shaft::ShaftFmu;
-use beveloid_gear::fmi::{model_description as md2, FmuModel};
-use beveloid_gear::fmi3::instance::time_vr;
-use beveloid_gear::fmi3::model_description::model_description;
-use beveloid_gear::stepper::fmu::GearFmu;
+use beveloid::drivetrain::motor::MotorFmu;
+use beveloid::drivetrain::propeller::PropellerFmu;
+use beveloid::drivetrain::shaft::ShaftFmu;
+use beveloid::simulation::fmu::GearFmu;
+use beveloid_fmi::fmi::{model_description as md2, FmuModel};
+use beveloid_fmi::fmi3::abi::time_vr;
+use beveloid_fmi::fmi3::model_description::model_description;
 use std::collections::HashMap;
 
 mod generated;
@@ -75,9 +78,105 @@ fn check_against_fmi2<M: FmuModel>() {
         .collect();
     assert_eq!(vars2.len(), M::variables().len(), "{id}");
     assert_eq!(vars3.len(), vars2.len() + 1, "{id}: the table and time");
-    let (time_el, time) = vars3[0];
+    // The type definitions, by name, and the variables with their types resolved.
+    let types: Vec<&HashMap<String, String>> = e3
+        .iter()
+        .skip_while(|(n, _)| n != "TypeDefinitions")
+        .skip(1)
+        .take_while(|(n, _)| n == "Float64Type")
+        .map(|(_, a)| a)
+        .collect();
+    assert!(!types.is_empty(), "{id}: no <Float64Type>");
+    let by_name: HashMap<&str, &HashMap<String, String>> =
+        types.iter().map(|t| (t["name"].as_str(), *t)).collect();
+    assert_eq!(by_name.len(), types.len(), "{id}: two types of one name");
+    let contents = |t: &HashMap<String, String>| {
+        let mut c = t.clone();
+        c.remove("name");
+        let mut c: Vec<(String, String)> = c.into_iter().collect();
+        c.sort();
+        c
+    };
+    for (i, a) in types.iter().enumerate() {
+        for b in &types[..i] {
+            assert_ne!(
+                contents(a),
+                contents(b),
+                "{id}: {} and {} are one type",
+                a["name"],
+                b["name"]
+            );
+        }
+    }
+    let mut used: Vec<String> = Vec::new();
+    let mut resolved: Vec<(String, HashMap<String, String>)> = Vec::new();
+    for (n, a) in &vars3 {
+        for key in ["unit", "displayUnit", "nominal", "quantity"] {
+            assert!(
+                !a.contains_key(key),
+                "{id} {}: {key} on the variable",
+                a["name"]
+            );
+        }
+        let mut a = a.clone();
+        if let Some(name) = a.remove("declaredType") {
+            let ty = by_name
+                .get(name.as_str())
+                .unwrap_or_else(|| panic!("{id} {}: no type {name}", a["name"]));
+            for (k, v) in ty.iter().filter(|(k, _)| *k != "name") {
+                a.insert(k.clone(), v.clone());
+            }
+            used.push(name);
+        }
+        resolved.push((n.clone(), a));
+    }
+    let vars3 = resolved;
+    for name in by_name.keys() {
+        assert!(
+            used.iter().any(|u| u == name),
+            "{id}: type {name} is not used"
+        );
+    }
+    // Each type's unit is defined, with its display unit.
+    let mut display_units: HashMap<String, Vec<String>> = HashMap::new();
+    let mut unit = String::new();
+    for (n, a) in e3
+        .iter()
+        .skip_while(|(n, _)| n != "UnitDefinitions")
+        .take_while(|(n, _)| n != "TypeDefinitions")
+    {
+        match n.as_str() {
+            "Unit" => {
+                unit = a["name"].clone();
+                display_units.insert(unit.clone(), vec![]);
+            }
+            "DisplayUnit" => display_units
+                .get_mut(&unit)
+                .unwrap()
+                .push(a["name"].clone()),
+            _ => {}
+        }
+    }
+    for t in &types {
+        if let Some(u) = t.get("unit") {
+            let displays = display_units
+                .get(u)
+                .unwrap_or_else(|| panic!("{id} {}: unit {u} is not defined", t["name"]));
+            if let Some(d) = t.get("displayUnit") {
+                assert!(
+                    displays.contains(d),
+                    "{id} {}: {d} is not a display unit of {u}",
+                    t["name"]
+                );
+            }
+        } else {
+            assert!(!t.contains_key("displayUnit"), "{id} {}", t["name"]);
+        }
+    }
+    let (time_el, time) = &vars3[0];
     assert_eq!(time_el, "Float64");
     assert_eq!(time["name"], "time");
+    assert_eq!(time["unit"], "s");
     assert_eq!(time["causality"], "independent");
     assert_eq!(time["valueReference"], time_vr::<M>().to_string());
     assert!(!time.contains_key("start") && !time.contains_key("initial"));
@@ -90,7 +189,7 @@ fn check_against_fmi2<M: FmuModel>() {
             "Boolean" => "Boolean",
             other => panic!("{what}: type {other}"),
         };
-        assert_eq!(ty3, expected, "{what}");
+        assert_eq!(ty3, &expected, "{what}");
         let mut a2 = sv.1.clone();
         a2.extend(typed.clone());
         // FMI 2.0's derivative is the state's 1-based index, FMI 3.0's its value reference.
@@ -175,7 +274,7 @@ fn check_against_fmi2<M: FmuModel>() {
         .iter()
         .enumerate()
         .filter_map(|(vr, v)| match v.access {
-            beveloid_gear::fmi::variables::Access::EventIndicator { index } => Some((index, vr)),
+            beveloid::variables::Access::EventIndicator { index } => Some((index, vr)),
             _ => None,
         })
         .collect();
@@ -208,7 +307,7 @@ fn check_committed<M: FmuModel>() {
     let dir = generated::model_folder(M::info().model_identifier);
     generated::check_committed(
         &format!("{dir}/modelDescription3.xml"),
-        &beveloid_gear::fmi3::model_description::regenerated_model_description::<M>(),
+        &beveloid_fmi::fmi3::model_description::regenerated_model_description::<M>(),
         REGENERATE,
     );
 }
@@ -222,7 +321,7 @@ fn every_committed_fmi3_model_description_is_current() {
 fn the_packed_description_adds_only_the_generation_time() {
     let packed = std::env::var("SOURCE_DATE_EPOCH").map_or_else(
         |_| model_description::<GearFmu>(),
-        |_| beveloid_gear::fmi3::model_description::packed_model_description::<GearFmu>(),
+        |_| beveloid_fmi::fmi3::model_description::packed_model_description::<GearFmu>(),
     );
     let plain = model_description::<GearFmu>();
     let stripped: String = packed

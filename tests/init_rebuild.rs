@@ -8,13 +8,13 @@
 //!   a fresh build (mesh samples over a whole cycle, initial outputs), and reuses the mesh exactly
 //!   when the parameter is not one the mesh reads.
 
-use beveloid_gear::fmi::instance::Instance;
-use beveloid_gear::fmi::logger::Logger;
-use beveloid_gear::fmi::variables::{Access, VarType};
-use beveloid_gear::params::Params;
-use beveloid_gear::stepper::fmu::GearFmu;
-use beveloid_gear::stepper::variables::{self, by_name, set_by_name};
-use beveloid_gear::stepper::Simulation;
+use beveloid::params::Params;
+use beveloid::simulation::fmu::GearFmu;
+use beveloid::simulation::variables::{self, by_name, set_by_name};
+use beveloid::simulation::Simulation;
+use beveloid::variables::{Access, VarType};
+use beveloid_fmi::fmi::instance::Instance;
+use beveloid_fmi::fmi::logger::Logger;
 
 fn vr(name: &str) -> u32 {
     by_name(name).unwrap().0 as u32
@@ -24,7 +24,7 @@ fn new_instance() -> Instance<GearFmu> {
     let mut inst = Instance::<GearFmu>::new(
         "rebuild",
         Logger::new(None, std::ptr::null_mut(), "rebuild", false),
-        beveloid_gear::fmi::mode::Interface::CoSimulation,
+        beveloid_fmi::fmi::mode::Interface::CoSimulation,
     );
     // A small table keeps the test quick; the mechanism does not depend on its size.
     set(&mut inst, "mesh.table_resolution", 64.0);

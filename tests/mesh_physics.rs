@@ -2,11 +2,11 @@
 //! switched off, friction that always dissipates, stiffness of the right magnitude, roughness
 //! that scales with Ra, and the torque balance through the mesh.
 
-use beveloid_gear::dynamics::{GearPair, State, NDOF, NSTATE, THETA_G, THETA_P};
-use beveloid_gear::mesh::{self, Evaluation, HarmonicMesh, MeshExcitation, TabulatedMesh};
-use beveloid_gear::params::Params;
-use beveloid_gear::params::StiffnessModel;
-use beveloid_gear::stepper::Simulation;
+use beveloid::dynamics::{GearPair, State, NDOF, NSTATE, THETA_G, THETA_P};
+use beveloid::mesh::{self, Evaluation, HarmonicMesh, MeshExcitation, TabulatedMesh};
+use beveloid::params::Params;
+use beveloid::params::StiffnessModel;
+use beveloid::simulation::Simulation;
 use std::f64::consts::TAU;
 
 fn mesh_period(p: &Params) -> f64 {
@@ -56,7 +56,7 @@ fn friction_always_dissipates_and_respects_its_bound() {
         .friction()
         .clone()
     {
-        beveloid_gear::dynamics::FrictionLaw::None => panic!("friction must be on by default"),
+        beveloid::dynamics::FrictionLaw::None => panic!("friction must be on by default"),
         law => law,
     };
     let sys = GearPair::new(&p, mesh, law);
@@ -105,10 +105,10 @@ fn friction_always_dissipates_and_respects_its_bound() {
 /// the difference of the right-hand sides with and without friction, times the masses.
 fn friction_translation_power(sys: &GearPair, y: &State) -> f64 {
     let mut frictionless = sys.clone();
-    frictionless.set_friction(beveloid_gear::dynamics::FrictionLaw::None);
+    frictionless.set_friction(beveloid::dynamics::FrictionLaw::None);
     let (mut a, mut b) = ([0.0; NSTATE], [0.0; NSTATE]);
-    beveloid_gear::solver::OdeSystem::rhs(sys, 0.0, y, &mut a);
-    beveloid_gear::solver::OdeSystem::rhs(&frictionless, 0.0, y, &mut b);
+    beveloid::solver::OdeSystem::rhs(sys, 0.0, y, &mut a);
+    beveloid::solver::OdeSystem::rhs(&frictionless, 0.0, y, &mut b);
     let p = Params::default();
     let masses = [
         p.pinion.mass,

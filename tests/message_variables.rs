@@ -9,15 +9,15 @@
 //! - every gear parameter at each end of its range (and just inside an open end) is given to the
 //!   model builder: every dotted name in each error message must be a variable.
 
-use beveloid_gear::drivetrain::motor::MotorFmu;
-use beveloid_gear::drivetrain::propeller::PropellerFmu;
-use beveloid_gear::drivetrain::shaft::ShaftFmu;
-use beveloid_gear::fmi::variables::Access;
-use beveloid_gear::fmi::FmuModel;
-use beveloid_gear::params::Params;
-use beveloid_gear::stepper::fmu::GearFmu;
-use beveloid_gear::stepper::variables::{self};
-use beveloid_gear::stepper::{variable_names, Simulation};
+use beveloid::drivetrain::motor::MotorFmu;
+use beveloid::drivetrain::propeller::PropellerFmu;
+use beveloid::drivetrain::shaft::ShaftFmu;
+use beveloid::params::Params;
+use beveloid::simulation::fmu::GearFmu;
+use beveloid::simulation::variables::{self};
+use beveloid::simulation::{variable_names, Simulation};
+use beveloid::variables::Access;
+use beveloid_fmi::fmi::FmuModel;
 use std::collections::BTreeSet;
 use std::path::Path;
 
@@ -269,7 +269,7 @@ fn parameters_at_their_bounds_give_messages_naming_existing_variables() {
     let mut base = Params::default();
     variables::set_by_name(&mut base, "mesh.table_resolution", 16.0).unwrap();
     variables::set_by_name(&mut base, "mesh.slices", 2.0).unwrap();
-    let (mut refused, mut tip_clearance) = (0, false);
+    let mut refused = 0;
     for var in variables::variables() {
         let Access::Param { bounds, .. } = var.access else {
             continue;
@@ -298,7 +298,6 @@ fn parameters_at_their_bounds_give_messages_naming_existing_variables() {
                 refused += 1;
                 let e = e.to_string();
                 check_message(&names, &groups, &what, &e);
-                tip_clearance |= var.name == "mesh.tip_clearance_coefficient";
             }
             if let Err(e) = GearFmu::exit_initialization(p, 0.0, None) {
                 check_message(&names, &groups, &what, &e);
@@ -306,13 +305,13 @@ fn parameters_at_their_bounds_give_messages_naming_existing_variables() {
         }
     }
     assert!(refused > 0, "no bound was refused: nothing was checked");
-    // The case of the report: c* = 1 passes the table's [0, 1] and is refused by the geometry.
-    assert!(
-        tip_clearance,
-        "mesh.tip_clearance_coefficient = 1 was not refused"
-    );
+    // The case of the report: c* = 1 passed the table's [0, 1] and was refused by the geometry's
+    // [0, 1); the one declared range now refuses it when set, naming its range.
     let mut p = base;
-    variables::set_by_name(&mut p, "mesh.tip_clearance_coefficient", 1.0).unwrap();
-    let e = GearFmu::exit_initialization(p, 0.0, None).expect_err("refused");
-    assert!(e.contains("mesh.tip_clearance_coefficient = 1"), "{e}");
+    let e =
+        variables::set_by_name(&mut p, "mesh.tip_clearance_coefficient", 1.0).expect_err("refused");
+    assert_eq!(
+        e.to_string(),
+        "mesh.tip_clearance_coefficient = 1: out of range, allowed [0.1, 0.5]"
+    );
 }

@@ -8,15 +8,15 @@
 //! each FMU's own. Also: the gear pair's variable table in docs/fmu.md, and the connectors of
 //! the co-simulation chain.
 
-use beveloid_gear::drivetrain::motor::MotorFmu;
-use beveloid_gear::drivetrain::propeller::PropellerFmu;
-use beveloid_gear::drivetrain::shaft::ShaftFmu;
-use beveloid_gear::fmi::model_description::{
+use beveloid::drivetrain::motor::MotorFmu;
+use beveloid::drivetrain::propeller::PropellerFmu;
+use beveloid::drivetrain::shaft::ShaftFmu;
+use beveloid::simulation::fmu::GearFmu;
+use beveloid::variables::{Access, Causality, Unit, VarType, Variable};
+use beveloid_fmi::fmi::model_description::{
     format_real, guid_of, model_description, regenerated_model_description,
 };
-use beveloid_gear::fmi::variables::{Access, Causality, Unit, VarType, Variable};
-use beveloid_gear::fmi::{docs, FmuModel};
-use beveloid_gear::stepper::fmu::GearFmu;
+use beveloid_fmi::fmi::{docs, FmuModel};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 

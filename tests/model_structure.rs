@@ -5,14 +5,14 @@
 //! generated XML lists them (1-based indices), every parameter being a known of
 //! `<InitialUnknowns>` too.
 
-use beveloid_gear::drivetrain::motor::MotorFmu;
-use beveloid_gear::drivetrain::propeller::PropellerFmu;
-use beveloid_gear::drivetrain::shaft::ShaftFmu;
-use beveloid_gear::fmi::model_description::model_description;
-use beveloid_gear::fmi::variables::{Access, Causality, Variable};
-use beveloid_gear::fmi::FmuModel;
-use beveloid_gear::params::{DriveMode, StiffnessModel};
-use beveloid_gear::stepper::fmu::GearFmu;
+use beveloid::drivetrain::motor::MotorFmu;
+use beveloid::drivetrain::propeller::PropellerFmu;
+use beveloid::drivetrain::shaft::ShaftFmu;
+use beveloid::params::{DriveMode, StiffnessModel};
+use beveloid::simulation::fmu::GearFmu;
+use beveloid::variables::{Access, Causality, Variable};
+use beveloid_fmi::fmi::model_description::model_description;
+use beveloid_fmi::fmi::FmuModel;
 use std::collections::BTreeSet;
 
 type Var<M> = Variable<<M as FmuModel>::Params, <M as FmuModel>::Outputs>;
@@ -215,7 +215,7 @@ fn check_xml<M: FmuModel>() {
 fn check_exchange_dependencies<M: FmuModel>(configure: fn(&mut M::Params), warm_up: f64) {
     let vars = M::variables();
     let xml = model_description::<M>();
-    let n = beveloid_gear::fmi::variables::state_count(vars);
+    let n = beveloid::variables::state_count(vars);
     let index = |name: &str| vars.iter().position(|v| v.name == name).unwrap() + 1;
     // (index of the unknown, its name, its declared dependencies)
     let mut declared: Vec<(usize, &str, Vec<usize>)> = Vec::new();
@@ -283,7 +283,7 @@ fn check_exchange_dependencies<M: FmuModel>(configure: fn(&mut M::Params), warm_
 
 #[test]
 fn gear_outputs_depend_on_what_the_model_description_says() {
-    use beveloid_gear::params::Params;
+    use beveloid::params::Params;
     // The cheap model in both drive modes, and the full default model.
     let configs: [fn(&mut Params); 4] = [
         |p| {

@@ -14,7 +14,7 @@ const PLATFORM_MATH: [&str; 20] = [
 ];
 
 /// The source folders (and files) whose code runs inside an FMU.
-const FMU_CODE: [&str; 12] = [
+const FMU_CODE: [&str; 13] = [
     "src/geometry",
     "src/stiffness",
     "src/surface",
@@ -22,11 +22,12 @@ const FMU_CODE: [&str; 12] = [
     "src/mesh",
     "src/dynamics",
     "src/solver",
-    "src/stepper",
+    "src/simulation",
     "src/drivetrain",
     "src/params",
-    "src/fmi",
-    "src/framing.rs",
+    "crates/fmi/src",
+    "crates/interface/src",
+    "fmus",
 ];
 
 fn platform_math_calls(code: &str) -> Vec<String> {

@@ -3,9 +3,9 @@
 //! same input sequence: the restart keeps the step size the controller had reached, and the
 //! result stays within the solver tolerance.
 
-use beveloid_gear::dynamics::Inputs;
-use beveloid_gear::params::{DriveMode, Params};
-use beveloid_gear::stepper::Simulation;
+use beveloid::dynamics::Inputs;
+use beveloid::params::{DriveMode, Params};
+use beveloid::simulation::Simulation;
 
 /// The drivetrain mode (the co-simulation one), the cheap mesh (the restart is what is tested).
 fn params() -> Params {

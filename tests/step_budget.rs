@@ -2,12 +2,12 @@
 //! in evaluations of the equations of motion, so the limit is deterministic. The tests set small
 //! budgets and check the mechanism exactly; none measures time.
 
-use beveloid_gear::fmi::FmuModel;
-use beveloid_gear::params::Params;
-use beveloid_gear::solver::SolverError;
-use beveloid_gear::stepper::fmu::GearFmu;
-use beveloid_gear::stepper::variables::set_by_name;
-use beveloid_gear::stepper::{SimError, Simulation, MAX_EVALUATIONS_PER_CALL};
+use beveloid::params::Params;
+use beveloid::simulation::fmu::GearFmu;
+use beveloid::simulation::variables::set_by_name;
+use beveloid::simulation::{SimError, Simulation, MAX_EVALUATIONS_PER_CALL};
+use beveloid::solver::SolverError;
+use beveloid_fmi::fmi::FmuModel;
 
 /// The harmonic model with a tight tolerance: many adaptive steps, cheap ones.
 fn params() -> Params {
@@ -125,7 +125,7 @@ fn the_default_budget_is_the_documented_one() {
 /// and a step within the budget works.
 #[test]
 fn the_motor_refuses_a_step_beyond_its_sub_step_budget_at_once() {
-    use beveloid_gear::drivetrain::motor::{MotorFmu, MotorFmuParams, MAX_SUBSTEPS_PER_CALL};
+    use beveloid::drivetrain::motor::{MotorFmu, MotorFmuParams, MAX_SUBSTEPS_PER_CALL};
     let mut p = MotorFmuParams::default();
     p.motor.time_constant = 1e-300;
     let mut fmu = MotorFmu::exit_initialization(p.clone(), 0.0, None).unwrap();

@@ -3,11 +3,11 @@
 //! for bit, the translations stay at rest, the integrator state survives a snapshot, and the
 //! motion is the full model's within the solver's tolerance.
 
-use beveloid_gear::dynamics::{TorsionalPair, NDOF, NSTATE, THETA_G, THETA_P};
-use beveloid_gear::params::Params;
-use beveloid_gear::params::{DriveMode, StiffnessModel};
-use beveloid_gear::solver::OdeSystem;
-use beveloid_gear::stepper::Simulation;
+use beveloid::dynamics::{TorsionalPair, NDOF, NSTATE, THETA_G, THETA_P};
+use beveloid::params::Params;
+use beveloid::params::{DriveMode, StiffnessModel};
+use beveloid::simulation::Simulation;
+use beveloid::solver::OdeSystem;
 
 const ACTIVE: [usize; 4] = [THETA_P, THETA_G, NDOF + THETA_P, NDOF + THETA_G];
 
@@ -69,7 +69,7 @@ fn a_snapshot_of_the_reduced_integrator_continues_bit_for_bit() {
     sim.advance_to(3e-3).unwrap();
     let end = *sim.state();
     let mut again = Simulation::new(torsional(|_| {})).unwrap();
-    let back = beveloid_gear::stepper::Snapshot::from_bytes(&bytes).unwrap();
+    let back = beveloid::simulation::Snapshot::from_bytes(&bytes).unwrap();
     again.restore(&back).unwrap();
     again.advance_to(3e-3).unwrap();
     assert_eq!(again.state().map(f64::to_bits), end.map(f64::to_bits));

@@ -3,10 +3,10 @@
 
 #![no_main]
 
-use beveloid_gear::stepper::fmu::GearFmu;
-use beveloid_gear::fmi::instance::Instance;
-use beveloid_gear::fmi::logger::Logger;
-use beveloid_gear::fmi::state::FmuState;
+use beveloid::simulation::fmu::GearFmu;
+use beveloid_fmi::fmi::instance::Instance;
+use beveloid_fmi::fmi::logger::Logger;
+use beveloid_fmi::fmi::state::FmuState;
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| {
     let Ok(state) = FmuState::<GearFmu>::from_bytes(data) else {

@@ -1,18 +1,19 @@
 //! `beveloid._core`: the Rust half of the Python package `beveloid`. Thin wrappers over
-//! `beveloid_gear::analysis::study`, the functions the `beveloid` command line runs, so the
+//! `beveloid::analysis::study`, the functions the `beveloid` command line runs, so the
 //! package gives the command line's numbers bit for bit. Parameters travel as the JSON of
 //! `Params` (serde_json with exact float round trips), sweep points as the command line's
 //! point records (JSON text); the pure-Python half (`python/beveloid/`) makes DataFrames of
 //! them and spreads sweeps over Dask. Every long computation releases the GIL.
 
-use beveloid_gear::analysis::checkpoint::{write_atomic, Checkpoint as RustCheckpoint, Existing};
-use beveloid_gear::analysis::export::{self, Column, Table};
-use beveloid_gear::analysis::study::{self, RunOptions};
-use beveloid_gear::analysis::sweep::par_map;
-use beveloid_gear::analysis::{values, Axis};
-use beveloid_gear::fmi::variables::{Access, VarType};
-use beveloid_gear::params::Params;
-use beveloid_gear::stepper::variables::{load_balance_warning, set_by_name, validate, variables};
+use beveloid::analysis::checkpoint::{write_atomic, Checkpoint as RustCheckpoint, Existing};
+use beveloid::analysis::export::{self, Column, Table};
+use beveloid::analysis::limits;
+use beveloid::analysis::study::{self, RunOptions};
+use beveloid::analysis::sweep::par_map;
+use beveloid::analysis::{ensemble, values, Axis};
+use beveloid::params::Params;
+use beveloid::simulation::variables::{load_balance_warning, set_by_name, validate, variables};
+use beveloid::variables::{Access, VarType};
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -33,18 +34,10 @@ type PyAxis = (Vec<String>, Vec<f64>);
 /// The run options as (transient, periods, max_period, rel_tol).
 type Run = (usize, usize, usize, f64);
 
+/// The run options, checked against the command line's limits (`analysis::limits`).
 fn run_of((transient, periods, max_period, rel_tol): Run) -> PyResult<RunOptions> {
-    if !(rel_tol > 0.0 && rel_tol < 1.0) {
-        return Err(PyValueError::new_err(format!(
-            "rel_tol {rel_tol}: must be above 0 and below 1"
-        )));
-    }
-    if periods == 0 {
-        return Err(PyValueError::new_err("periods must be at least 1"));
-    }
-    if max_period == 0 {
-        return Err(PyValueError::new_err("max_period must be at least 1"));
-    }
+    limits::run(transient as u64, periods as u64, max_period as u64, rel_tol)
+        .map_err(|e| PyValueError::new_err(e.to_string()))?;
     Ok(RunOptions {
         transient,
         periods,
@@ -171,16 +164,8 @@ fn simulate<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let p = params_of(params_json)?;
     let run = run_of(run)?;
-    if samples_per_period == 0 || samples_per_period > 4096 {
-        return Err(PyValueError::new_err(
-            "samples_per_period must be 1 to 4096",
-        ));
-    }
-    if run.periods.saturating_mul(samples_per_period) > 10_000_000 {
-        return Err(PyValueError::new_err(
-            "periods × samples_per_period: at most 10⁷ samples in one time series",
-        ));
-    }
+    limits::samples(run.periods as u64, samples_per_period as u64)
+        .map_err(|e| PyValueError::new_err(e.to_string()))?;
     let s = py
         .detach(|| study::simulate(&p, &run, samples_per_period))
         .map_err(PyRuntimeError::new_err)?;
@@ -222,11 +207,9 @@ fn classify(
 ) -> PyResult<String> {
     let p = params_of(params_json)?;
     let run = run_of(run)?;
-    if !(d0 > 0.0 && d0 <= 1e-3) {
-        return Err(PyValueError::new_err(format!(
-            "d0 {d0}: the initial separation must be above 0 and at most 1e-3 m"
-        )));
-    }
+    limits::D0
+        .check("d0", d0)
+        .map_err(|e| PyValueError::new_err(e.to_string()))?;
     let (json, _) = py
         .detach(|| study::classify_report(&p, &run, lyapunov, d0))
         .map_err(PyRuntimeError::new_err)?;
@@ -237,9 +220,8 @@ fn classify(
 /// (SI, or with a display unit), as the command line's `--from/--to/--steps`.
 #[pyfunction]
 fn axis(names: &str, start: &str, stop: &str, steps: usize) -> PyResult<PyAxis> {
-    if steps == 0 {
-        return Err(PyValueError::new_err("steps must be at least 1"));
-    }
+    limits::count("steps", steps as u64, 1, limits::POINTS)
+        .map_err(|e| PyValueError::new_err(e.to_string()))?;
     let a = study::axis(names, start, stop, steps).map_err(value_error)?;
     Ok((a.names, a.values))
 }
@@ -247,11 +229,11 @@ fn axis(names: &str, start: &str, stop: &str, steps: usize) -> PyResult<PyAxis> 
 /// A sweep axis `(names, values)` over given values (SI floats, or strings with a unit).
 #[pyfunction]
 fn axis_of_values(names: &str, values: Vec<String>) -> PyResult<PyAxis> {
-    let linked = beveloid_gear::analysis::values::linked_names(names).map_err(value_error)?;
-    let var = beveloid_gear::analysis::values::parameter(&linked[0]).map_err(value_error)?;
+    let linked = beveloid::analysis::values::linked_names(names).map_err(value_error)?;
+    let var = beveloid::analysis::values::parameter(&linked[0]).map_err(value_error)?;
     let parsed = values
         .iter()
-        .map(|v| beveloid_gear::analysis::values::parse_value(var, v))
+        .map(|v| beveloid::analysis::values::parse_value(var, v))
         .collect::<Result<Vec<f64>, String>>()
         .map_err(value_error)?;
     let a = study::axis_of_values(names, parsed).map_err(value_error)?;
@@ -268,24 +250,82 @@ fn axis_label(ax: PyAxis) -> (String, String, String, f64) {
 
 /// The manifest of a sweep ("sweep" with one axis, "sweep2d" with two), byte for byte the
 /// command line's: a sweep kept in a directory resumes from either front end.
+/// `seeds`: the realizations of an ensemble (None: one run per grid point).
 #[pyfunction]
+#[pyo3(signature = (command, params_json, axes, run, lyapunov, seeds = None))]
 fn manifest(
     command: &str,
     params_json: &str,
     axes: Vec<PyAxis>,
     run: Run,
     lyapunov: bool,
+    seeds: Option<Vec<u64>>,
 ) -> PyResult<String> {
     let p = params_of(params_json)?;
     let axes: Vec<Axis> = axes.into_iter().map(axis_of).collect();
     let refs: Vec<&Axis> = axes.iter().collect();
-    Ok(study::manifest(command, &p, &refs, &run_of(run)?, lyapunov))
+    Ok(study::manifest(
+        command,
+        &p,
+        &refs,
+        &run_of(run)?,
+        lyapunov,
+        seeds.as_deref(),
+    ))
+}
+
+/// The seeds of the command line's `--seeds` text (`A..B` or a list), checked as it checks
+/// them.
+#[pyfunction]
+fn parse_seeds(text: &str) -> PyResult<Vec<u64>> {
+    ensemble::parse_seeds(text, limits::POINTS as usize)
+        .map_err(|e| value_error(e.replace("--seeds ", "seeds ")))
+}
+
+/// `regime_probability.csv` of an ensemble from its point records in order (JSON texts), `per`
+/// realizations per grid point, for a sweep (one axis) or a regime map (two), byte for byte the
+/// command line's.
+#[pyfunction]
+fn regime_probability(records: Vec<String>, per: usize, axes: Vec<PyAxis>) -> PyResult<String> {
+    let parsed = records
+        .iter()
+        .map(|r| serde_json::from_str(r))
+        .collect::<Result<Vec<serde_json::Value>, _>>()
+        .map_err(|e| value_error(format!("point record: {e}")))?;
+    let axes: Vec<Axis> = axes.into_iter().map(axis_of).collect();
+    match axes.as_slice() {
+        [a] => {
+            let (_, unit, _) = study::axis_label(a);
+            let u = study::csv_unit(&unit);
+            Ok(study::regime_probability(
+                &parsed,
+                per,
+                "classification",
+                &format!("value_{u}"),
+                1,
+            ))
+        }
+        [a, b] => {
+            let u = regime_units(a, b);
+            Ok(study::regime_probability(
+                &parsed,
+                per,
+                "regime",
+                &format!("x_{},y_{}", u[0].0, u[1].0),
+                2,
+            ))
+        }
+        _ => Err(PyValueError::new_err("one or two axes")),
+    }
 }
 
 /// The records (JSON text) of the points `indices` of a 1-D sweep, computed on `threads`
 /// threads (0: one per core), in the order of `indices`.
+/// With `seeds` (an ensemble) point i is grid value i / len(seeds) at seed
+/// seeds[i % len(seeds)], as `beveloid sweep --seeds`.
 #[pyfunction]
 #[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (params_json, ax, indices, run, lyapunov, threads, seeds = None))]
 fn sweep_points(
     py: Python<'_>,
     params_json: &str,
@@ -294,10 +334,12 @@ fn sweep_points(
     run: Run,
     lyapunov: bool,
     threads: usize,
+    seeds: Option<Vec<u64>>,
 ) -> PyResult<Vec<String>> {
     let p = params_of(params_json)?;
     let ax = axis_of(ax);
-    if let Some(i) = indices.iter().find(|&&i| i >= ax.values.len()) {
+    let per = seeds.as_ref().map_or(1, |s| s.len().max(1));
+    if let Some(i) = indices.iter().find(|&&i| i >= ax.values.len() * per) {
         return Err(PyValueError::new_err(format!(
             "point {i} is not on the axis"
         )));
@@ -305,16 +347,34 @@ fn sweep_points(
     let opts = run_of(run)?.sweep_options(threads, lyapunov);
     let (_, unit, factor) = study::axis_label(&ax);
     Ok(py.detach(|| {
-        par_map(&indices, threads, &|| {}, |&i| {
-            study::sweep_record(&p, &ax, i, &opts, &unit, factor)
+        par_map(&indices, threads, &|| {}, |&i| match &seeds {
+            Some(s) => study::ensemble_sweep_record(&p, &ax, s, i, &opts, &unit, factor),
+            None => study::sweep_record(&p, &ax, i, &opts, &unit, factor),
         })
     }))
 }
 
 /// The record of a 1-D sweep point that could not be run (its row says `message`).
 #[pyfunction]
-fn failed_sweep_record(ax: PyAxis, index: usize, message: &str) -> PyResult<String> {
+#[pyo3(signature = (ax, index, message, seeds = None))]
+fn failed_sweep_record(
+    ax: PyAxis,
+    index: usize,
+    message: &str,
+    seeds: Option<Vec<u64>>,
+) -> PyResult<String> {
     let ax = axis_of(ax);
+    if let Some(s) = seeds.filter(|s| !s.is_empty()) {
+        if index >= ax.values.len() * s.len() {
+            return Err(PyValueError::new_err(format!(
+                "point {index} is not in the ensemble"
+            )));
+        }
+        let (_, unit, factor) = study::axis_label(&ax);
+        return Ok(study::failed_ensemble_sweep_record(
+            &ax, &s, index, message, &unit, factor,
+        ));
+    }
     let value = *ax
         .values
         .get(index)
@@ -330,7 +390,9 @@ fn regime_units(ax: &Axis, ay: &Axis) -> [(String, f64); 2] {
 }
 
 /// The records (JSON text) of the cells `indices` of a regime map (row by row, x fastest).
+/// With `seeds` (an ensemble) point k is cell k / len(seeds) at seed seeds[k % len(seeds)].
 #[pyfunction]
+#[pyo3(signature = (params_json, axes, indices, run, threads, seeds = None))]
 fn regime_points(
     py: Python<'_>,
     params_json: &str,
@@ -338,10 +400,12 @@ fn regime_points(
     indices: Vec<usize>,
     run: Run,
     threads: usize,
+    seeds: Option<Vec<u64>>,
 ) -> PyResult<Vec<String>> {
     let p = params_of(params_json)?;
     let (ax, ay) = (axis_of(axes.0), axis_of(axes.1));
-    let n = ax.values.len() * ay.values.len();
+    let per = seeds.as_ref().map_or(1, |s| s.len().max(1));
+    let n = ax.values.len() * ay.values.len() * per;
     if let Some(i) = indices.iter().find(|&&i| i >= n) {
         return Err(PyValueError::new_err(format!("cell {i} is not on the map")));
     }
@@ -349,16 +413,39 @@ fn regime_points(
     let u = regime_units(&ax, &ay);
     let units = [(u[0].0.as_str(), u[0].1), (u[1].0.as_str(), u[1].1)];
     Ok(py.detach(|| {
-        par_map(&indices, threads, &|| {}, |&k| {
-            study::regime_record(&p, &ax, &ay, k, &opts, units)
+        par_map(&indices, threads, &|| {}, |&k| match &seeds {
+            Some(s) => study::ensemble_regime_record(&p, (&ax, &ay), s, k, &opts, units),
+            None => study::regime_record(&p, &ax, &ay, k, &opts, units),
         })
     }))
 }
 
 /// The record of a regime-map cell that could not be run (its row says `message`).
 #[pyfunction]
-fn failed_regime_record(axes: (PyAxis, PyAxis), index: usize, message: &str) -> PyResult<String> {
+#[pyo3(signature = (axes, index, message, seeds = None))]
+fn failed_regime_record(
+    axes: (PyAxis, PyAxis),
+    index: usize,
+    message: &str,
+    seeds: Option<Vec<u64>>,
+) -> PyResult<String> {
     let (ax, ay) = (axis_of(axes.0), axis_of(axes.1));
+    if let Some(s) = seeds.filter(|s| !s.is_empty()) {
+        if index >= ax.values.len() * ay.values.len() * s.len() {
+            return Err(PyValueError::new_err(format!(
+                "point {index} is not in the ensemble"
+            )));
+        }
+        let u = regime_units(&ax, &ay);
+        let units = [(u[0].0.as_str(), u[0].1), (u[1].0.as_str(), u[1].1)];
+        return Ok(study::failed_ensemble_regime_record(
+            (&ax, &ay),
+            &s,
+            index,
+            message,
+            units,
+        ));
+    }
     if index >= ax.values.len() * ay.values.len() {
         return Err(PyValueError::new_err(format!(
             "cell {index} is not on the map"
@@ -372,8 +459,10 @@ fn failed_regime_record(axes: (PyAxis, PyAxis), index: usize, message: &str) -> 
 
 /// CSV header lines (with the newline) of the command line's final files: `classification`
 /// and `bifurcation` (for a sweep axis), `regime` (for two axes).
+/// With `seeded` (an ensemble) each has the `seed` column after the grid columns.
 #[pyfunction]
-fn headers(axes: Vec<PyAxis>) -> PyResult<BTreeMap<String, String>> {
+#[pyo3(signature = (axes, seeded = false))]
+fn headers(axes: Vec<PyAxis>, seeded: bool) -> PyResult<BTreeMap<String, String>> {
     let axes: Vec<Axis> = axes.into_iter().map(axis_of).collect();
     let mut out = BTreeMap::new();
     match axes.as_slice() {
@@ -389,6 +478,12 @@ fn headers(axes: Vec<PyAxis>) -> PyResult<BTreeMap<String, String>> {
             out.insert("regime".into(), export::regime_header(units));
         }
         _ => return Err(PyValueError::new_err("one or two axes")),
+    }
+    if seeded {
+        let after = axes.len();
+        for v in out.values_mut() {
+            *v = export::insert_field(v, after, "seed");
+        }
     }
     Ok(out)
 }
@@ -471,6 +566,12 @@ impl Checkpoint {
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    // The command line's limits (`analysis::limits`), for the checks made in Python.
+    let lim = PyDict::new(m.py());
+    for (name, value) in limits::ALL {
+        lim.set_item(name, value)?;
+    }
+    m.add("LIMITS", lim)?;
     m.add_function(wrap_pyfunction!(load_params, m)?)?;
     m.add_function(wrap_pyfunction!(parameter_values, m)?)?;
     m.add_function(wrap_pyfunction!(calculated_values, m)?)?;
@@ -486,6 +587,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(regime_points, m)?)?;
     m.add_function(wrap_pyfunction!(failed_regime_record, m)?)?;
     m.add_function(wrap_pyfunction!(headers, m)?)?;
+    m.add_function(wrap_pyfunction!(parse_seeds, m)?)?;
+    m.add_function(wrap_pyfunction!(regime_probability, m)?)?;
     m.add_function(wrap_pyfunction!(write_file, m)?)?;
     m.add_class::<Checkpoint>()?;
     Ok(())

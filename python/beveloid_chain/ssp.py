@@ -47,7 +47,7 @@ def system_structure(chain: Chain) -> str:
         '    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"',
         '    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"',
         '    xmlns:osp="http://opensimulationplatform.com/SSP/OSPAnnotations"',
-        '    generationTool="beveloid-gear-fmu scripts/chain.py">',
+        '    generationTool="beveloid python -m beveloid_chain">',
         '  <ssd:System name="drivetrain" description="drive motor -> beveloid gear pair '
         '(drivetrain mode) -> marine propeller">',
         "    <ssd:Elements>",

@@ -1,6 +1,8 @@
 //! Motion classification from a Poincaré section: period-n (n ≤ `max_period`) when the section
 //! repeats after n returns within a tolerance relative to the attractor size; otherwise
-//! quasi-periodic or chaotic by the 0–1 test on the section's first coordinate.
+//! quasi-periodic or chaotic by the 0–1 test on the section's first coordinate; undetermined when
+//! the section is too short for that (fewer than [`ClassifyOptions::min_points`] points and no
+//! period found).
 //!
 //! "Chaotic" needs evidence, because integration noise on a slowly ringing periodic orbit passes
 //! the 0–1 test too (noise is what the test calls chaos): from the section alone, K above the
@@ -8,7 +10,8 @@
 //! mismatch above `near_period_factor` × `rel_tol`); from the model ([`confirm`]), the same verdict
 //! again at a tighter integration tolerance, and a positive largest Lyapunov exponent when one is
 //! computed. A label without that evidence carries a [`Doubt`], printed by
-//! [`Classification::describe`].
+//! [`Classification::describe`]. [`confirm`] always computes λ₁ for a verdict that is still
+//! chaotic at the tighter tolerance, so a model's "chaotic" always comes with λ₁ > 0.
 
 use super::poincare::PoincareSet;
 use super::zero_one::{zero_one_k, ZeroOneOptions};
@@ -25,24 +28,41 @@ pub enum Motion {
     QuasiPeriodic,
     /// Many distinct section points and K above the threshold.
     Chaotic,
+    /// Too few section points to judge: no period found on them, and fewer than the 0–1 test
+    /// and the period search need ([`ClassifyOptions::min_points`]). Not a motion type.
+    Undetermined,
 }
 
 impl Motion {
-    /// Short label: "period-2", "quasi-periodic", "chaotic".
+    /// Short label: "period-2", "quasi-periodic", "chaotic", "undetermined".
     pub fn label(&self) -> String {
         match self {
             Motion::Period(n) => format!("period-{n}"),
             Motion::QuasiPeriodic => "quasi-periodic".into(),
             Motion::Chaotic => "chaotic".into(),
+            Motion::Undetermined => "undetermined".into(),
         }
     }
 
-    /// Integer code for maps and CSV: n for period-n, 0 quasi-periodic, −1 chaotic.
+    /// Integer code for maps and CSV: n for period-n, 0 quasi-periodic, −1 chaotic, −2
+    /// undetermined.
     pub fn code(&self) -> i32 {
         match self {
             Motion::Period(n) => *n as i32,
             Motion::QuasiPeriodic => 0,
             Motion::Chaotic => -1,
+            Motion::Undetermined => -2,
+        }
+    }
+
+    /// The motion of a [`Motion::code`] (None for a code no motion has).
+    pub fn from_code(code: i64) -> Option<Motion> {
+        match code {
+            -2 => Some(Motion::Undetermined),
+            -1 => Some(Motion::Chaotic),
+            0 => Some(Motion::QuasiPeriodic),
+            n if n > 0 && n <= u32::MAX as i64 => Some(Motion::Period(n as u32)),
+            _ => None,
         }
     }
 }
@@ -83,6 +103,21 @@ impl Default for ClassifyOptions {
             min_chaos_points: 200,
             near_period_factor: 30.0,
         }
+    }
+}
+
+/// Fewest samples the 0–1 test reads (shorter series give K = 0, see
+/// [`crate::analysis::zero_one::zero_one_k`]).
+pub const ZERO_ONE_MIN_POINTS: usize = 20;
+
+impl ClassifyOptions {
+    /// Fewest section points on which a section that does not repeat is classified
+    /// (quasi-periodic or chaotic): enough for the 0–1 test ([`ZERO_ONE_MIN_POINTS`]) and for
+    /// every period up to `max_period` to return twice (2·`max_period`). A shorter section that
+    /// repeats with a period n (2n points or more) is still period-n; otherwise it is
+    /// [`Motion::Undetermined`].
+    pub fn min_points(&self) -> usize {
+        ZERO_ONE_MIN_POINTS.max(2 * self.max_period as usize)
     }
 }
 
@@ -134,8 +169,8 @@ pub struct Classification {
     pub mismatch: f64,
     /// Why the label is uncertain (None: the evidence holds).
     pub doubt: Option<Doubt>,
-    /// Chaos confirmed by the model: the same verdict at a tighter tolerance, and λ₁ > 0 when
-    /// computed ([`confirm`]); false from the section alone.
+    /// Chaos confirmed by the model: the same verdict at a tighter tolerance, and λ₁ > 0
+    /// ([`confirm`]); false from the section alone.
     pub confirmed: bool,
 }
 
@@ -175,32 +210,41 @@ pub fn count_clusters(set: &PoincareSet, tol: f64, cap: usize) -> usize {
     leaders.len()
 }
 
-/// Classifies the motion behind a Poincaré section (at least 2·`max_period` points are needed
-/// to see a period; fewer points give the 0–1 verdict alone).
+/// Classifies the motion behind a Poincaré section: period-n for the shortest n ≤ `max_period`
+/// seen to repeat (on at least 2n points); otherwise [`Motion::Undetermined`] on fewer than
+/// [`ClassifyOptions::min_points`] points, else the 0–1 verdict.
 pub fn classify(set: &PoincareSet, opts: &ClassifyOptions) -> Classification {
-    let usable = set.points.len() >= 2 * opts.max_period as usize;
-    if usable {
-        for n in 1..=opts.max_period as usize {
-            let mismatch = return_mismatch(set, n);
-            if mismatch <= opts.rel_tol {
-                // A cycle whose points are not distinct is a shorter period seen through noise
-                // near the tolerance: report the distinct points (when they divide the cycle).
-                let cycle = PoincareSet {
-                    points: set.points[..n].to_vec(),
-                    scale: set.scale,
-                };
-                let distinct = count_clusters(&cycle, opts.rel_tol, n);
-                let n = if n % distinct == 0 { distinct } else { n };
-                return Classification {
-                    motion: Motion::Period(n as u32),
-                    clusters: n,
-                    k: None,
-                    mismatch,
-                    doubt: None,
-                    confirmed: false,
-                };
-            }
+    let len = set.points.len();
+    for n in (1..=opts.max_period as usize).take_while(|&n| 2 * n <= len) {
+        let mismatch = return_mismatch(set, n);
+        if mismatch <= opts.rel_tol {
+            // A cycle whose points are not distinct is a shorter period seen through noise
+            // near the tolerance: report the distinct points (when they divide the cycle).
+            let cycle = PoincareSet {
+                points: set.points[..n].to_vec(),
+                scale: set.scale,
+            };
+            let distinct = count_clusters(&cycle, opts.rel_tol, n);
+            let n = if n % distinct == 0 { distinct } else { n };
+            return Classification {
+                motion: Motion::Period(n as u32),
+                clusters: n,
+                k: None,
+                mismatch,
+                doubt: None,
+                confirmed: false,
+            };
         }
+    }
+    if len < opts.min_points() {
+        return Classification {
+            motion: Motion::Undetermined,
+            clusters: count_clusters(set, opts.rel_tol, 1000),
+            k: None,
+            mismatch: return_mismatch(set, 1),
+            doubt: None,
+            confirmed: false,
+        };
     }
     // Only for motion that does not repeat: on a periodic section the 0–1 test would read the
     // integrator's noise below the tolerance as chaos.
@@ -236,17 +280,20 @@ pub fn classify(set: &PoincareSet, opts: &ClassifyOptions) -> Classification {
 
 /// Model evidence for a chaotic verdict. `loose` is the classification of the run at its own
 /// tolerance; when it reads chaotic or is in doubt, `tighter` classifies a re-run at a tighter
-/// tolerance, and `lyapunov` (when given) computes λ₁ (1/s) for a verdict still chaotic.
+/// tolerance, and `lyapunov` computes λ₁ (1/s) for a verdict still chaotic.
 ///
 /// - loose not chaotic and without doubt: returned as it is (no re-run);
 /// - the re-run not chaotic: its label, with [`Doubt::ToleranceSensitive`] when the loose run
 ///   read chaotic (else the re-run's own doubt);
-/// - the re-run chaotic: chaotic and `confirmed` when λ₁ > 0 or no λ₁ is asked for (the verdict
-///   held at both tolerances), quasi-periodic with [`Doubt::LyapunovNotPositive`] when λ₁ ≤ 0.
+/// - the re-run chaotic (with or without a doubt of its own): λ₁ is computed; chaotic and
+///   `confirmed` when λ₁ > 0 (a doubt of the section, such as a short record, is kept),
+///   quasi-periodic with [`Doubt::LyapunovNotPositive`] when λ₁ ≤ 0 (or not a number).
+///
+/// So a chaotic label that `confirm` returns always has λ₁ > 0, returned beside it.
 pub fn confirm<E>(
     loose: Classification,
     tighter: impl FnOnce() -> Result<Classification, E>,
-    lyapunov: Option<&dyn Fn() -> Result<f64, E>>,
+    lyapunov: impl FnOnce() -> Result<f64, E>,
 ) -> Result<(Classification, Option<f64>), E> {
     if loose.motion != Motion::Chaotic && loose.doubt.is_none() {
         return Ok((loose, None));
@@ -258,25 +305,15 @@ pub fn confirm<E>(
         }
         return Ok((tight, None));
     }
-    if tight.doubt.is_some() {
-        return Ok((tight, None));
+    let lambda = lyapunov()?;
+    if lambda > 0.0 {
+        tight.confirmed = true;
+    } else {
+        tight.motion = Motion::QuasiPeriodic;
+        tight.doubt = Some(Doubt::LyapunovNotPositive(lambda));
+        tight.confirmed = false;
     }
-    match lyapunov {
-        None => {
-            tight.confirmed = true;
-            Ok((tight, None))
-        }
-        Some(f) => {
-            let lambda = f()?;
-            if lambda > 0.0 {
-                tight.confirmed = true;
-            } else {
-                tight.motion = Motion::QuasiPeriodic;
-                tight.doubt = Some(Doubt::LyapunovNotPositive(lambda));
-            }
-            Ok((tight, Some(lambda)))
-        }
-    }
+    Ok((tight, Some(lambda)))
 }
 
 impl Classification {
@@ -294,7 +331,9 @@ impl Classification {
         };
         match (self.doubt, self.confirmed) {
             (Some(d), _) => format!("{base}; uncertain: {d})"),
-            (None, true) => format!("{base}; confirmed at a tighter tolerance)"),
+            (None, true) => {
+                format!("{base}; confirmed at a tighter tolerance and by lambda_1 > 0)")
+            }
             (None, false) => format!("{base})"),
         }
     }

@@ -239,3 +239,29 @@ pub fn regime(path: &Path, map: &RegimeMap, units: [(&str, f64); 2]) -> io::Resu
     }
     w.flush()
 }
+
+/// `lines` (CSV lines, each with its newline) with the field `field` inserted after the first
+/// `after` fields of each line: the `seed` column of an ensemble's files
+/// ([`crate::analysis::ensemble`]), put after the grid columns.
+pub fn insert_field(lines: &str, after: usize, field: &str) -> String {
+    let mut out = String::with_capacity(lines.len() + 16);
+    for line in lines.split_inclusive('\n') {
+        let mut cut = 0;
+        for _ in 0..after {
+            match line[cut..].find(',') {
+                Some(k) => cut += k + 1,
+                None => {
+                    cut = line.trim_end_matches('\n').len();
+                    break;
+                }
+            }
+        }
+        let (head, tail) = line.split_at(cut);
+        if head.ends_with(',') || head.is_empty() {
+            out += &format!("{head}{field},{tail}");
+        } else {
+            out += &format!("{head},{field}{tail}");
+        }
+    }
+    out
+}

@@ -9,12 +9,12 @@
 //! rounding of T ends at T, as the FMU clamps it.
 
 use super::checkpoint::temporary_name;
-use crate::fmi::model_description::format_real;
-use crate::fmi::variables::{Access, Causality};
-use crate::fmi::FmuModel;
 use crate::params::Params;
-use crate::stepper::fmu::GearFmu;
-use crate::stepper::variables::{by_name, variables, Variable};
+use crate::simulation::fmu::GearFmu;
+use crate::simulation::variables::{by_name, variables, Variable};
+use crate::variables::{Access, Causality};
+use beveloid_fmi::fmi::model_description::format_real;
+use beveloid_fmi::fmi::FmuModel;
 use std::io::Write;
 use std::path::Path;
 

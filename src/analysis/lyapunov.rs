@@ -8,7 +8,7 @@ use super::poincare::{mesh_period, SampleSpec};
 use super::systems::{rk4_step, ForcedOscillator};
 use crate::dynamics::{NDOF, NSTATE, THETA_G, THETA_P};
 use crate::params::Params;
-use crate::stepper::{SimError, Simulation};
+use crate::simulation::{SimError, Simulation};
 
 /// λ₁ of a forced oscillator (per unit time), from (x₀, v₀) with fixed-step RK4 (`steps` per
 /// period), after `transient` periods, averaged over `periods` periods; d₀ = 1e-8.
@@ -55,7 +55,6 @@ pub const LYAPUNOV_TOLERANCES: (f64, f64) = (1e-10, 1e-14);
 /// every renormalisation so that they are integrated alike.
 pub fn gear_lyapunov(params: &Params, spec: &SampleSpec, d0: f64) -> Result<f64, SimError> {
     let tm = mesh_period(params);
-    let omega = 2.0 * std::f64::consts::PI / tm;
     let mut p = params.clone();
     p.solver.rel_tol = p.solver.rel_tol.min(LYAPUNOV_TOLERANCES.0);
     p.solver.abs_tol = p.solver.abs_tol.min(LYAPUNOV_TOLERANCES.1);
@@ -63,6 +62,27 @@ pub fn gear_lyapunov(params: &Params, spec: &SampleSpec, d0: f64) -> Result<f64,
     for k in 1..=spec.transient_periods {
         a.advance_to(k as f64 * tm)?;
     }
+    benettin(a, spec.transient_periods as f64 * tm, spec.periods, d0)
+}
+
+/// λ₁ of the gear model (1/s) over `periods` mesh periods from where `sim` is (its time and
+/// state, e.g. the end of a recorded run: a point on the attractor, so no transient is run
+/// again and the mesh excitation is reused): the solver tolerances tightened to
+/// [`LYAPUNOV_TOLERANCES`] (the same as [`gear_lyapunov`]), d₀ = `d0` (m).
+pub fn gear_lyapunov_from(mut sim: Simulation, periods: usize, d0: f64) -> Result<f64, SimError> {
+    let mut p = sim.params().clone();
+    p.solver.rel_tol = p.solver.rel_tol.min(LYAPUNOV_TOLERANCES.0);
+    p.solver.abs_tol = p.solver.abs_tol.min(LYAPUNOV_TOLERANCES.1);
+    let (t0, y) = (sim.time(), *sim.state());
+    sim.rebuild(p, t0)?;
+    sim.set_state(y)?;
+    benettin(sim, t0, periods, d0)
+}
+
+/// Benettin's method from `a` at its time `t0` over `periods` mesh periods.
+fn benettin(mut a: Simulation, t0: f64, periods: usize, d0: f64) -> Result<f64, SimError> {
+    let tm = mesh_period(a.params());
+    let omega = 2.0 * std::f64::consts::PI / tm;
     let normal = *a.system().normal();
     let mut w = [1.0; NSTATE];
     for i in [THETA_P, THETA_G] {
@@ -92,8 +112,8 @@ pub fn gear_lyapunov(params: &Params, spec: &SampleSpec, d0: f64) -> Result<f64,
     a.set_state(ya)?;
     b.set_state(yb)?;
     let mut sum = 0.0;
-    for k in 1..=spec.periods {
-        let t = (spec.transient_periods + k) as f64 * tm;
+    for k in 1..=periods {
+        let t = t0 + k as f64 * tm;
         // Land on t exactly (no dense-output interpolation across an impact).
         a.set_time_limit(t);
         b.set_time_limit(t);
@@ -111,5 +131,5 @@ pub fn gear_lyapunov(params: &Params, spec: &SampleSpec, d0: f64) -> Result<f64,
         a.set_state(ya)?;
         b.set_state(y)?;
     }
-    Ok(sum / (spec.periods as f64 * tm))
+    Ok(sum / (periods as f64 * tm))
 }

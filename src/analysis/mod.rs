@@ -2,7 +2,8 @@
 //! per mesh period ([`poincare`]), amplitude spectra ([`spectrum`]), motion classification as
 //! period-n, quasi-periodic or chaotic ([`mod@classify`], with the 0–1 test of [`zero_one`] and the
 //! largest Lyapunov exponent of [`lyapunov`] as a cross-check), parallel bifurcation sweeps and
-//! regime maps ([`mod@sweep`]), the paper's figures ([`plot`]), CSV output ([`export`]), the FMU's
+//! regime maps ([`mod@sweep`]), their ensembles over roughness realizations as probabilities of
+//! each motion type ([`ensemble`]), the paper's figures ([`plot`]), CSV output ([`export`]), the FMU's
 //! own experiment recorded as fmpy and fmusim do ([`fmu_run`]), sweeps kept point by point on disk
 //! and resumable ([`checkpoint`]), parameter values by variable name ([`values`]) with display
 //! units read exactly ([`units`]), and the command line's studies as library functions shared with
@@ -10,8 +11,10 @@
 
 pub mod checkpoint;
 pub mod classify;
+pub mod ensemble;
 pub mod export;
 pub mod fmu_run;
+pub mod limits;
 pub mod lyapunov;
 pub mod plot;
 pub mod poincare;

@@ -2,7 +2,7 @@
 //! and of any system that yields (displacement, velocity) points.
 
 use crate::params::Params;
-use crate::stepper::{SimError, Simulation};
+use crate::simulation::{SimError, Simulation};
 
 /// Points of a Poincaré section with the size of the attractor they belong to.
 #[derive(Debug, Clone, PartialEq)]
@@ -114,6 +114,15 @@ impl GearRecord {
 /// Simulates the gear pair from its static equilibrium and records `spec.periods` mesh periods
 /// after `spec.transient_periods`, sampling at t = t₀ + (k + j/spp)·T_m.
 pub fn simulate_gear(params: &Params, spec: &SampleSpec) -> Result<GearRecord, SimError> {
+    Ok(simulate_gear_end(params, spec)?.0)
+}
+
+/// [`simulate_gear`], also returning the simulation where the record ends (for a computation
+/// that continues from the attractor, e.g. [`crate::analysis::lyapunov::gear_lyapunov_from`]).
+pub fn simulate_gear_end(
+    params: &Params,
+    spec: &SampleSpec,
+) -> Result<(GearRecord, Simulation), SimError> {
     let tm = mesh_period(params);
     let spp = spec.samples_per_period.max(1);
     let mut sim = Simulation::new(params.clone())?;
@@ -144,5 +153,5 @@ pub fn simulate_gear(params: &Params, spec: &SampleSpec) -> Result<GearRecord, S
         rec.stiffness.push(o.mesh.stiffness);
         rec.contact.push(o.mesh.contact);
     }
-    Ok(rec)
+    Ok((rec, sim))
 }

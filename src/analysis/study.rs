@@ -10,11 +10,9 @@
 /// [`super::checkpoint::Checkpoint::open`].
 pub use super::checkpoint::Existing;
 
-use super::classify::{classify, confirm};
 use super::export;
-use super::lyapunov::gear_lyapunov;
-use super::poincare::{simulate_gear, SampleSpec};
-use super::sweep::{linspace, run_point, tightened, Axis, SweepOptions, SweepPoint};
+use super::poincare::SampleSpec;
+use super::sweep::{linspace, run_point, Axis, SweepOptions, SweepPoint};
 use super::values::parse_value;
 use super::values::{apply_assignment, apply_file, display_unit, linked_names, parameter};
 use super::{Classification, ClassifyOptions};
@@ -105,7 +103,7 @@ pub fn load_params(
     for a in assignments {
         apply_assignment(&mut p, a)?;
     }
-    crate::stepper::variables::validate(&p).map_err(|e| e.to_string())?;
+    crate::simulation::variables::validate(&p).map_err(|e| e.to_string())?;
     Ok(p)
 }
 
@@ -156,14 +154,17 @@ pub fn csv_unit(unit: &str) -> String {
 
 /// The settings that decide a sweep's results (not the thread count): a resumed run must have
 /// the same.
+/// With `seeds` (an ensemble over roughness realizations) the manifest also holds the seeds; a
+/// single run's manifest is as before ensembles existed.
 pub fn manifest(
     command: &str,
     p: &Params,
     axes: &[&Axis],
     run: &RunOptions,
     lyapunov: bool,
+    seeds: Option<&[u64]>,
 ) -> String {
-    serde_json::json!({
+    let mut m = serde_json::json!({
         "command": command,
         "params": p,
         "axes": axes,
@@ -172,11 +173,14 @@ pub fn manifest(
         "max_period": run.max_period,
         "rel_tol": run.rel_tol,
         "lyapunov": lyapunov,
-    })
-    .to_string()
+    });
+    if let Some(seeds) = seeds {
+        m["seeds"] = serde_json::json!(seeds);
+    }
+    m.to_string()
 }
 
-fn sweep_record_of(pt: &SweepPoint, unit: &str, factor: f64) -> String {
+fn sweep_record_of(pt: &SweepPoint, unit: &str, factor: f64, seed: Option<u64>) -> String {
     let line = match &pt.outcome {
         Ok(k) => match pt.lyapunov {
             Some(l) => format!(
@@ -195,15 +199,34 @@ fn sweep_record_of(pt: &SweepPoint, unit: &str, factor: f64) -> String {
             crate::analysis::units::to_display(pt.value, factor)
         ),
     };
-    serde_json::json!({
-        "classification": export::classification_row(pt, factor),
-        "bifurcation": export::bifurcation_rows(pt, factor),
+    let (classification, bifurcation, line) = match seed {
+        None => (
+            export::classification_row(pt, factor),
+            export::bifurcation_rows(pt, factor),
+            line,
+        ),
+        Some(s) => {
+            let f = s.to_string();
+            let (value, rest) = line.split_once(':').unwrap_or((&line, ""));
+            (
+                export::insert_field(&export::classification_row(pt, factor), 1, &f),
+                export::insert_field(&export::bifurcation_rows(pt, factor), 1, &f),
+                format!("{value}, seed {s}:{rest}"),
+            )
+        }
+    };
+    let mut r = serde_json::json!({
+        "classification": classification,
+        "bifurcation": bifurcation,
         "motion": pt.outcome.as_ref().ok().map(|k| k.motion.code()),
         "error": pt.outcome.as_ref().err(),
         "line": line,
         "dte_um": pt.poincare.iter().map(|q| q[0] * 1e6).collect::<Vec<f64>>(),
-    })
-    .to_string()
+    });
+    if let Some(s) = seed {
+        r["seed"] = serde_json::json!(s);
+    }
+    r.to_string()
 }
 
 /// The record of point `i` of a 1-D sweep (JSON text): its `classification.csv` row, its
@@ -219,7 +242,94 @@ pub fn sweep_record(
     factor: f64,
 ) -> String {
     let pt = run_point(p, &[(&ax.names, ax.values[i])], opts);
-    sweep_record_of(&pt, unit, factor)
+    sweep_record_of(&pt, unit, factor, None)
+}
+
+/// The grid point and the seed of point `i` of an ensemble of `seeds.len()` realizations per
+/// grid point (grid point `i / seeds.len()`, seed `seeds[i % seeds.len()]`): the points are
+/// ordered by grid point, then by seed as given.
+pub fn ensemble_point(seeds: &[u64], i: usize) -> (usize, u64) {
+    let n = seeds.len().max(1);
+    (i / n, seeds.get(i % n).copied().unwrap_or(0))
+}
+
+/// The variable names of the seed setting.
+fn seed_names() -> Vec<String> {
+    vec![super::ensemble::SEED_VARIABLE.to_string()]
+}
+
+/// The record of point `i` of a 1-D ensemble sweep ([`ensemble_point`]): as [`sweep_record`]
+/// at its grid value with `surface.seed` set to its seed, with a `seed` column after the value
+/// in its `classification.csv` and `bifurcation.csv` rows, and the seed in the record.
+#[allow(clippy::too_many_arguments)]
+pub fn ensemble_sweep_record(
+    p: &Params,
+    ax: &Axis,
+    seeds: &[u64],
+    i: usize,
+    opts: &SweepOptions,
+    unit: &str,
+    factor: f64,
+) -> String {
+    let (g, seed) = ensemble_point(seeds, i);
+    let names = seed_names();
+    let pt = run_point(p, &[(&ax.names, ax.values[g]), (&names, seed as f64)], opts);
+    sweep_record_of(&pt, unit, factor, Some(seed))
+}
+
+/// The record of a point of a 1-D ensemble sweep that could not be run at all.
+pub fn failed_ensemble_sweep_record(
+    ax: &Axis,
+    seeds: &[u64],
+    i: usize,
+    message: &str,
+    unit: &str,
+    factor: f64,
+) -> String {
+    let (g, seed) = ensemble_point(seeds, i);
+    let pt = SweepPoint {
+        value: ax.values[g],
+        poincare: Vec::new(),
+        outcome: Err(message.to_string()),
+        lyapunov: None,
+    };
+    sweep_record_of(&pt, unit, factor, Some(seed))
+}
+
+/// The motion of a point record (None: failed).
+pub fn record_motion(record: &serde_json::Value) -> Option<super::Motion> {
+    record["motion"].as_i64().and_then(super::Motion::from_code)
+}
+
+/// `regime_probability.csv` of an ensemble from its point records in order (`per` realizations
+/// per grid point, [`ensemble_point`]): the header `grid_header` (the grid columns of the
+/// per-realization file, e.g. `value_um`, `x_um,y_rpm`), then one line per grid point with its
+/// grid fields (the first `grid_columns` fields of its first record's row under `row_key`), the
+/// number of realizations and each class's count, fraction and 95 % Wilson score interval
+/// ([`super::ensemble::probability_row`]).
+pub fn regime_probability(
+    records: &[serde_json::Value],
+    per: usize,
+    row_key: &str,
+    grid_header: &str,
+    grid_columns: usize,
+) -> String {
+    let mut out = super::ensemble::probability_header(grid_header);
+    for group in records.chunks(per.max(1)) {
+        let row = group[0][row_key].as_str().unwrap_or_default();
+        let grid: Vec<&str> = row.trim_end().split(',').take(grid_columns).collect();
+        let counts = super::ensemble::counts(group.iter().map(record_motion));
+        out += &super::ensemble::probability_row(&grid.join(","), &counts);
+    }
+    out
+}
+
+/// The fractions of each class at each grid point of an ensemble's records (`per` per point).
+pub fn class_fractions(records: &[serde_json::Value], per: usize) -> Vec<[f64; 6]> {
+    records
+        .chunks(per.max(1))
+        .map(|g| super::ensemble::fractions(&super::ensemble::counts(g.iter().map(record_motion))))
+        .collect()
 }
 
 /// The record of a point of a 1-D sweep that could not be run at all (e.g. its worker process
@@ -231,7 +341,7 @@ pub fn failed_sweep_record(value: f64, message: &str, unit: &str, factor: f64) -
         outcome: Err(message.to_string()),
         lyapunov: None,
     };
-    sweep_record_of(&pt, unit, factor)
+    sweep_record_of(&pt, unit, factor, None)
 }
 
 /// The x and y values of cell `k` of a regime map (row by row: x fastest).
@@ -244,13 +354,57 @@ fn regime_record_of(
     (vx, vy): (f64, f64),
     outcome: &Result<Classification, String>,
     units: [(&str, f64); 2],
+    seed: Option<u64>,
 ) -> String {
-    serde_json::json!({
-        "regime": export::regime_row(vx, vy, outcome, units),
+    let row = export::regime_row(vx, vy, outcome, units);
+    let mut r = serde_json::json!({
+        "regime": match seed {
+            Some(s) => export::insert_field(&row, 2, &s.to_string()),
+            None => row,
+        },
         "motion": outcome.as_ref().ok().map(|k| k.motion.code()),
         "error": outcome.as_ref().err(),
-    })
-    .to_string()
+    });
+    if let Some(s) = seed {
+        r["seed"] = serde_json::json!(s);
+    }
+    r.to_string()
+}
+
+/// The record of point `k` of a regime-map ensemble (cell `k / seeds.len()`, seed
+/// `seeds[k % seeds.len()]`, [`ensemble_point`]): as [`regime_record`] with `surface.seed` set,
+/// a `seed` column after x and y in its `regime.csv` row, and the seed in the record.
+pub fn ensemble_regime_record(
+    p: &Params,
+    (ax, ay): (&Axis, &Axis),
+    seeds: &[u64],
+    k: usize,
+    opts: &SweepOptions,
+    units: [(&str, f64); 2],
+) -> String {
+    let (cell, seed) = ensemble_point(seeds, k);
+    let (vx, vy) = regime_cell(ax, ay, cell);
+    let names = seed_names();
+    let outcome = run_point(
+        p,
+        &[(&ax.names, vx), (&ay.names, vy), (&names, seed as f64)],
+        opts,
+    )
+    .outcome;
+    regime_record_of((vx, vy), &outcome, units, Some(seed))
+}
+
+/// The record of a point of a regime-map ensemble that could not be run, failed with `message`.
+pub fn failed_ensemble_regime_record(
+    (ax, ay): (&Axis, &Axis),
+    seeds: &[u64],
+    k: usize,
+    message: &str,
+    units: [(&str, f64); 2],
+) -> String {
+    let (cell, seed) = ensemble_point(seeds, k);
+    let (x, y) = regime_cell(ax, ay, cell);
+    regime_record_of((x, y), &Err(message.to_string()), units, Some(seed))
 }
 
 /// The record of cell `k` of a regime map (JSON text): its `regime.csv` row, the motion code
@@ -265,12 +419,12 @@ pub fn regime_record(
 ) -> String {
     let (vx, vy) = regime_cell(ax, ay, k);
     let outcome = run_point(p, &[(&ax.names, vx), (&ay.names, vy)], opts).outcome;
-    regime_record_of((vx, vy), &outcome, units)
+    regime_record_of((vx, vy), &outcome, units, None)
 }
 
 /// The record of a regime-map cell that could not be run at all, failed with `message`.
 pub fn failed_regime_record(x: f64, y: f64, message: &str, units: [(&str, f64); 2]) -> String {
-    regime_record_of((x, y), &Err(message.to_string()), units)
+    regime_record_of((x, y), &Err(message.to_string()), units, None)
 }
 
 /// What `beveloid classify` reports of one operating point (the keys of `classify.json`), and
@@ -281,24 +435,13 @@ pub fn classify_report(
     lyapunov: bool,
     d0: f64,
 ) -> Result<(serde_json::Value, Classification), String> {
-    let rec = simulate_gear(p, &run.spec(8)).map_err(|e| e.to_string())?;
-    let lambda = if lyapunov {
-        Some(gear_lyapunov(p, &run.spec(1), d0).map_err(|e| e.to_string())?)
-    } else {
-        None
-    };
-    let given = lambda.map(|l| move || Ok::<f64, String>(l));
-    let (cls, _) = confirm(
-        classify(&rec.poincare(), &run.classify_options()),
-        || {
-            simulate_gear(&tightened(p), &run.spec(8))
-                .map(|r| classify(&r.poincare(), &run.classify_options()))
-                .map_err(|e| e.to_string())
-        },
-        given
-            .as_ref()
-            .map(|f| f as &dyn Fn() -> Result<f64, String>),
-    )?;
+    let (rec, cls, lambda) = super::sweep::classify_gear(
+        p,
+        &run.spec(8),
+        &run.classify_options(),
+        lyapunov.then_some(d0),
+    )
+    .map_err(|e| e.to_string())?;
     let json = serde_json::json!({
         "motion": cls.motion.label(),
         "code": cls.motion.code(),

@@ -3,11 +3,11 @@
 //! identical for any thread count; and the 2-D sweep that gives a regime map.
 
 use super::classify::{classify, confirm, Classification, ClassifyOptions};
-use super::lyapunov::gear_lyapunov;
-use super::poincare::{simulate_gear, GearRecord, SampleSpec};
+use super::lyapunov::{gear_lyapunov, gear_lyapunov_from};
+use super::poincare::{simulate_gear_end, GearRecord, SampleSpec};
 use super::values::set_linked;
 use crate::params::Params;
-use crate::stepper::SimError;
+use crate::simulation::SimError;
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -39,8 +39,9 @@ pub struct SweepPoint {
     pub poincare: Vec<[f64; 2]>,
     /// Motion type, or the reason the run failed (invalid value, solver failure).
     pub outcome: Result<Classification, String>,
-    /// Largest Lyapunov exponent λ₁ (1/s), when requested by [`SweepOptions::lyapunov_d0`] and
-    /// the run succeeded.
+    /// Largest Lyapunov exponent λ₁ (1/s): at every value when requested by
+    /// [`SweepOptions::lyapunov_d0`], else where it checked a chaotic verdict
+    /// ([`classify_gear`]).
     pub lyapunov: Option<f64>,
 }
 
@@ -53,8 +54,9 @@ pub struct SweepOptions {
     pub classify: ClassifyOptions,
     /// Worker threads (0: rayon's default, one per core).
     pub threads: usize,
-    /// Also estimate λ₁ at each value with this initial separation d₀ (m); doubles the work and
-    /// runs at tightened tolerances (see [`crate::analysis::lyapunov::gear_lyapunov`]).
+    /// Also estimate λ₁ at each value with this initial separation d₀ (m), from the end of each
+    /// run at tightened tolerances (see [`crate::analysis::lyapunov::gear_lyapunov_from`]);
+    /// without it λ₁ is computed only to check a chaotic verdict.
     pub lyapunov_d0: Option<f64>,
 }
 
@@ -107,38 +109,44 @@ pub fn tightened(params: &Params) -> Params {
     p
 }
 
+/// Initial separation d₀ (m) of the λ₁ that checks a chaotic verdict.
+pub const CHAOS_CHECK_D0: f64 = 1e-9;
+
 /// Simulates and classifies the gear model with the evidence chaos needs
 /// ([`crate::analysis::classify::confirm`]): a chaotic or doubtful verdict is re-run at the
-/// [`tightened`] tolerance, and λ₁ (computed when `lyapunov_d0` is given, for every run) must
-/// be positive for a chaotic label. Returns the record of the run at the given tolerance, the
-/// classification and λ₁.
+/// [`tightened`] tolerance, and a verdict still chaotic needs λ₁ > 0, computed over the record's
+/// length from the end of the tighter re-run (on the attractor: no second transient, the mesh
+/// excitation reused) with d₀ = [`CHAOS_CHECK_D0`]; else it is quasi-periodic (uncertain).
+/// With `lyapunov_d0` λ₁ is computed for every run instead (from the end of the run at the
+/// given tolerance, with that d₀) and also serves the check. Returns the record of the run at
+/// the given tolerance, the classification and λ₁ when computed.
 pub fn classify_gear(
     params: &Params,
     spec: &SampleSpec,
     opts: &ClassifyOptions,
     lyapunov_d0: Option<f64>,
 ) -> Result<(GearRecord, Classification, Option<f64>), SimError> {
-    let rec = simulate_gear(params, spec)?;
+    let (rec, end) = simulate_gear_end(params, spec)?;
     let loose = classify(&rec.poincare(), opts);
-    let lambda = match lyapunov_d0 {
-        Some(d0) => Some(gear_lyapunov(params, spec, d0)?),
+    let every = match lyapunov_d0 {
+        Some(d0) => Some(gear_lyapunov_from(end, spec.periods, d0)?),
         None => None,
     };
+    let tight_end = std::cell::RefCell::new(None);
     let tight = || -> Result<Classification, SimError> {
-        Ok(classify(
-            &simulate_gear(&tightened(params), spec)?.poincare(),
-            opts,
-        ))
+        let (r, e) = simulate_gear_end(&tightened(params), spec)?;
+        *tight_end.borrow_mut() = Some(e);
+        Ok(classify(&r.poincare(), opts))
     };
-    let given = lambda.map(|l| move || Ok::<f64, SimError>(l));
-    let (c, _) = confirm(
-        loose,
-        tight,
-        given
-            .as_ref()
-            .map(|f| f as &dyn Fn() -> Result<f64, SimError>),
-    )?;
-    Ok((rec, c, lambda))
+    let check = || -> Result<f64, SimError> {
+        match (every, tight_end.borrow_mut().take()) {
+            (Some(l), _) => Ok(l),
+            (None, Some(e)) => gear_lyapunov_from(e, spec.periods, CHAOS_CHECK_D0),
+            (None, None) => gear_lyapunov(params, spec, CHAOS_CHECK_D0),
+        }
+    };
+    let (c, checked) = confirm(loose, tight, check)?;
+    Ok((rec, c, every.or(checked)))
 }
 
 /// Runs the gear model at one setting of the given parameter groups and classifies it; the

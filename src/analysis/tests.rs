@@ -305,43 +305,90 @@ fn known_chaos_is_still_chaotic() {
 }
 
 /// The model evidence: a chaotic verdict that does not survive the tighter re-run takes the
-/// re-run's label and says so; one that survives is confirmed, unless λ₁ ≤ 0; a certain
-/// non-chaotic verdict is not re-run.
+/// re-run's label and says so (λ₁ not computed); one that survives is chaotic only with λ₁ > 0,
+/// which is always computed for it, and quasi-periodic (uncertain, with λ₁) when λ₁ ≤ 0 — also
+/// when the section's own verdict was certain, and for a short record; a certain non-chaotic
+/// verdict is not re-run.
 #[test]
 fn chaos_needs_the_tighter_run_and_a_positive_lyapunov_exponent() {
     use super::classify::{confirm, Doubt};
     let opts = ClassifyOptions::default();
     let chaos = || Ok::<_, ()>(classify(&logistic(4.0, 0.3, 1000, 500), &opts));
     let period2 = || Ok::<_, ()>(classify(&logistic(3.2, 0.3, 1000, 500), &opts));
+    let never = || -> Result<f64, ()> { panic!("lambda_1 computed for a non-chaotic label") };
     let loose = chaos().unwrap();
-    let (c, l) = confirm(loose, period2, None).unwrap();
+    // The 0–1 test reads the fully chaotic logistic map as chaos, with no doubt of its own.
+    assert_eq!((loose.motion, loose.doubt), (Motion::Chaotic, None));
+    let (c, l) = confirm(loose, period2, never).unwrap();
     assert_eq!(
         (c.motion, c.doubt, l),
         (Motion::Period(2), Some(Doubt::ToleranceSensitive), None)
     );
-    let (c, _) = confirm(loose, chaos, None).unwrap();
-    assert!(c.motion == Motion::Chaotic && c.confirmed && c.doubt.is_none());
-    assert!(c.describe().contains("confirmed"), "{}", c.describe());
-    let positive = || Ok::<f64, ()>(0.4);
-    let (c, l) = confirm(loose, chaos, Some(&positive)).unwrap();
+    let (c, l) = confirm(loose, chaos, || Ok(0.4)).unwrap();
     assert!(c.motion == Motion::Chaotic && c.confirmed && l == Some(0.4));
-    let negative = || Ok::<f64, ()>(-3.0);
-    let (c, _) = confirm(loose, chaos, Some(&negative)).unwrap();
+    assert!(c.describe().contains("lambda_1 > 0"), "{}", c.describe());
+    // The 0–1 test calls it chaotic at both tolerances, λ₁ < 0: relabelled.
+    let (c, l) = confirm(loose, chaos, || Ok(-3.0)).unwrap();
     assert_eq!(
-        (c.motion, c.doubt, c.confirmed),
+        (c.motion, c.doubt, c.confirmed, l),
         (
             Motion::QuasiPeriodic,
             Some(Doubt::LyapunovNotPositive(-3.0)),
-            false
+            false,
+            Some(-3.0)
         )
     );
+    assert!(
+        c.describe().starts_with("quasi-periodic") && c.describe().contains("uncertain"),
+        "{}",
+        c.describe()
+    );
+    // λ₁ = 0 or NaN is no proof either.
+    for bad in [0.0, f64::NAN] {
+        let (c, _) = confirm(loose, chaos, || Ok(bad)).unwrap();
+        assert_eq!(c.motion, Motion::QuasiPeriodic);
+    }
+    // A short record that reads chaotic: chaotic only with λ₁ > 0 (its doubt kept).
+    let short = || Ok::<_, ()>(classify(&logistic(4.0, 0.3, 1000, 100), &opts));
+    let (c, _) = confirm(short().unwrap(), short, || Ok(0.4)).unwrap();
+    assert_eq!(
+        (c.motion, c.doubt),
+        (Motion::Chaotic, Some(Doubt::ShortRecord(100)))
+    );
+    let (c, _) = confirm(short().unwrap(), short, || Ok(-1.0)).unwrap();
+    assert_eq!(c.motion, Motion::QuasiPeriodic);
     let (c, _) = confirm(
         period2().unwrap(),
         || -> Result<_, ()> { panic!("re-run") },
-        None,
+        never,
     )
     .unwrap();
     assert_eq!(c.motion, Motion::Period(2));
+}
+
+/// Too few section points to judge is "undetermined", not a motion type; a period seen on
+/// them still counts (period-n on 2n points).
+#[test]
+fn a_short_section_is_undetermined_unless_it_repeats() {
+    let opts = ClassifyOptions::default();
+    assert_eq!(opts.min_points(), 20);
+    // 5 points of the chaotic logistic map (what `classify --periods 5` records).
+    let c = classify(&logistic(4.0, 0.3, 1000, 5), &opts);
+    assert_eq!(c.motion, Motion::Undetermined, "{c:?}");
+    assert_eq!(c.motion.code(), -2);
+    assert_eq!(Motion::from_code(-2), Some(Motion::Undetermined));
+    // 19 points, a two-frequency signal (quasi-periodic on a long record): still too few.
+    let qp: Vec<[f64; 2]> = (0..19)
+        .map(|k| {
+            let t = k as f64 * 0.618_033_988_75 * std::f64::consts::TAU;
+            [t.sin(), t.cos()]
+        })
+        .collect();
+    let c = classify(&super::PoincareSet::from_points(qp), &opts);
+    assert_eq!(c.motion, Motion::Undetermined, "{c:?}");
+    // A period-2 orbit on 5 points is period-2.
+    let c = classify(&logistic(3.2, 0.3, 1000, 5), &opts);
+    assert_eq!(c.motion, Motion::Period(2), "{c:?}");
 }
 
 /// On the gear model: the linear oscillator is period-1 without a re-run; a lightly damped pair

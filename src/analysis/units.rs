@@ -2,11 +2,11 @@
 //! nearest double of the value they mean (a power-of-ten unit shifts the decimal exponent of the
 //! text, `0.2um` is exactly `2e-7`; rpm and degrees go through π in double-double arithmetic),
 //! and a rejected value answered in the variable's display unit, with the unit the user probably
-//! meant (`pinion.Ra = 1.6: out of range, allowed (0, 50] um (the value is in m); did you mean
+//! meant (`pinion.Ra = 1.6: out of range, allowed [0.01, 50] um (the value is in m); did you mean
 //! 1.6um?`).
 
-use crate::fmi::variables::{Access, Bounds, DisplayUnit, VarType};
-use crate::stepper::variables::Variable;
+use crate::simulation::variables::Variable;
+use crate::variables::{Access, Bounds, DisplayUnit, VarType};
 
 /// π − `std::f64::consts::PI`: the low part of π in double-double arithmetic.
 const PI_LO: f64 = 1.2246467991473532e-16;
@@ -119,7 +119,7 @@ pub fn preferred(var: &Variable) -> DisplayUnit {
         })
 }
 
-/// `bounds` in the display unit `d`, e.g. "(0, 50] um" (no unit for a dimensionless one).
+/// `bounds` in the display unit `d`, e.g. "[0.01, 50] um" (no unit for a dimensionless one).
 pub fn describe_in(bounds: &Bounds, d: &DisplayUnit) -> String {
     let at = |v: f64| shown(v * d.factor + d.offset);
     let unit = if d.name == "1" {
@@ -219,10 +219,10 @@ mod tests {
     }
 
     use super::*;
-    use crate::stepper::variables::by_name;
+    use crate::simulation::variables::by_name;
 
     fn unit(name: &str) -> DisplayUnit {
-        crate::fmi::variables::Unit::ALL
+        crate::variables::Unit::ALL
             .iter()
             .flat_map(|u| u.display_units())
             .find(|d| d.name == name)
@@ -293,20 +293,20 @@ mod tests {
         let m = range_message(ra, "1.6", None, 1.6, String::new());
         assert_eq!(
             m,
-            "pinion.Ra = 1.6: out of range, allowed (0, 50] um (the value is in m); did you \
+            "pinion.Ra = 1.6: out of range, allowed [0.01, 50] um (the value is in m); did you \
              mean 1.6um?"
         );
         let m = range_message(ra, "1.6", Some("mm"), 1.6e-3, String::new());
         assert_eq!(
             m,
-            "pinion.Ra = 1.6mm: out of range, allowed (0, 50] um (1.6mm = 0.0016 m); did you \
+            "pinion.Ra = 1.6mm: out of range, allowed [0.01, 50] um (1.6mm = 0.0016 m); did you \
              mean 1.6um?"
         );
         // Nothing to suggest for a negative roughness.
         let m = range_message(ra, "-1", None, -1.0, String::new());
         assert_eq!(
             m,
-            "pinion.Ra = -1: out of range, allowed (0, 50] um (the value is in m)"
+            "pinion.Ra = -1: out of range, allowed [0.01, 50] um (the value is in m)"
         );
         // A value in range, or of an integer variable, keeps the variable layer's message.
         let m = range_message(ra, "1e-6", None, 1e-6, "kept".into());

@@ -4,9 +4,9 @@
 //! values out of range the unit they probably needed ([`super::units`]).
 
 use super::units;
-use crate::fmi::variables::{Access, VarType};
 use crate::params::Params;
-use crate::stepper::variables::{by_name, set_by_name, variables, Variable};
+use crate::simulation::variables::{by_name, set_by_name, variables, Variable};
+use crate::variables::{Access, VarType};
 
 /// Looks up a settable parameter or input by name; an unknown name is answered with the nearest
 /// settable names ("did you mean").
@@ -266,7 +266,7 @@ pub fn set_linked(params: &mut Params, names: &[String], value: f64) -> Result<(
     for n in names {
         set_by_name(params, n, value).map_err(|e| match by_name(n) {
             Some((_, var)) => {
-                let num = crate::fmi::model_description::format_real(value);
+                let num = beveloid_fmi::fmi::model_description::format_real(value);
                 units::range_message(var, &num, None, value, e.to_string())
             }
             None => e.to_string(),
@@ -305,7 +305,7 @@ mod tests {
         assert_eq!(p.mesh.backlash0, 1e-4);
         let e = apply_assignment(&mut p, "pinion.Ra=-1").unwrap_err();
         assert!(
-            e.contains("pinion.Ra") && e.contains("-1") && e.contains("(0,"),
+            e.contains("pinion.Ra") && e.contains("-1") && e.contains("[0.01, 50] um"),
             "{e}"
         );
         assert!(apply_assignment(&mut p, "pinion.Ra=1furlong").is_err());

@@ -2,7 +2,7 @@
 //! folder each: an electric drive motor with a speed controller ([`motor`], `drive_motor`), a
 //! propeller load ([`propeller`], `marine_propeller`) and a flexible shaft ([`shaft`],
 //! `flexible_shaft`). Each cdylib under `fmus/` exports one of them with
-//! [`export_fmi2!`](crate::export_fmi2).
+//! [`export_fmi2!`](beveloid_fmi::export_fmi2).
 
 pub mod motor;
 pub mod propeller;

@@ -16,6 +16,7 @@
 mod tables;
 mod validity;
 
+use crate::params::{ranges, Range, RangeError};
 use tables::{ExpTable, LnTable};
 pub use validity::ValidityBox;
 
@@ -211,37 +212,23 @@ impl PartialEq for XuKahraman {
     }
 }
 
-fn invalid(name: &str, value: f64, allowed: &str) -> String {
-    format!("friction: {name} = {value:e} is out of range; allowed: {allowed}")
-}
+/// The composite roughness S (m) the regression takes: any finite value from smooth up.
+pub const COMPOSITE_ROUGHNESS: Range = Range::below(0.0, f64::INFINITY, "m");
 
 impl XuKahraman {
-    /// Builds the law; `Err` names the offending parameter, its value and the allowed range.
-    pub fn new(spec: &XuKahramanSpec) -> Result<Self, String> {
-        let positive = |name: &str, v: f64| {
-            (v.is_finite() && v > 0.0)
-                .then_some(())
-                .ok_or_else(|| invalid(name, v, "finite, > 0"))
-        };
-        positive("inlet_viscosity", spec.inlet_viscosity)?;
-        positive("young_modulus_pinion", spec.young_modulus_pinion)?;
-        positive("young_modulus_gear", spec.young_modulus_gear)?;
+    /// Builds the law; `Err` names the offending parameter, its value and the allowed range:
+    /// the parameter set's declared ranges ([`crate::params::ranges`]) for the oil, the
+    /// materials and the bound μ_max.
+    pub fn new(spec: &XuKahramanSpec) -> Result<Self, RangeError> {
+        ranges::VISCOSITY.check("inlet_viscosity", spec.inlet_viscosity)?;
+        ranges::YOUNG_MODULUS.check("young_modulus_pinion", spec.young_modulus_pinion)?;
+        ranges::YOUNG_MODULUS.check("young_modulus_gear", spec.young_modulus_gear)?;
         let s = spec.composite_roughness;
-        if !(s.is_finite() && s >= 0.0) {
-            return Err(invalid("composite_roughness", s, "finite, >= 0 (m)"));
-        }
-        for (name, nu) in [
-            ("poisson_ratio_pinion", spec.poisson_ratio_pinion),
-            ("poisson_ratio_gear", spec.poisson_ratio_gear),
-        ] {
-            if !(nu > -1.0 && nu <= 0.5) {
-                return Err(invalid(name, nu, "-1 < nu <= 0.5"));
-            }
-        }
+        COMPOSITE_ROUGHNESS.check("composite_roughness", s)?;
+        ranges::POISSON_RATIO.check("poisson_ratio_pinion", spec.poisson_ratio_pinion)?;
+        ranges::POISSON_RATIO.check("poisson_ratio_gear", spec.poisson_ratio_gear)?;
         let mu_max = spec.mu_max;
-        if !(mu_max.is_finite() && mu_max >= 0.0) {
-            return Err(invalid("mu_max", mu_max, "finite, >= 0"));
-        }
+        ranges::FRICTION_LIMIT.check("mu_max", mu_max)?;
         spec.validity.check()?;
         let b = XU_KAHRAMAN_B;
         let nu0_cp = spec.inlet_viscosity * 1e3;

@@ -249,7 +249,7 @@ fn invalid_specs_name_the_parameter() {
         ));
     }
     for (bad, name) in cases {
-        let err = XuKahraman::new(&bad).unwrap_err();
+        let err = XuKahraman::new(&bad).unwrap_err().to_string();
         assert!(
             err.contains(&format!("{name} = ")) && err.contains("allowed"),
             "{err}"

@@ -26,6 +26,8 @@
 //!   range. No run-time warning is issued (the FMU's logger belongs to the FMI layer); the
 //!   per-pair outputs `mesh.pairN.friction_coefficient` show the bound.
 
+use crate::params::{Range, RangeError};
+
 /// Ranges the regression inputs are clamped to before evaluation (SI units).
 ///
 /// **Choice** (defaults): the regression was fitted to thermal EHL line-contact solutions over a
@@ -75,51 +77,35 @@ impl Default for ValidityBox {
 
 impl ValidityBox {
     /// Checks 0 ≤ min ≤ max < ∞ for every range (minimum > 0 where the regression takes a log).
-    pub(super) fn check(&self) -> Result<(), String> {
+    pub(super) fn check(&self) -> Result<(), RangeError> {
         let ranges = [
-            ("pressure", self.pressure_min, self.pressure_max, false),
+            (
+                "pressure",
+                "Pa",
+                self.pressure_min,
+                self.pressure_max,
+                false,
+            ),
             (
                 "entrainment_speed",
+                "m/s",
                 self.entrainment_speed_min,
                 self.entrainment_speed_max,
                 true,
             ),
-            ("radius", self.radius_min, self.radius_max, true),
-            (
-                "slide_to_roll",
-                self.slide_to_roll_max,
-                self.slide_to_roll_max,
-                true,
-            ),
+            ("radius", "m", self.radius_min, self.radius_max, true),
         ];
-        for (name, lo, hi, strict) in ranges {
-            let lo_ok = if strict { lo > 0.0 } else { lo >= 0.0 };
-            if !(lo_ok && lo.is_finite()) {
-                let which = if name == "slide_to_roll" {
-                    "max"
-                } else {
-                    "min"
-                };
-                let allowed = if strict {
-                    "finite, > 0"
-                } else {
-                    "finite, >= 0"
-                };
-                return Err(super::invalid(
-                    &format!("validity.{name}_{which}"),
-                    lo,
-                    allowed,
-                ));
-            }
-            if !(hi >= lo && hi.is_finite()) {
-                let allowed = format!("finite, >= {name}_min = {lo:e}");
-                return Err(super::invalid(
-                    &format!("validity.{name}_max"),
-                    hi,
-                    &allowed,
-                ));
-            }
+        for (name, unit, lo, hi, strict) in ranges {
+            let from_zero = if strict {
+                Range::open(0.0, f64::INFINITY, unit)
+            } else {
+                Range::below(0.0, f64::INFINITY, unit)
+            };
+            from_zero.check(format!("validity.{name}_min"), lo)?;
+            Range::below(lo, f64::INFINITY, unit).check(format!("validity.{name}_max"), hi)?;
         }
+        Range::open(0.0, f64::INFINITY, "")
+            .check("validity.slide_to_roll_max", self.slide_to_roll_max)?;
         Ok(())
     }
 }

@@ -7,12 +7,14 @@
 //! at one contact point.
 
 mod contact;
+mod error;
 mod involute;
 mod pair;
 mod slice;
 mod spec;
 
 pub use contact::ContactKinematics;
+pub use error::GeometryError;
 pub use involute::{inv, inv_inverse};
 pub use pair::{PairGeometry, SlicePair, BASE_PITCH_TOLERANCE};
 pub use slice::GearSlice;

@@ -3,7 +3,7 @@
 use super::involute::inv_inverse;
 use super::slice::GearSlice;
 use super::spec::PairSpec;
-use super::DirectionCosines;
+use super::{DirectionCosines, GeometryError};
 
 /// Largest relative mismatch of the two gears' transverse base pitches that the spur-disk
 /// slice model accepts (–). Cone-angle differences of crossed beveloids stay well below it.
@@ -105,7 +105,7 @@ impl PairGeometry {
     /// pair. With `Some(a)` all slices work at a (rejected if a is below any slice's
     /// backlash-free distance). The contact follows the pinion's drive flank; the gear's
     /// flank is assumed conjugate to it in every slice (no gap or preload between slices).
-    pub fn new(spec: &PairSpec) -> Result<Self, String> {
+    pub fn new(spec: &PairSpec) -> Result<Self, GeometryError> {
         spec.validate()?;
         let b = spec.pinion.face_width.min(spec.gear.face_width);
         let n = spec.slices;
@@ -115,16 +115,25 @@ impl PairGeometry {
         let pb = mid_p.base_pitch();
         let mismatch = (mid_g.base_pitch() - pb).abs() / pb;
         if mismatch > BASE_PITCH_TOLERANCE {
-            return Err(format!(
-                "gear.helix_angle = {} rad / gear.cone_angle = {} rad: the gear's transverse base \
-                 pitch {:.6} mm differs from the pinion's {:.6} mm by {:.2}%; the spur-disk slice \
-                 model allows at most {}% (use matching helix angles of opposite hand)",
+            return Err(GeometryError::combination(
+                "gear.helix_angle",
                 spec.gear.helix_angle,
-                spec.gear.cone_angle,
-                mid_g.base_pitch() * 1e3,
-                pb * 1e3,
-                mismatch * 100.0,
-                BASE_PITCH_TOLERANCE * 100.0
+                &["pinion.helix_angle", "gear.cone_angle", "pinion.cone_angle"],
+                format!(
+                    "gear.helix_angle = {} rad / gear.cone_angle = {} rad with \
+                     pinion.helix_angle = {} rad / pinion.cone_angle = {} rad: the gear's \
+                     transverse base pitch {:.6} mm differs from the pinion's {:.6} mm by \
+                     {:.2}%; the spur-disk slice model allows at most {}% (use matching helix \
+                     angles of opposite hand)",
+                    spec.gear.helix_angle,
+                    spec.gear.cone_angle,
+                    spec.pinion.helix_angle,
+                    spec.pinion.cone_angle,
+                    mid_g.base_pitch() * 1e3,
+                    pb * 1e3,
+                    mismatch * 100.0,
+                    BASE_PITCH_TOLERANCE * 100.0
+                ),
             ));
         }
         let mut slices = Vec::with_capacity(n);
@@ -170,11 +179,23 @@ impl PairGeometry {
         };
         let eps = geo.total_contact_ratio();
         if eps.is_nan() || eps < 1.0 {
-            return Err(format!(
-                "contact ratio ε_γ = {eps:.4} (transverse ε_α = {transverse:.4}, overlap ε_β = \
-                 {:.4}) is below the allowed range ε_γ ≥ 1: raise the addendum_coefficient \
-                 (pinion {}, gear {}), the teeth or face_width·tan β",
-                geo.overlap_ratio, spec.pinion.addendum_coefficient, spec.gear.addendum_coefficient
+            return Err(GeometryError::combination(
+                "mesh.addendum_coefficient",
+                spec.pinion.addendum_coefficient,
+                &[
+                    "pinion.teeth",
+                    "gear.teeth",
+                    "mesh.face_width",
+                    "pinion.helix_angle",
+                ],
+                format!(
+                    "contact ratio ε_γ = {eps:.4} (transverse ε_α = {transverse:.4}, overlap \
+                     ε_β = {:.4}) is below the allowed range ε_γ ≥ 1: raise the \
+                     addendum_coefficient (pinion {}, gear {}), the teeth or face_width·tan β",
+                    geo.overlap_ratio,
+                    spec.pinion.addendum_coefficient,
+                    spec.gear.addendum_coefficient
+                ),
             ));
         }
         Ok(geo)
@@ -197,18 +218,23 @@ fn slice_pair(
     p: GearSlice,
     g: GearSlice,
     mid_p: &GearSlice,
-) -> Result<SlicePair, String> {
+) -> Result<SlicePair, GeometryError> {
     let zmm = z * 1e3;
     let (np, ng) = (p.teeth, g.teeth);
     let v = (np * p.base_half_angle + ng * g.base_half_angle - std::f64::consts::PI) / (np + ng);
     let rbs = p.base_radius + g.base_radius;
     let alpha_free = inv_inverse(v);
     if alpha_free.is_nan() || alpha_free <= 0.0 {
-        return Err(format!(
-            "pinion.profile_shift + gear.profile_shift = {:.4} at z = {zmm:.3} mm gives no \
-             backlash-free working pressure angle (inv α_w = {v:.3e}); allowed: inv α_w > 0 \
-             (raise the profile shifts)",
-            p.profile_shift + g.profile_shift
+        return Err(GeometryError::combination(
+            "pinion.profile_shift",
+            p.profile_shift,
+            &["gear.profile_shift"],
+            format!(
+                "pinion.profile_shift + gear.profile_shift = {:.4} at z = {zmm:.3} mm gives no \
+                 backlash-free working pressure angle (inv α_w = {v:.3e}); allowed: inv α_w > 0 \
+                 (raise the profile shifts)",
+                p.profile_shift + g.profile_shift
+            ),
         ));
     }
     let a_free = rbs / libm::cos(alpha_free);
@@ -216,9 +242,14 @@ fn slice_pair(
         None => (a_free, alpha_free),
         Some(a) => {
             if a < a_free * (1.0 - 1e-12) {
-                return Err(format!(
-                    "center_distance = {a} m is below the backlash-free centre distance {a_free} m \
-                     of the slice at z = {zmm:.3} mm; allowed a ≥ {a_free} m"
+                return Err(GeometryError::combination(
+                    "pair.center_distance",
+                    a,
+                    &["pinion.profile_shift", "gear.profile_shift"],
+                    format!(
+                        "center_distance = {a} m is below the backlash-free centre distance \
+                         {a_free} m of the slice at z = {zmm:.3} mm; allowed a ≥ {a_free} m"
+                    ),
                 ));
             }
             (a, libm::acos(rbs / a))
@@ -230,36 +261,62 @@ fn slice_pair(
     let clearance_p = a - p.tip_radius - g.root_radius;
     let clearance_g = a - g.tip_radius - p.root_radius;
     if clearance_p < 0.0 || clearance_g < 0.0 {
-        return Err(format!(
-            "pinion.profile_shift = {:.4} / gear.profile_shift = {:.4} at z = {zmm:.3} mm: a tip \
-             runs into the mating root circle (tip clearances {:.4} / {:.4} mm); allowed \
-             clearance ≥ 0 (raise tip_clearance_coefficient or lower addendum_coefficient)",
+        return Err(GeometryError::combination(
+            "pinion.profile_shift",
             p.profile_shift,
-            g.profile_shift,
-            clearance_p * 1e3,
-            clearance_g * 1e3
+            &[
+                "gear.profile_shift",
+                "mesh.tip_clearance_coefficient",
+                "mesh.addendum_coefficient",
+            ],
+            format!(
+                "pinion.profile_shift = {:.4} / gear.profile_shift = {:.4} at z = {zmm:.3} mm: \
+                 a tip runs into the mating root circle (tip clearances {:.4} / {:.4} mm); \
+                 allowed clearance ≥ 0 (raise mesh.tip_clearance_coefficient = {} or lower \
+                 mesh.addendum_coefficient = {})",
+                p.profile_shift,
+                g.profile_shift,
+                clearance_p * 1e3,
+                clearance_g * 1e3,
+                spec.pinion.tip_clearance_coefficient,
+                spec.pinion.addendum_coefficient
+            ),
         ));
     }
     if start < p.form_roll {
-        return Err(format!(
-            "pinion.profile_shift = {:.4} / gear.addendum_coefficient = {}: at z = {zmm:.3} mm \
-             the gear tip meets the pinion below its involute (start roll {:.4} mm < form roll \
-             {:.4} mm); allowed: start roll ≥ form roll (raise the pinion shift)",
+        return Err(GeometryError::combination(
+            "pinion.profile_shift",
             p.profile_shift,
-            spec.gear.addendum_coefficient,
-            start * 1e3,
-            p.form_roll * 1e3
+            &["gear.addendum_coefficient", "gear.profile_shift"],
+            format!(
+                "pinion.profile_shift = {:.4} / gear.addendum_coefficient = {} / \
+                 gear.profile_shift = {:.4}: at z = {zmm:.3} mm the gear tip meets the pinion \
+                 below its involute (start roll {:.4} mm < form roll {:.4} mm); allowed: start \
+                 roll ≥ form roll (raise the pinion shift)",
+                p.profile_shift,
+                spec.gear.addendum_coefficient,
+                g.profile_shift,
+                start * 1e3,
+                p.form_roll * 1e3
+            ),
         ));
     }
     if loa - end < g.form_roll {
-        return Err(format!(
-            "gear.profile_shift = {:.4} / pinion.addendum_coefficient = {}: at z = {zmm:.3} mm \
-             the pinion tip meets the gear below its involute (roll {:.4} mm < form roll {:.4} \
-             mm); allowed: roll ≥ form roll (raise the gear shift)",
+        return Err(GeometryError::combination(
+            "gear.profile_shift",
             g.profile_shift,
-            spec.pinion.addendum_coefficient,
-            (loa - end) * 1e3,
-            g.form_roll * 1e3
+            &["pinion.addendum_coefficient", "pinion.profile_shift"],
+            format!(
+                "gear.profile_shift = {:.4} / pinion.addendum_coefficient = {} / \
+                 pinion.profile_shift = {:.4}: at z = {zmm:.3} mm the pinion tip meets the gear \
+                 below its involute (roll {:.4} mm < form roll {:.4} mm); allowed: roll ≥ form \
+                 roll (raise the gear shift)",
+                g.profile_shift,
+                spec.pinion.addendum_coefficient,
+                p.profile_shift,
+                (loa - end) * 1e3,
+                g.form_roll * 1e3
+            ),
         ));
     }
     let stagger = z * mid_p.stagger_slope;
@@ -380,7 +437,7 @@ mod tests {
         assert!((e1 - e2).abs() > 0.2, "{e1} {e2}");
 
         spec.gear.helix_angle = 25f64.to_radians();
-        let e = PairGeometry::new(&spec).unwrap_err();
+        let e = PairGeometry::new(&spec).unwrap_err().to_string();
         assert!(
             e.contains("gear.helix_angle") && e.contains("base pitch"),
             "{e}"
@@ -389,12 +446,12 @@ mod tests {
         let mut spec = spur(32, 50);
         spec.pinion.addendum_coefficient = 0.5;
         spec.gear.addendum_coefficient = 0.5;
-        let e = PairGeometry::new(&spec).unwrap_err();
+        let e = PairGeometry::new(&spec).unwrap_err().to_string();
         assert!(e.contains("contact ratio") && e.contains("ε_γ ≥ 1"), "{e}");
 
         let mut spec = spur(32, 50);
         spec.center_distance = Some(0.1225);
-        let e = PairGeometry::new(&spec).unwrap_err();
+        let e = PairGeometry::new(&spec).unwrap_err().to_string();
         assert!(e.contains("center_distance = 0.1225"), "{e}");
     }
 }

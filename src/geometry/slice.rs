@@ -2,8 +2,23 @@
 
 use super::involute::inv;
 use super::spec::GearSpec;
-use super::DirectionCosines;
+use super::{DirectionCosines, GeometryError};
 use std::f64::consts::PI;
+
+/// Where the profile shift x(z) = x₀ + z·tan δ / m_n of a slice off mid face comes from, for
+/// the messages: "" at mid face.
+fn along_face(name: &str, spec: &GearSpec, z: f64) -> String {
+    if z == 0.0 || spec.cone_angle == 0.0 {
+        return String::new();
+    }
+    format!(
+        "; off mid face x = {name}.profile_shift + z tan({name}.cone_angle) / m_n with \
+         {name}.profile_shift = {}, {name}.cone_angle = {} rad over the face width {} mm",
+        spec.profile_shift,
+        spec.cone_angle,
+        spec.face_width * 1e3
+    )
+}
 
 /// Transverse geometry of one gear at one face-width slice.
 ///
@@ -53,7 +68,8 @@ pub struct GearSlice {
 impl GearSlice {
     /// Section of gear `spec` at axial position `z` (m). `name` prefixes parameters in errors.
     /// Rejects undercut, a pointed tip and a root circle at or below the bore.
-    pub fn new(spec: &GearSpec, name: &str, z: f64) -> Result<Self, String> {
+    pub fn new(spec: &GearSpec, name: &str, z: f64) -> Result<Self, GeometryError> {
+        let field = |f: &str| format!("{name}.{f}");
         let m = spec.normal_module;
         let n = spec.teeth as f64;
         let (ha, c) = (spec.addendum_coefficient, spec.tip_clearance_coefficient);
@@ -65,10 +81,16 @@ impl GearSlice {
         );
         let alpha_t = libm::atan(dc.radial / dc.tangential);
         if alpha_t.is_nan() || alpha_t <= 1e-3 {
-            return Err(format!(
-                "{name}.cone_angle = {} rad with {name}.helix_angle = {} rad gives a transverse \
-                 pressure angle α_t = {alpha_t} rad; allowed α_t > 0 (reduce |δ·β|)",
-                spec.cone_angle, spec.helix_angle
+            return Err(GeometryError::combination(
+                &field("cone_angle"),
+                spec.cone_angle,
+                &[&field("helix_angle"), &field("normal_pressure_angle")],
+                format!(
+                    "{name}.cone_angle = {} rad with {name}.helix_angle = {} rad gives a \
+                     transverse pressure angle α_t = {alpha_t} rad; allowed α_t > 0 (reduce \
+                     |δ·β|)",
+                    spec.cone_angle, spec.helix_angle
+                ),
             ));
         }
         let cos_b = libm::cos(spec.helix_angle);
@@ -83,10 +105,20 @@ impl GearSlice {
         let zmm = z * 1e3;
         if form_roll < -1e-12 * r {
             let x_min = ha - n * libm::sin(alpha_t).powi(2) / (2.0 * cos_b);
-            return Err(format!(
-                "{name}.profile_shift: x = {x:.4} at z = {zmm:.3} mm undercuts {name}.teeth = \
-                 {}; allowed x ≥ x_min = {x_min:.4} (x_min = h_a* − N sin²α_t /(2 cos β))",
-                spec.teeth
+            return Err(GeometryError::combination(
+                &field("profile_shift"),
+                x,
+                &[
+                    &field("teeth"),
+                    &field("cone_angle"),
+                    &field("addendum_coefficient"),
+                ],
+                format!(
+                    "{name}.profile_shift: x = {x:.4} at z = {zmm:.3} mm undercuts {name}.teeth = \
+                     {}; allowed x ≥ x_min = {x_min:.4} (x_min = h_a* − N sin²α_t /(2 cos β)){}",
+                    spec.teeth,
+                    along_face(name, spec, z)
+                ),
             ));
         }
         let tip_thickness = thickness(ra, rb, alpha2);
@@ -102,18 +134,39 @@ impl GearSlice {
                     hi = mid
                 }
             }
-            return Err(format!(
-                "{name}.profile_shift: x = {x:.4} at z = {zmm:.3} mm gives a pointed tip (tip \
-                 thickness s_a = {:.4} mm ≤ 0); allowed x < x_max = {lo:.4} for \
-                 {name}.addendum_coefficient = {ha}",
-                tip_thickness * 1e3
+            return Err(GeometryError::combination(
+                &field("profile_shift"),
+                x,
+                &[
+                    &field("addendum_coefficient"),
+                    &field("normal_pressure_angle"),
+                    &field("teeth"),
+                ],
+                format!(
+                    "{name}.profile_shift: x = {x:.4} at z = {zmm:.3} mm gives a pointed tip (tip \
+                     thickness s_a = {:.4} mm ≤ 0); allowed x < x_max = {lo:.4} for \
+                     {name}.addendum_coefficient = {ha}, {name}.normal_pressure_angle = {} rad{}",
+                    tip_thickness * 1e3,
+                    spec.normal_pressure_angle,
+                    along_face(name, spec, z)
+                ),
             ));
         }
         if rf.is_nan() || rf <= spec.bore_radius {
-            return Err(format!(
-                "{name}.bore_radius = {} m is outside the allowed range (0, r_f) with root \
-                 radius r_f = {rf} m at z = {zmm:.3} mm",
-                spec.bore_radius
+            return Err(GeometryError::combination(
+                &field("bore_radius"),
+                spec.bore_radius,
+                &[
+                    &field("teeth"),
+                    &field("normal_module"),
+                    &field("profile_shift"),
+                ],
+                format!(
+                    "{name}.bore_radius = {} m must lie inside the root radius r_f = {rf} m at \
+                     z = {zmm:.3} mm of {name}.teeth = {}, {name}.normal_module = {} m and \
+                     {name}.profile_shift = {}",
+                    spec.bore_radius, spec.teeth, spec.normal_module, spec.profile_shift
+                ),
             ));
         }
         Ok(Self {
@@ -216,7 +269,7 @@ mod tests {
     #[test]
     fn undercut_and_pointed_tip_are_rejected() {
         let g = GearSpec::new(12, 3e-3, 20e-3);
-        let e = GearSlice::new(&g, "pinion", 0.0).unwrap_err();
+        let e = GearSlice::new(&g, "pinion", 0.0).unwrap_err().to_string();
         // x_min = 1 − 12 sin²20°/2 = 0.29813.
         assert!(
             e.contains("pinion.profile_shift") && e.contains("0.2981"),
@@ -224,7 +277,7 @@ mod tests {
         );
         let mut g = GearSpec::new(12, 3e-3, 20e-3);
         g.profile_shift = 1.5;
-        let e = GearSlice::new(&g, "gear", 0.0).unwrap_err();
+        let e = GearSlice::new(&g, "gear", 0.0).unwrap_err().to_string();
         assert!(
             e.contains("gear.profile_shift") && e.contains("pointed tip"),
             "{e}"

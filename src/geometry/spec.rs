@@ -1,5 +1,7 @@
 //! Input data of one gear and of a gear pair (SI units, angles in radians).
 
+use crate::params::{ranges, Range, RangeError};
+
 /// Macro-geometry and material of one beveloid (conical involute) gear.
 ///
 /// A cylindrical spur or helical gear is the special case `cone_angle = 0`.
@@ -70,79 +72,34 @@ impl GearSpec {
         }
     }
 
-    /// Check that every field is finite and inside its physical range. `name` ("pinion" or
-    /// "gear") prefixes the parameter in the message.
-    pub fn validate(&self, name: &str) -> Result<(), String> {
-        let deg = |a: f64| a.to_degrees();
-        if self.teeth < 3 || self.teeth > 10_000 {
-            return Err(format!(
-                "{name}.teeth = {} is outside the allowed range [3, 10000]",
-                self.teeth
-            ));
-        }
-        check(name, "normal_module", self.normal_module, 0.0, 1.0, "m")?;
-        let a = self.normal_pressure_angle;
-        if !a.is_finite() || a <= 0.0 || a > 40f64.to_radians() {
-            return Err(format!(
-                "{name}.normal_pressure_angle = {a} rad ({:.3}°) is outside the allowed range \
-                 (0°, 40°]",
-                deg(a)
-            ));
-        }
-        for (field, v) in [
-            ("helix_angle", self.helix_angle),
-            ("cone_angle", self.cone_angle),
-        ] {
-            if !v.is_finite() || v.abs() > 45f64.to_radians() {
-                return Err(format!(
-                    "{name}.{field} = {v} rad ({:.3}°) is outside the allowed range [-45°, 45°]",
-                    deg(v)
-                ));
-            }
-        }
-        check(name, "face_width", self.face_width, 0.0, 10.0, "m")?;
-        if !self.profile_shift.is_finite() || self.profile_shift.abs() > 5.0 {
-            return Err(format!(
-                "{name}.profile_shift = {} is outside the allowed range [-5, 5]",
-                self.profile_shift
-            ));
-        }
-        check(
-            name,
-            "addendum_coefficient",
-            self.addendum_coefficient,
-            0.0,
-            3.0,
-            "",
+    /// Check that every field lies inside its declared range ([`crate::params::ranges`], the
+    /// ranges the gear FMU advertises). `name` ("pinion" or "gear") prefixes the parameter in the
+    /// error.
+    pub fn validate(&self, name: &str) -> Result<(), RangeError> {
+        let field = |f: &str| format!("{name}.{f}");
+        ranges::TEETH.check(field("teeth"), f64::from(self.teeth))?;
+        ranges::NORMAL_MODULE.check(field("normal_module"), self.normal_module)?;
+        ranges::NORMAL_PRESSURE_ANGLE
+            .check(field("normal_pressure_angle"), self.normal_pressure_angle)?;
+        ranges::HELIX_ANGLE.check(field("helix_angle"), self.helix_angle)?;
+        ranges::CONE_ANGLE.check(field("cone_angle"), self.cone_angle)?;
+        ranges::FACE_WIDTH.check(field("face_width"), self.face_width)?;
+        ranges::PROFILE_SHIFT.check(field("profile_shift"), self.profile_shift)?;
+        ranges::ADDENDUM_COEFFICIENT
+            .check(field("addendum_coefficient"), self.addendum_coefficient)?;
+        ranges::TIP_CLEARANCE_COEFFICIENT.check(
+            field("tip_clearance_coefficient"),
+            self.tip_clearance_coefficient,
         )?;
-        let c = self.tip_clearance_coefficient;
-        if !c.is_finite() || !(0.0..1.0).contains(&c) {
-            return Err(format!(
-                "{name}.tip_clearance_coefficient = {c} is outside the allowed range [0, 1)"
-            ));
-        }
-        check(name, "bore_radius", self.bore_radius, 0.0, 10.0, "m")?;
-        check(name, "young_modulus", self.young_modulus, 0.0, 1e13, "Pa")?;
-        let nu = self.poisson_ratio;
-        if !nu.is_finite() || nu <= -1.0 || nu >= 0.5 {
-            return Err(format!(
-                "{name}.poisson_ratio = {nu} is outside the allowed range (-1, 0.5)"
-            ));
-        }
+        ranges::BORE_RADIUS.check(field("bore_radius"), self.bore_radius)?;
+        ranges::YOUNG_MODULUS.check(field("young_modulus"), self.young_modulus)?;
+        ranges::POISSON_RATIO.check(field("poisson_ratio"), self.poisson_ratio)?;
         Ok(())
     }
 }
 
-/// Reject a value that is non-finite or outside the open-closed range (lo, hi].
-fn check(name: &str, field: &str, v: f64, lo: f64, hi: f64, unit: &str) -> Result<(), String> {
-    if v.is_finite() && v > lo && v <= hi {
-        Ok(())
-    } else {
-        Err(format!(
-            "{name}.{field} = {v} {unit} is outside the allowed range ({lo}, {hi}] {unit}"
-        ))
-    }
-}
+/// `pair.center_distance` a, when given.
+pub const CENTER_DISTANCE: Range = Range::above(0.0, 100.0, "m");
 
 /// A meshing pair: the pinion drives, the gear is driven.
 ///
@@ -173,17 +130,12 @@ impl PairSpec {
     }
 
     /// Check both gears and the pair-level fields.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), RangeError> {
         self.pinion.validate("pinion")?;
         self.gear.validate("gear")?;
-        if self.slices == 0 || self.slices > 10_000 {
-            return Err(format!(
-                "slices = {} is outside the allowed range [1, 10000]",
-                self.slices
-            ));
-        }
+        ranges::SLICES.check("mesh.slices", self.slices as f64)?;
         if let Some(a) = self.center_distance {
-            check("pair", "center_distance", a, 0.0, 100.0, "m")?;
+            CENTER_DISTANCE.check("pair.center_distance", a)?;
         }
         Ok(())
     }
@@ -200,15 +152,23 @@ mod tests {
         let mut bad = g.clone();
         bad.face_width = f64::NAN;
         let e = bad.validate("pinion").unwrap_err();
-        assert!(e.contains("pinion.face_width") && e.contains("NaN"), "{e}");
+        assert_eq!(e.name, "pinion.face_width");
+        assert!(e.value.is_nan() && e.range == ranges::FACE_WIDTH);
+        assert_eq!(
+            e.to_string(),
+            "pinion.face_width = NaN: must be finite, allowed [0.001, 2] m"
+        );
         let mut bad = g.clone();
         bad.poisson_ratio = 0.6;
         let e = bad.validate("gear").unwrap_err();
-        assert!(
-            e.contains("gear.poisson_ratio = 0.6") && e.contains("(-1, 0.5)"),
-            "{e}"
+        assert_eq!(
+            e.to_string(),
+            "gear.poisson_ratio = 0.6: out of range, allowed (0, 0.5)"
         );
         let p = PairSpec::new(g.clone(), g, 0);
-        assert!(p.validate().unwrap_err().contains("slices = 0"));
+        assert_eq!(
+            p.validate().unwrap_err().to_string(),
+            "mesh.slices = 0: out of range, allowed [1, 400]"
+        );
     }
 }

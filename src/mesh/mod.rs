@@ -219,10 +219,21 @@ impl MeshExcitation {
     }
 }
 
+/// Why the mesh excitation of a parameter set cannot be built.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum MeshError {
+    /// The gear geometry (and its stiffness table) refuses the pair.
+    #[error(transparent)]
+    Geometry(#[from] crate::geometry::GeometryError),
+    /// A flank profile cannot be built.
+    #[error(transparent)]
+    Surface(#[from] crate::surface::SurfaceError),
+}
+
 /// Builds the mesh excitation of a validated parameter set: the pure harmonic model when neither
 /// the potential-energy stiffness, the roughness nor the friction needs the gear geometry,
 /// otherwise the table built from the geometry.
-pub fn build(params: &crate::params::Params) -> Result<MeshExcitation, String> {
+pub fn build(params: &crate::params::Params) -> Result<MeshExcitation, MeshError> {
     let m = &params.mesh;
     let harmonic = HarmonicMesh::from_params(params);
     let needs_geometry = m.stiffness_model == crate::params::StiffnessModel::PotentialEnergy

@@ -18,11 +18,11 @@
 //! no sincos per evaluation); the stiffness, the backlash and the pair data are interpolated
 //! linearly.
 
-use super::{HarmonicMesh, MeshSample, MeshScalars, PairSample};
+use super::{HarmonicMesh, MeshError, MeshSample, MeshScalars, PairSample};
 use crate::geometry::{GearSpec, PairSpec};
 use crate::params::{ContactModel, GearParams, Params, StiffnessModel};
 use crate::stiffness::{MeshCycleTable, StiffnessEvaluation};
-use crate::surface::{Phases, SurfaceSpec, SurfaceTables, ToothSurfaces};
+use crate::surface::{Phases, SurfaceError, SurfaceSpec, SurfaceTables, ToothSurfaces};
 
 /// Interpolation tolerance of the flank-profile tables relative to each flank's Ra.
 const PROFILE_TOLERANCE: f64 = 1e-6;
@@ -121,7 +121,7 @@ pub fn pair_spec(params: &Params) -> PairSpec {
     )
 }
 
-fn surfaces(params: &Params, sampling_length: f64) -> Result<ToothSurfaces, String> {
+fn surfaces(params: &Params, sampling_length: f64) -> Result<ToothSurfaces, SurfaceError> {
     if !params.model.roughness {
         return Ok(ToothSurfaces::smooth());
     }
@@ -219,7 +219,7 @@ fn ste_cubics(
 impl TabulatedMesh {
     /// Builds the table of a validated parameter set; geometry that cannot mesh is an error
     /// naming the parameter.
-    pub fn build(params: &Params, harmonic: HarmonicMesh) -> Result<Self, String> {
+    pub fn build(params: &Params, harmonic: HarmonicMesh) -> Result<Self, MeshError> {
         Self::build_with(params, harmonic, Evaluation::Interpolated)
     }
 
@@ -228,7 +228,7 @@ impl TabulatedMesh {
         params: &Params,
         harmonic: HarmonicMesh,
         evaluation: Evaluation,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, MeshError> {
         let resolution = params.mesh.table_resolution as usize;
         let table = MeshCycleTable::build_with(
             &pair_spec(params),

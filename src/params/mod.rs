@@ -5,11 +5,13 @@
 
 mod body;
 mod options;
+pub mod range;
 
 pub use body::{disc, Body, STEEL_DENSITY};
 pub use options::{
     code_serde, ContactModel, DriveMode, ModelOption, RootFillet, SolverMethod, StiffnessModel,
 };
+pub use range::{ranges, Range, RangeError};
 use serde::{Deserialize, Serialize};
 
 /// Parameters of one gear (pinion or gear) of the pair.

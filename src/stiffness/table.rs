@@ -3,7 +3,12 @@
 use super::chebyshev::ChebyshevSeries;
 use super::pair::SliceStiffness;
 use super::quadrature::GaussLegendre;
-use crate::geometry::{PairGeometry, PairSpec};
+use crate::geometry::{GeometryError, PairGeometry, PairSpec};
+use crate::params::Range;
+
+/// Grid points per mesh cycle a table can have (`mesh.table_resolution` declares the narrower
+/// range the FMU offers).
+pub const RESOLUTION: Range = Range::closed(2.0, (1u32 << 20) as f64, "");
 
 /// Capacity of the per-slot arrays of [`StiffnessSample`]: the most tooth-pair slots J a table
 /// may have (J = ⌈ε_γ⌉ + 1 ≤ 8, i.e. ε_γ ≤ 7).
@@ -281,7 +286,7 @@ pub struct MeshCycleTable {
 impl MeshCycleTable {
     /// Build the table for `spec` with `resolution` grid points per mesh cycle (≥ 2), the slice
     /// stiffness interpolated ([`StiffnessEvaluation::Interpolated`]).
-    pub fn build(spec: &PairSpec, resolution: usize) -> Result<Self, String> {
+    pub fn build(spec: &PairSpec, resolution: usize) -> Result<Self, GeometryError> {
         Self::build_with(spec, resolution, StiffnessEvaluation::Interpolated)
     }
 
@@ -290,20 +295,28 @@ impl MeshCycleTable {
         spec: &PairSpec,
         resolution: usize,
         evaluation: StiffnessEvaluation,
-    ) -> Result<Self, String> {
-        if !(2..=1 << 20).contains(&resolution) {
-            return Err(format!(
-                "resolution = {resolution} is outside the allowed range [2, 1048576]"
-            ));
-        }
+    ) -> Result<Self, GeometryError> {
+        RESOLUTION.check("mesh.table_resolution", resolution as f64)?;
         let geometry = PairGeometry::new(spec)?;
         let eps = geometry.total_contact_ratio();
         let pairs = eps.ceil() as usize + 1;
         if pairs > MAX_PAIRS {
-            return Err(format!(
-                "contact ratio ε_γ = {eps:.3} needs {pairs} tooth-pair slots, more than \
-                 MAX_PAIRS = {MAX_PAIRS}; allowed ε_γ ≤ {} (reduce face_width·tan β)",
-                MAX_PAIRS - 1
+            return Err(GeometryError::combination(
+                "mesh.face_width",
+                spec.pinion.face_width,
+                &[
+                    "pinion.helix_angle",
+                    "pinion.teeth",
+                    "mesh.addendum_coefficient",
+                ],
+                format!(
+                    "contact ratio ε_γ = {eps:.3} needs {pairs} tooth-pair slots, more than \
+                     MAX_PAIRS = {MAX_PAIRS}; allowed ε_γ ≤ {} (reduce mesh.face_width = {} m · \
+                     tan(pinion.helix_angle = {} rad))",
+                    MAX_PAIRS - 1,
+                    spec.pinion.face_width,
+                    spec.pinion.helix_angle
+                ),
             ));
         }
         let gl = GaussLegendre::new();
@@ -378,9 +391,20 @@ impl MeshCycleTable {
                 row[0] += k;
             }
             if row[0] <= 0.0 {
-                return Err(format!(
-                    "contact is lost at mesh phase φ = {phi:.4} (contact ratio ε_γ = {eps:.4}); \
-                     allowed: ε_γ ≥ 1 in every part of the face"
+                return Err(GeometryError::combination(
+                    "mesh.face_width",
+                    spec.pinion.face_width,
+                    &[
+                        "mesh.slices",
+                        "pinion.helix_angle",
+                        "mesh.addendum_coefficient",
+                    ],
+                    format!(
+                        "contact is lost at mesh phase φ = {phi:.4} (contact ratio ε_γ = \
+                         {eps:.4}) with mesh.face_width = {} m in mesh.slices = {}; allowed: \
+                         ε_γ ≥ 1 in every part of the face",
+                        spec.pinion.face_width, spec.slices
+                    ),
                 ));
             }
         }

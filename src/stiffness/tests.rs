@@ -309,7 +309,7 @@ fn impossible_geometry_is_rejected_with_the_parameter_named() {
         f(&mut s);
         match MeshCycleTable::build(&s, 32) {
             Ok(_) => panic!("accepted {s:?}"),
-            Err(e) => e,
+            Err(e) => e.to_string(),
         }
     };
     let e = err(&|s| s.pinion.teeth = 12);
@@ -353,9 +353,9 @@ fn impossible_geometry_is_rejected_with_the_parameter_named() {
     assert!(e.contains("MAX_PAIRS"), "{e}");
     let mut s = spur_spec(4);
     s.slices = 0;
-    assert!(MeshCycleTable::build(&s, 32).is_err_and(|e| e.contains("slices = 0")));
+    assert!(MeshCycleTable::build(&s, 32).is_err_and(|e| e.to_string().contains("mesh.slices = 0")));
     let e = MeshCycleTable::build(&spur_spec(1), 1);
-    assert!(e.is_err_and(|e| e.contains("resolution = 1")));
+    assert!(e.is_err_and(|e| e.to_string().contains("mesh.table_resolution = 1")));
 }
 
 /// Largest relative difference of the interpolated table from the exact one over every grid

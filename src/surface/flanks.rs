@@ -1,6 +1,6 @@
 //! The four flank profiles of a gear pair and their mesh excitations (docs/model.md §5).
 
-use super::{FractalProfile, Phases, SplitMix64, SurfaceSpec};
+use super::{FractalProfile, Phases, SplitMix64, SurfaceError, SurfaceSpec};
 
 /// The four W–M flank profiles of a pair (pinion/gear × drive/coast), or smooth flanks.
 ///
@@ -19,6 +19,35 @@ const GEAR_DRIVE: usize = 1;
 const PINION_COAST: usize = 2;
 const GEAR_COAST: usize = 3;
 
+/// A profile's error on the `flank` ("drive", "coast") of `gear` ("pinion", "gear"): the gear's
+/// own fields named as its variables (`pinion.Ra`), the flank said in a combination's message.
+fn on_flank(e: SurfaceError, gear: &str, flank: &str) -> SurfaceError {
+    let own = |name: &str| {
+        if name.contains('.') || name == "sampling_length" {
+            name.to_string()
+        } else {
+            format!("{gear}.{name}")
+        }
+    };
+    match e {
+        SurfaceError::Range(mut r) => {
+            r.name = own(&r.name);
+            SurfaceError::Range(r)
+        }
+        SurfaceError::Combination {
+            parameter,
+            value,
+            with,
+            message,
+        } => SurfaceError::Combination {
+            parameter: own(&parameter),
+            value,
+            with,
+            message: format!("{gear} {flank} flank: {message}"),
+        },
+    }
+}
+
 impl ToothSurfaces {
     /// Smooth flanks: e(s) = 0 and b(s) = b0 everywhere.
     pub fn smooth() -> Self {
@@ -31,7 +60,11 @@ impl ToothSurfaces {
     /// flanks; `Seeded(seed)` draws four sub-seeds from SplitMix64(seed) in the order pinion drive,
     /// gear drive, pinion coast, gear coast, so the four profiles have independent phases and the
     /// same seed reproduces all four bit for bit.
-    pub fn new(pinion: &SurfaceSpec, gear: &SurfaceSpec, phases: Phases) -> Result<Self, String> {
+    pub fn new(
+        pinion: &SurfaceSpec,
+        gear: &SurfaceSpec,
+        phases: Phases,
+    ) -> Result<Self, SurfaceError> {
         let mut seeds = SplitMix64::new(match phases {
             Phases::Seeded(seed) => seed,
             Phases::Deterministic => 0,
@@ -39,7 +72,7 @@ impl ToothSurfaces {
         // A spec equal to one already built (deterministic phases, equal Ra) reuses its profile:
         // the construction is deterministic, so the clone is the same profile bit for bit.
         let mut built: Vec<(SurfaceSpec, FractalProfile)> = Vec::with_capacity(4);
-        let mut build = |spec: &SurfaceSpec, who: &str| {
+        let mut build = |spec: &SurfaceSpec, gear: &str, flank: &str| {
             let phases = match phases {
                 Phases::Seeded(_) => Phases::Seeded(seeds.next_u64()),
                 Phases::Deterministic => Phases::Deterministic,
@@ -51,14 +84,14 @@ impl ToothSurfaces {
             if let Some((_, p)) = built.iter().find(|(s, _)| *s == spec) {
                 return Ok(p.clone());
             }
-            let p = FractalProfile::new(&spec).map_err(|e| format!("{who}: {e}"))?;
+            let p = FractalProfile::new(&spec).map_err(|e| on_flank(e, gear, flank))?;
             built.push((spec, p.clone()));
-            Ok::<_, String>(p)
+            Ok::<_, SurfaceError>(p)
         };
-        let pd = build(pinion, "pinion drive flank")?;
-        let gd = build(gear, "gear drive flank")?;
-        let pc = build(pinion, "pinion coast flank")?;
-        let gc = build(gear, "gear coast flank")?;
+        let pd = build(pinion, "pinion", "drive")?;
+        let gd = build(gear, "gear", "drive")?;
+        let pc = build(pinion, "pinion", "coast")?;
+        let gc = build(gear, "gear", "coast")?;
         Ok(Self {
             flanks: Some(Box::new([pd, gd, pc, gc])),
         })
@@ -205,9 +238,13 @@ mod tests {
             ..spec(UM)
         };
         let err = ToothSurfaces::new(&spec(UM), &bad, Phases::Seeded(1)).unwrap_err();
-        assert!(
-            err.starts_with("gear drive flank") && err.contains("ra = "),
-            "{err}"
+        let SurfaceError::Range(e) = &err else {
+            panic!("{err}")
+        };
+        assert_eq!((e.name.as_str(), e.value), ("gear.Ra", -1.0));
+        assert_eq!(
+            err.to_string(),
+            "gear.Ra = -1: out of range, allowed [0.00000001, 0.00005] m"
         );
     }
 }

@@ -18,6 +18,7 @@ mod rng;
 mod table;
 
 pub use flanks::ToothSurfaces;
+pub use profile::SurfaceError;
 pub use profile::{FractalProfile, Harmonic};
 pub use rng::SplitMix64;
 pub use table::{ProfileTable, SurfaceTables};

@@ -3,6 +3,7 @@
 use super::{
     default_fractal_dimension, Phases, SplitMix64, SurfaceSpec, GAMMA, MAX_BANDWIDTH_RATIO,
 };
+use crate::params::{ranges, Range, RangeError};
 use std::f64::consts::TAU;
 
 /// Fewest points of the Ra calibration grid.
@@ -37,15 +38,38 @@ pub struct FractalProfile {
     grid_points: usize,
 }
 
-fn out_of_range(name: &str, value: f64, allowed: &str) -> String {
-    format!("surface: {name} = {value:e} is out of range; allowed: {allowed}")
+/// A flank profile that cannot be built.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SurfaceError {
+    /// One value outside its declared range. A gear's own fields are named without the gear
+    /// (`Ra`, `fractal_dimension`, `fractal_roughness`) by [`FractalProfile::new`] and with it
+    /// (`pinion.Ra`) by [`super::ToothSurfaces::new`].
+    #[error(transparent)]
+    Range(#[from] RangeError),
+    /// Values each inside its range that make no profile together (the cutoff wavelength and the
+    /// sampling length, i.e. the path of contact of the gear geometry): the message names them.
+    #[error("{message}")]
+    Combination {
+        /// The parameter reported.
+        parameter: String,
+        /// Its value (SI units).
+        value: f64,
+        /// The other parameters involved.
+        with: Vec<String>,
+        /// What is wrong and what is allowed.
+        message: String,
+    },
 }
 
-fn check(ok: bool, name: &str, value: f64, allowed: &str) -> Result<(), String> {
-    if ok {
-        Ok(())
-    } else {
-        Err(out_of_range(name, value, allowed))
+/// The sampling length L (m): the path of contact, from the gear geometry.
+const SAMPLING_LENGTH: Range = Range::open(0.0, f64::INFINITY, "m");
+
+fn combination(parameter: &str, value: f64, with: &[&str], message: String) -> SurfaceError {
+    SurfaceError::Combination {
+        parameter: parameter.to_string(),
+        value,
+        with: with.iter().map(|w| w.to_string()).collect(),
+        message,
     }
 }
 
@@ -57,53 +81,47 @@ impl FractalProfile {
     /// s_k = (k + ½)L/N, k = 0..N−1, with N = max(2048, ⌈10 L/λ_min⌉) and λ_min = γ^(−n_max) the
     /// shortest wavelength present. With G calibrated, G^(D−1) = Ra / Ra_1, Ra_1 the arithmetic
     /// mean deviation of the G = 1 profile on that grid (z scales as G^(D−1)).
-    pub fn new(spec: &SurfaceSpec) -> Result<Self, String> {
+    pub fn new(spec: &SurfaceSpec) -> Result<Self, SurfaceError> {
         let (ra, l, lc) = (spec.ra, spec.sampling_length, spec.cutoff_wavelength);
-        check(ra.is_finite() && ra > 0.0, "ra", ra, "finite, > 0 (m)")?;
-        check(
-            l.is_finite() && l > 0.0,
-            "sampling_length",
-            l,
-            "finite, > 0 (m)",
-        )?;
-        let lc_range = format!("0 < cutoff_wavelength < sampling_length = {l:e} (m)");
-        check(
-            lc.is_finite() && lc > 0.0 && lc < l,
-            "cutoff_wavelength",
-            lc,
-            &lc_range,
-        )?;
-        let ratio_range = format!("sampling_length / cutoff_wavelength <= {MAX_BANDWIDTH_RATIO:e}");
-        check(
-            l / lc <= MAX_BANDWIDTH_RATIO,
-            "cutoff_wavelength",
-            lc,
-            &ratio_range,
-        )?;
+        ranges::RA.check("Ra", ra)?;
+        SAMPLING_LENGTH.check("sampling_length", l)?;
+        ranges::CUTOFF_WAVELENGTH.check("surface.cutoff_wavelength", lc)?;
+        if !(lc < l && l / lc <= MAX_BANDWIDTH_RATIO) {
+            return Err(combination(
+                "surface.cutoff_wavelength",
+                lc,
+                &["sampling_length"],
+                format!(
+                    "surface.cutoff_wavelength = {lc:e} m with the sampling length (the path of \
+                     contact of the gear geometry) {l:e} m: allowed sampling_length / \
+                     {MAX_BANDWIDTH_RATIO:e} <= cutoff_wavelength < sampling_length"
+                ),
+            ));
+        }
         let d = match spec.fractal_dimension {
             Some(d) => d,
-            None => {
-                let d = default_fractal_dimension(ra);
-                let why =
-                    "1 < D < 2; the default D = 1.528/Ra^0.042 needs 1.7e-9 m < Ra < 2.4e-2 m";
-                check(d > 1.0 && d < 2.0, "ra", ra, why)?;
-                d
-            }
+            // Inside the declared range of Ra, D = 1.528/Ra^0.042 lies in (1, 2).
+            None => default_fractal_dimension(ra),
         };
-        check(d > 1.0 && d < 2.0, "fractal_dimension", d, "1 < D < 2")?;
+        ranges::FRACTAL_DIMENSION.check("fractal_dimension", d)?;
         if let Some(g) = spec.roughness_scale {
-            check(
-                g.is_finite() && g > 0.0,
-                "roughness_scale",
-                g,
-                "finite, > 0 (m)",
-            )?;
+            ranges::FRACTAL_ROUGHNESS.check("fractal_roughness", g)?;
         }
         let ln_g = libm::log(GAMMA);
         let n1 = (libm::log(1.0 / l) / ln_g - 1e-9).ceil() as i32;
         let n_max = (libm::log(1.0 / lc) / ln_g + 1e-9).floor() as i32;
-        let band = format!("a harmonic gamma^n with 1/sampling_length <= gamma^n <= 1/{lc:e}");
-        check(n_max >= n1, "sampling_length", l, &band)?;
+        if n_max < n1 {
+            return Err(combination(
+                "sampling_length",
+                l,
+                &["surface.cutoff_wavelength"],
+                format!(
+                    "sampling_length = {l:e} m (the path of contact) with \
+                     surface.cutoff_wavelength = {lc:e} m leaves no W-M harmonic: allowed a \
+                     harmonic gamma^n with 1/sampling_length <= gamma^n <= 1/cutoff_wavelength"
+                ),
+            ));
+        }
 
         let mut rng = match spec.phases {
             Phases::Deterministic => None,
@@ -133,22 +151,33 @@ impl FractalProfile {
         };
         // Unit-scale (G = 1) statistics on the calibration grid.
         let (mean1, ra1, top) = p.grid_statistics();
-        check(
-            ra1 > 0.0 && ra1.is_finite(),
-            "ra",
-            ra,
-            "a profile with nonzero Ra",
-        )?;
+        if !(ra1 > 0.0 && ra1.is_finite()) {
+            return Err(combination(
+                "sampling_length",
+                l,
+                &["surface.cutoff_wavelength", "fractal_dimension"],
+                format!(
+                    "the W-M profile of sampling_length = {l:e} m, cutoff_wavelength = {lc:e} m \
+                     and D = {d} has Ra = {ra1:e} at unit scale; allowed: a profile with a \
+                     nonzero, finite Ra"
+                ),
+            ));
+        }
         let scale = match spec.roughness_scale {
             Some(g) => libm::pow(g, d - 1.0),
             None => ra / ra1,
         };
-        check(
-            scale.is_finite() && scale > 0.0,
-            "roughness_scale",
-            scale,
-            "G^(D-1) finite, > 0",
-        )?;
+        if !(scale.is_finite() && scale > 0.0) {
+            return Err(combination(
+                "fractal_roughness",
+                spec.roughness_scale.unwrap_or(f64::NAN),
+                &["fractal_dimension", "Ra"],
+                format!(
+                    "the amplitude scale G^(D-1) = {scale:e} of Ra = {ra:e} m, D = {d}; \
+                     allowed: G^(D-1) finite and above 0"
+                ),
+            ));
+        }
         for h in &mut p.harmonics {
             h.amplitude *= scale;
         }

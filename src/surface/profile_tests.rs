@@ -187,21 +187,21 @@ fn invalid_specs_are_rejected_with_the_parameter_named() {
                 ra: 0.0,
                 ..ok.clone()
             },
-            "ra",
+            "Ra",
         ),
         (
             SurfaceSpec {
                 ra: f64::NAN,
                 ..ok.clone()
             },
-            "ra",
+            "Ra",
         ),
         (
             SurfaceSpec {
                 ra: 1.0,
                 ..ok.clone()
             },
-            "ra",
+            "Ra",
         ), // default D below 1
         (
             SurfaceSpec {
@@ -222,7 +222,7 @@ fn invalid_specs_are_rejected_with_the_parameter_named() {
                 roughness_scale: Some(-1e-9),
                 ..ok.clone()
             },
-            "roughness_scale",
+            "fractal_roughness",
         ),
         (
             SurfaceSpec {
@@ -261,7 +261,7 @@ fn invalid_specs_are_rejected_with_the_parameter_named() {
         ),
     ];
     for (bad, name) in cases {
-        let err = FractalProfile::new(&bad).unwrap_err();
+        let err = FractalProfile::new(&bad).unwrap_err().to_string();
         assert!(err.contains(&format!("{name} = ")), "{err}");
         assert!(err.contains("allowed"), "{err}");
     }

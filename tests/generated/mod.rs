@@ -13,7 +13,7 @@ pub type Element = (String, HashMap<String, String>);
 /// are committed beside it.
 pub fn model_folder(model_identifier: &str) -> &'static str {
     match model_identifier {
-        "beveloid_gear" => "src/stepper",
+        "beveloid_gear" => "src/simulation",
         "drive_motor" => "src/drivetrain/motor",
         "marine_propeller" => "src/drivetrain/propeller",
         "flexible_shaft" => "src/drivetrain/shaft",
@@ -72,10 +72,10 @@ pub fn elements(xml: &str) -> Vec<Element> {
 /// bounds (an open bound of the table as the nearest admissible value: the XML's are inclusive),
 /// and the variable accepts both.
 pub fn assert_advertised_bounds<P, O>(
-    var: &beveloid_gear::fmi::variables::Variable<P, O>,
+    var: &beveloid::variables::Variable<P, O>,
     advertised: (f64, f64),
 ) {
-    use beveloid_gear::fmi::variables::{Access, VarType};
+    use beveloid::variables::{Access, VarType};
     let Access::Param { bounds, .. } = var.access else {
         panic!("{} has no bounds", var.name)
     };

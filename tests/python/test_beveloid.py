@@ -101,6 +101,23 @@ def test_import():
     assert dask.__version__ and distributed.__version__
 
 
+def test_limits_are_the_command_lines(tmp_path):
+    """The package's limits are the Rust library's (beveloid_gear::analysis::limits), which the
+    command line's --help states: the same numbers, refused with the same range messages."""
+    lim = beveloid._core.LIMITS
+    assert lim["points"] == 100_000 and lim["periods"] == 100_000 and lim["max_period"] == 1000
+    help_text = subprocess.run([CLI, "sweep", "--help"], capture_output=True, text=True, check=True).stdout
+    assert f"1 to {lim['points']}" in help_text, help_text
+    with pytest.raises(ValueError, match=r"periods = 0: out of range, allowed \[1, 100000\]"):
+        beveloid.classify(periods=0)
+    with pytest.raises(ValueError, match=r"rel_tol = 1: out of range, allowed \(0, 1\)"):
+        beveloid.classify(rel_tol=1.0)
+    with pytest.raises(ValueError, match=r"d0 = 0.01: out of range, allowed \(0, 0.001\] m"):
+        beveloid.classify(d0=1e-2)
+    with pytest.raises(ValueError, match="at most 100000 per sweep"):
+        beveloid.sweep("pinion.Ra", values=[1e-7] * (lim["points"] + 1), out=tmp_path / "s")
+
+
 def test_simulate_equals_cli(tmp_path):
     cli("simulate", *CLI_RUN, "--samples-per-period", 64, "--out", tmp_path)
     sim = beveloid.simulate(set=SETS, samples_per_period=64, **RUN)
@@ -210,6 +227,70 @@ def test_python_m_beveloid_on_a_scheduler(tmp_path, cluster, cli_sweep):
     assert r.returncode == 0, r.stderr
     assert "progress: 8/8 points (100%)" in r.stderr
     same_as_cli(tmp_path, cli_sweep)
+
+
+def test_ensemble_on_dask_equals_cli(tmp_path, cluster):
+    """seeds=range(3) on a two-worker Dask cluster gives the command line's --seeds 0..2 files byte
+    for byte (classification.csv with its seed column, bifurcation.csv, regime_probability.csv),
+    a DataFrame row per realization, and a probability table whose counts are those rows'."""
+    cli("sweep", *CLI_SWEEP[:-1], 3, *CLI_RUN, "--seeds", "0..2", "--out", tmp_path / "cli")
+    sweep = dict(SWEEP, steps=3)
+    cls, prob = beveloid.sweep(**sweep, set=SETS, **RUN, seeds=range(3), client=cluster, chunk_size=2,
+                               out=tmp_path / "py", progress=False)
+    same_as_cli(tmp_path / "py", tmp_path / "cli", ["classification.csv", "bifurcation.csv", "regime_probability.csv"])
+    equal_to_cli(cls, tmp_path / "cli" / "classification.csv")
+    equal_to_cli(prob, tmp_path / "cli" / "regime_probability.csv")
+    assert cls["seed"].tolist() == [0, 1, 2] * 3 and str(cls["seed"].dtype) == "int64"
+    assert cls["value"].tolist() == [v for v in beveloid.linspace("pinion.Ra", "0.2um", "3um", 3) for _ in range(3)]
+    classes = {"period-1": "period1", "quasi-periodic": "quasi_periodic", "chaotic": "chaotic",
+               "undetermined": "undetermined", "failed": "failed"}
+    for (value, group), (_, row) in zip(cls.groupby("value", sort=False), prob.iterrows()):
+        assert row["value"] == value and row["realizations"] == len(group) == 3
+        counted = group["motion"].map(lambda m: classes.get(m, "period_n")).value_counts()
+        for c in ("period1", "period_n", "quasi_periodic", "chaotic", "undetermined", "failed"):
+            assert row[f"n_{c}"] == counted.get(c, 0), (value, c)
+            assert row[f"p_{c}"] == row[f"n_{c}"] / 3
+            assert row[f"p_{c}_lo"] <= row[f"p_{c}"] <= row[f"p_{c}_hi"]
+    # The text form of --seeds, serially, gives the same; a seed twice is refused.
+    again, prob2 = beveloid.sweep(**sweep, set=SETS, **RUN, seeds="0..2", client="serial", progress=False)
+    pd.testing.assert_frame_equal(again, cls, check_exact=True)
+    pd.testing.assert_frame_equal(prob2, prob, check_exact=True)
+    with pytest.raises(ValueError, match="twice"):
+        beveloid.sweep(**sweep, set=SETS, **RUN, seeds=[1, 1], client="serial", progress=False)
+
+
+def test_ensemble_regime_map_equals_cli(tmp_path, cluster):
+    axes = ["--x", "pinion.Ra", "--x-from", "0.5um", "--x-to", "2um", "--x-steps", 2,
+            "--y", "operating.speed", "--y-from", "1500rpm", "--y-to", "3000rpm", "--y-steps", 2]
+    cli("sweep2d", *axes, *CLI_RUN, "--seeds", "1,4", "--out", tmp_path / "cli")
+    df, prob = beveloid.sweep2d("pinion.Ra", "operating.speed", x_start="0.5um", x_stop="2um", x_steps=2,
+                                y_start="1500rpm", y_stop="3000rpm", y_steps=2, set=SETS, **RUN, seeds=[1, 4],
+                                client=cluster, out=tmp_path / "py", progress=False)
+    same_as_cli(tmp_path / "py", tmp_path / "cli", ["regime.csv", "regime_probability.csv"])
+    equal_to_cli(df, tmp_path / "cli" / "regime.csv")
+    equal_to_cli(prob, tmp_path / "cli" / "regime_probability.csv")
+    assert df["seed"].tolist() == [1, 4] * 4 and df["x"].tolist() == [0.5e-6, 0.5e-6, 2e-6, 2e-6] * 2
+    assert prob["realizations"].tolist() == [2] * 4
+
+
+def test_an_interrupted_ensemble_resumes_from_the_cli(tmp_path):
+    """An ensemble stopped in Python is finished by the command line's --resume, to the files of
+    an uninterrupted run."""
+
+    class Stop(Exception):
+        pass
+
+    def progress(done, total):
+        if done >= 2:
+            raise Stop
+
+    cli("sweep", *CLI_SWEEP[:-1], 2, *CLI_RUN, "--seeds", "0..1", "--out", tmp_path / "ref")
+    with pytest.raises(Stop):
+        beveloid.sweep(**dict(SWEEP, steps=2), set=SETS, **RUN, seeds=range(2), client="serial", threads=1,
+                       chunk_size=1, out=tmp_path / "run", progress=progress)
+    r = cli("sweep", *CLI_SWEEP[:-1], 2, *CLI_RUN, "--seeds", "0..1", "--out", tmp_path / "run", "--resume")
+    assert "resuming: 2 of 4 points already finished" in r.stderr
+    same_as_cli(tmp_path / "run", tmp_path / "ref", ["classification.csv", "bifurcation.csv", "regime_probability.csv"])
 
 
 def test_default_is_a_local_cluster(capsys):

@@ -1,7 +1,7 @@
 """`beveloid simulate --stop-time T --output-interval H --output-file F.csv` against fmpy's
 `simulate_fmu` on out/beveloid_gear.fmu (run by scripts/test-fmu.sh): the same experiment, the
 same rows, every output equal bit for bit, so the command line's results compare with fmpy's
-directly (tests/cli_record.rs compares it with the FMU's C ABI on the Rust side)."""
+directly (crates/cli/tests/cli_record.rs compares it with the FMU's C ABI on the Rust side)."""
 
 import csv
 import os

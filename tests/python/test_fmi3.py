@@ -3,7 +3,9 @@ runs these alone).
 
 - fmpy's validate_fmu finds nothing in any of them; each carries binaries/x86_64-linux and
   binaries/x86_64-windows, byte for byte the libraries of the FMI 2.0 FMU (one binary exports
-  both function sets), binaries/aarch64-linux, and the committed modelDescription3.xml;
+  both function sets), binaries/aarch64-linux, binaries/x86_64-darwin and aarch64-darwin (the
+  slices of the FMI 2.0 FMU's universal macOS library: test_macos.py), and the committed
+  modelDescription3.xml;
 - the aarch64-linux libraries need no glibc symbol above 2.17 and run for real: a C master
   (tests/c_master/fmi3_master.c) cross-built with zig runs each under qemu-user with Debian's
   aarch64 glibc, and gives the same bytes as the same master built for x86_64 on the x86_64
@@ -43,7 +45,7 @@ ROOT = Path(__file__).resolve().parents[2]
 FMU2_DIR = Path(os.environ.get("BEVELOID_FMU_DIR", ROOT / "out"))
 FMU3_DIR = Path(os.environ.get("BEVELOID_FMU3_DIR", FMU2_DIR / "fmi3"))
 MODELS = ["beveloid_gear", "marine_propeller", "drive_motor", "flexible_shaft"]
-FOLDERS = {"beveloid_gear": "stepper", "marine_propeller": "drivetrain/propeller",
+FOLDERS = {"beveloid_gear": "simulation", "marine_propeller": "drivetrain/propeller",
            "drive_motor": "drivetrain/motor", "flexible_shaft": "drivetrain/shaft"}
 ERROR, DISCARD = 3, 2
 GEAR_OUTPUTS = ["mesh.dte", "mesh.force", "mesh.contact", "pinion.speed", "gear.theta",
@@ -67,7 +69,9 @@ def test_fmi3_validate_and_contents(model):
     assert md.instantiationToken == read_model_description(path(model, 2)).guid
     with zipfile.ZipFile(path(model)) as z3, zipfile.ZipFile(path(model, 2)) as z2:
         binaries = sorted(n for n in z3.namelist() if n.startswith("binaries/"))
-        assert binaries == [f"binaries/aarch64-linux/{model}.so",
+        assert binaries == [f"binaries/aarch64-darwin/{model}.dylib",
+                            f"binaries/aarch64-linux/{model}.so",
+                            f"binaries/x86_64-darwin/{model}.dylib",
                             f"binaries/x86_64-linux/{model}.so",
                             f"binaries/x86_64-windows/{model}.dll"]
         assert z3.read(f"binaries/x86_64-linux/{model}.so") == \

@@ -7,7 +7,10 @@ would and checks the page against the archive itself:
   exactly the <CoSimulation>/<ModelExchange> elements present;
 - the binaries it lists are exactly the files under binaries/, and for each Linux library the
   glibc it states is the newest GLIBC_ version the library needs (read here with readelf -V,
-  independently of the generator's byte scan; readelf reads every ELF machine);
+  independently of the generator's byte scan; readelf reads every ELF machine), and for each
+  macOS library the macOS it states is the newest minimum of its slices (read with
+  scripts/macho.py, independently of the generator's Rust reader) with the note that macOS
+  builds are never run here;
 - its variable table has one row per model variable (FMI 3.0's independent `time` aside), with
   the same name, value reference, type element, causality and variability as
   modelDescription.xml;
@@ -25,6 +28,11 @@ from xml.etree import ElementTree
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
+import sys  # noqa: E402
+
+sys.path.insert(0, str(ROOT / "scripts"))
+import macho  # noqa: E402
+
 FMU_DIR = Path(os.environ.get("BEVELOID_FMU_DIR", ROOT / "out"))
 FMU3_DIR = Path(os.environ.get("BEVELOID_FMU3_DIR", FMU_DIR / "fmi3"))
 MODELS = ["beveloid_gear", "marine_propeller", "drive_motor", "flexible_shaft"]
@@ -109,10 +117,17 @@ def test_the_page_describes_its_own_archive(directory, model, version, tmp_path)
             assert want is not None, path
             assert what.endswith(f", needs glibc {want} or later"), (path, what)
             assert what.startswith("Linux, "), (path, what)
+        elif path.endswith(".dylib"):
+            minimum = max((s.minimum_macos for s in macho.read(binaries[path])),
+                          key=lambda v: tuple(int(x) for x in v.split(".")))
+            assert what.startswith("macOS, "), (path, what)
+            assert f", needs macOS {minimum} or later (built and checked here, never run" in what, \
+                (path, what)
         else:
-            assert "glibc" not in what, (path, what)
+            assert "glibc" not in what and "macOS" not in what, (path, what)
         arch = {"linux64": "x86_64", "win64": "x86_64", "x86_64-linux": "x86_64",
-                "x86_64-windows": "x86_64", "aarch64-linux": "aarch64"}[folder]
+                "x86_64-windows": "x86_64", "aarch64-linux": "aarch64", "darwin64": "arm64",
+                "x86_64-darwin": "x86_64", "aarch64-darwin": "arm64"}[folder]
         assert arch in what, (path, what)
 
     header, *rows = [r for r in page.rows if r]

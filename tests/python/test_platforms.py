@@ -1,6 +1,7 @@
 """Every FMU loads where its users are (run by scripts/test-fmu.sh on the packed out/*.fmu).
 
-- each FMU carries binaries/linux64/<id>.so and binaries/win64/<id>.dll, and nothing else;
+- each FMU carries binaries/linux64/<id>.so, binaries/win64/<id>.dll and
+  binaries/darwin64/<id>.dylib (checked statically by test_macos.py), and nothing else;
 - every linux64 library needs no glibc symbol version above 2.17 (the manylinux2014
   baseline: RHEL/CentOS 7 and later, Ubuntu 14.04 and later) and only glibc's own libraries;
 - every win64 DLL imports only Windows system DLLs (no libgcc_s, libwinpthread or libstdc++
@@ -66,10 +67,11 @@ def tool(name):
 
 
 @pytest.mark.parametrize("model", MODELS)
-def test_every_fmu_carries_linux64_and_win64(model):
+def test_every_fmu_carries_linux64_win64_and_darwin64(model):
     with zipfile.ZipFile(fmu_path(model)) as z:
         binaries = sorted(n for n in z.namelist() if n.startswith("binaries/"))
-    assert binaries == [f"binaries/linux64/{model}.so", f"binaries/win64/{model}.dll"]
+    assert binaries == [f"binaries/darwin64/{model}.dylib", f"binaries/linux64/{model}.so",
+                        f"binaries/win64/{model}.dll"]
 
 
 def glibc_versions(so):

@@ -70,8 +70,8 @@ def test_clean_run_with_validation_and_fmi_call_logger(fmu):
 
 
 BAD_INPUTS = [
-    ({"pinion.Ra": math.nan}, "fmi2SetReal: pinion.Ra = NaN: must be finite, allowed (0, 0.00005]"),
-    ({"gear.Ra": 0.0}, "fmi2SetReal: gear.Ra = 0: out of range, allowed (0, 0.00005]"),
+    ({"pinion.Ra": math.nan}, "fmi2SetReal: pinion.Ra = NaN: must be finite, allowed [0.00000001, 0.00005] m"),
+    ({"gear.Ra": 0.0}, "fmi2SetReal: gear.Ra = 0: out of range, allowed [0.00000001, 0.00005] m"),
     ({"pinion.Ra": -2e-7}, "pinion.Ra = -0.0000002: out of range"),
     ({"pinion.teeth": 3}, "fmi2SetInteger: pinion.teeth = 3: out of range, allowed [5, 500]"),
     ({"surface.calibrate_from_ra": False, "pinion.fractal_dimension": 2.5},

@@ -136,11 +136,16 @@ def _warn_initialization(params_json: str) -> None:
 
 
 def _run(transient: int, periods: int, max_period: int, rel_tol: float) -> tuple[int, int, int, float]:
-    for name, v in (("transient", transient), ("periods", periods), ("max_period", max_period)):
-        if int(v) != v or v < 0:
-            raise ValueError(f"{name} {v}: must be a non-negative integer")
-    if not transient <= 100_000 or not 1 <= periods <= 100_000 or not 1 <= max_period <= 1000:
-        raise ValueError("transient 0..100000, periods 1..100000, max_period 1..1000")
+    """The run options as ``_core`` takes them. Their ranges are the command line's
+    (``_core.LIMITS``), checked by ``_core`` itself; here only that the counts are integers."""
+    lim = _core.LIMITS
+    for name, v, lo, hi in (
+        ("transient", transient, 0, lim["periods"]),
+        ("periods", periods, 1, lim["periods"]),
+        ("max_period", max_period, 1, lim["max_period"]),
+    ):
+        if int(v) != v or not lo <= v <= hi:
+            raise ValueError(f"{name} = {v}: out of range, allowed [{lo}, {hi}] (integers)")
     return int(transient), int(periods), int(max_period), float(rel_tol)
 
 

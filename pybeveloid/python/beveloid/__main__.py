@@ -44,6 +44,7 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--processes", action="store_true", help="worker processes in the LocalCluster (default: threads)")
     p.add_argument("--chunk-size", type=int, help="points per Dask task")
     p.add_argument("--threads", type=int, default=0, help="threads with --serial (0: one per core)")
+    p.add_argument("--seeds", help="an ensemble over W-M seeds (surface.seed): A..B or a list 0,3,7, as beveloid --seeds")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -80,6 +81,7 @@ def main(argv: list[str] | None = None) -> int:
         restart=args.restart,
         chunk_size=args.chunk_size,
         threads=args.threads,
+        seeds=args.seeds,
     )
     try:
         if args.command == "sweep":
@@ -100,6 +102,9 @@ def main(argv: list[str] | None = None) -> int:
                 **common,
             )
             files = ["regime.csv"]
+        if args.seeds is not None:
+            df = df[0]
+            files.append("regime_probability.csv")
     except UnfinishedSweepError as e:
         text = str(e).replace("resume=True", "--resume").replace("restart=True", "--restart")
         print(f"error: {text}", file=sys.stderr)

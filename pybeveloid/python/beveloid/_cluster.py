@@ -6,6 +6,7 @@ asks for them from outside an ``if __name__ == "__main__":`` block is refused, n
 
 from __future__ import annotations
 
+import logging
 import os
 import sys
 from contextlib import ExitStack
@@ -92,6 +93,12 @@ def open_client(client: ClientLike, stack: ExitStack, workers: int | None, proce
         return stack.enter_context(Client(client))
     if client is not None:
         return client
+    # Closing the cluster made for the call, its workers' batched streams can find the comm
+    # already closed and distributed logs that (CommClosedError with a traceback) although the
+    # results are complete: shutdown noise that would read as a failure. Its loggers are quiet
+    # only while this cluster closes (the callbacks run last-in, first-out).
+    levels = {name: logging.getLogger(name).level for name in _TEARDOWN_LOGGERS}
+    stack.callback(lambda: [logging.getLogger(n).setLevel(v) for n, v in levels.items()])
     cluster = stack.enter_context(
         LocalCluster(
             n_workers=workers or os.cpu_count() or 1,
@@ -100,4 +107,10 @@ def open_client(client: ClientLike, stack: ExitStack, workers: int | None, proce
             dashboard_address=":0",
         )
     )
-    return stack.enter_context(Client(cluster))
+    client = stack.enter_context(Client(cluster))
+    stack.callback(lambda: [logging.getLogger(n).setLevel(logging.CRITICAL) for n in levels])
+    return client
+
+
+#: The loggers of distributed that report a closed comm while a cluster shuts down.
+_TEARDOWN_LOGGERS = ("distributed.batched", "distributed.comm", "distributed.core", "distributed.worker")

@@ -78,8 +78,9 @@ def _kept_points(ck: str) -> int:
 
 def _points_of(manifest: str) -> int | None:
     try:
-        axes = json.loads(manifest)["axes"]
-        return math.prod(len(a["values"]) for a in axes)
+        m = json.loads(manifest)
+        # An ensemble runs every grid point once per seed.
+        return math.prod(len(a["values"]) for a in m["axes"]) * len(m.get("seeds") or [0])
     except (ValueError, KeyError, TypeError):
         return None
 

@@ -39,11 +39,30 @@ ProgressLike = Union[bool, Callable[[int, int], None]]
 Axis = tuple[list[str], list[float]]
 
 
-def _compute(kind: str, params_json: str, axes: Any, run: tuple, lyapunov: bool, indices: list[int]) -> list[str]:
+def _compute(
+    kind: str, params_json: str, axes: Any, run: tuple, lyapunov: bool, seeds: list[int] | None, indices: list[int]
+) -> list[str]:
     """The records of the points ``indices`` (runs on a worker, one thread)."""
     if kind == "sweep":
-        return _core.sweep_points(params_json, axes, indices, run, lyapunov, 1)
-    return _core.regime_points(params_json, axes, indices, run, 1)
+        return _core.sweep_points(params_json, axes, indices, run, lyapunov, 1, seeds)
+    return _core.regime_points(params_json, axes, indices, run, 1, seeds)
+
+
+def _seeds(seeds: Any) -> list[int] | None:
+    """The seeds of an ensemble as the command line's ``--seeds`` checks them: an iterable of
+    non-negative integers (``range(20)``) or its text (``"0..19"``, ``"0,3,7"``); None: no
+    ensemble."""
+    if seeds is None:
+        return None
+    if isinstance(seeds, str):
+        return _core.parse_seeds(seeds)
+    values = list(seeds)
+    if not values:
+        raise ValueError("seeds: no seeds given")
+    for v in values:
+        if isinstance(v, bool) or int(v) != v:
+            raise ValueError(f"seeds: {v!r} is not a non-negative integer")
+    return _core.parse_seeds(",".join(str(int(v)) for v in values))
 
 
 def _axis(name: str, values: Sequence[float | str] | None, start: Any, stop: Any, steps: int | None) -> Axis:
@@ -164,10 +183,10 @@ def _run_points(
 
 
 def _compute_threads(kind: str, payload: tuple, indices: list[int], threads: int) -> list[str]:
-    params_json, axes, run, lyapunov = payload
+    params_json, axes, run, lyapunov, seeds = payload
     if kind == "sweep":
-        return _core.sweep_points(params_json, axes, indices, run, lyapunov, threads)
-    return _core.regime_points(params_json, axes, indices, run, threads)
+        return _core.sweep_points(params_json, axes, indices, run, lyapunov, threads, seeds)
+    return _core.regime_points(params_json, axes, indices, run, threads, seeds)
 
 
 #: The dtypes of the outcome columns, whatever the outcome: ``motion``, ``error`` and
@@ -195,8 +214,10 @@ def _table(
     theirs (int64, float64)."""
     names = header.strip().split(",")
     dtypes: dict[str, str] = {n: OUTCOME_DTYPES.get(n, "float64") for n in names}
-    if "k" in dtypes:
-        dtypes["k"] = "int64"
+    for n in names:
+        # Counts: the seed of a realization, the realizations and class counts of an ensemble.
+        if n in ("k", "seed", "realizations") or n.startswith("n_"):
+            dtypes[n] = "int64"
     df = pd.read_csv(
         io.StringIO(header + "".join(rows)), dtype=dtypes, keep_default_na=False, na_values=[""]
     )
@@ -255,7 +276,8 @@ def sweep(
     progress: ProgressLike = True,
     threads: int = 0,
     poincare: bool = False,
-) -> pd.DataFrame | tuple[pd.DataFrame, pd.DataFrame]:
+    seeds: Any = None,
+) -> pd.DataFrame | tuple[pd.DataFrame, ...]:
     """Bifurcation sweep of ``param`` (linked names set together: ``"pinion.Ra,gear.Ra"``), as
     ``beveloid sweep``: over ``values`` (SI, or strings with a unit), or ``steps`` values from
     ``start`` to ``stop`` (``--from``/``--to``/``--steps``).
@@ -283,23 +305,39 @@ def sweep(
     afresh), as the command line's ``--resume``/``--restart``. ``chunk_size``: points per task
     (default: about four tasks per worker, at most 64 points). ``progress``: a line on stderr
     every 5 %, or a callable ``(done, total)``.
+
+    ``seeds``: an ensemble over roughness realizations, as ``--seeds``: every value is run once
+    for each Weierstrass–Mandelbrot phase seed (``surface.seed``) of ``seeds`` (``range(20)``, a
+    list, or the command line's text ``"0..19"``). The rows are then one per (value, seed), by
+    value then seed, with a ``seed`` column (int64) after ``value_display``, and a second
+    DataFrame is returned after them: the command line's ``regime_probability.csv`` (per value:
+    ``realizations``, and for each class — ``period1``, ``period_n``, ``quasi_periodic``,
+    ``chaotic``, ``undetermined``, ``failed`` — the count ``n_<class>``, the fraction
+    ``p_<class>`` and its 95 % Wilson score interval ``p_<class>_lo``, ``p_<class>_hi``); ``out``
+    also gets that file. So ``cls, prob = sweep(..., seeds=range(20))`` (with ``poincare=True``:
+    ``cls, bif, prob``).
     """
     from . import _params_json, _run
 
     pj = _params_json(params, set)
     run = _run(transient, periods, max_period, rel_tol)
     ax = _axis(param, values, start, stop, steps)
-    n = len(ax[1])
-    if n > 100_000:
-        raise ValueError(f"{n} points: at most 100000 per sweep")
+    ens = _seeds(seeds)
+    per = len(ens) if ens is not None else 1
+    if ens is not None and any(name == "surface.seed" for name in ax[0]):
+        raise ValueError("seeds sets surface.seed, which is also swept; sweep it or give seeds, not both")
+    n = len(ax[1]) * per
+    if n > _core.LIMITS["points"]:
+        raise ValueError(f"{n} points: at most {_core.LIMITS['points']} per sweep")
     check_executor(client, processes, workers, "sweep")
-    manifest = _core.manifest("sweep", pj, [ax], run, bool(lyapunov))
-    with Output(out, ["bifurcation.csv", "classification.csv"], manifest, resume, restart) as output:
+    manifest = _core.manifest("sweep", pj, [ax], run, bool(lyapunov), ens)
+    finals = ["bifurcation.csv", "classification.csv"] + (["regime_probability.csv"] if ens is not None else [])
+    with Output(out, finals, manifest, resume, restart) as output:
         records, unkept = _run_points(
             "sweep",
             n,
-            (pj, ax, run, bool(lyapunov)),
-            lambda i, msg: _core.failed_sweep_record(ax, i, msg),
+            (pj, ax, run, bool(lyapunov), ens),
+            lambda i, msg: _core.failed_sweep_record(ax, i, msg, ens),
             output.record,
             output.done,
             client,
@@ -310,23 +348,29 @@ def sweep(
             processes,
         )
         parsed = [json.loads(records[i]) for i in range(n)]
-        headers = _core.headers([ax])
+        headers = _core.headers([ax], ens is not None)
         cls_rows = [r["classification"] for r in parsed]
         bif_rows = [r["bifurcation"] for r in parsed]
-        output.finish(
-            {
-                "bifurcation.csv": headers["bifurcation"] + "".join(bif_rows),
-                "classification.csv": headers["classification"] + "".join(cls_rows),
-            },
-            unkept,
-        )
+        files = {
+            "bifurcation.csv": headers["bifurcation"] + "".join(bif_rows),
+            "classification.csv": headers["classification"] + "".join(cls_rows),
+        }
+        if ens is not None:
+            files["regime_probability.csv"] = _core.regime_probability([records[i] for i in range(n)], per, [ax])
+        output.finish(files, unkept)
     attrs = _axis_attrs("value", ax)
-    cls = _table(headers["classification"], cls_rows, {"value": list(ax[1])}, attrs)
+    si_rows = [ax[1][i // per] for i in range(n)]
+    cls = _table(headers["classification"], cls_rows, {"value": si_rows}, attrs)
+    result: list[pd.DataFrame] = [cls]
     if poincare:
         per_point = [rows.count("\n") for rows in bif_rows]
-        si = [v for v, m in zip(ax[1], per_point) for _ in range(m)]
-        return cls, _table(headers["bifurcation"], bif_rows, {"value": si}, attrs)
-    return cls
+        si = [v for v, m in zip(si_rows, per_point) for _ in range(m)]
+        result.append(_table(headers["bifurcation"], bif_rows, {"value": si}, attrs))
+    if ens is not None:
+        text = files["regime_probability.csv"]
+        header, *rows = text.splitlines(keepends=True)
+        result.append(_table(header, rows, {"value": list(ax[1])}, attrs))
+    return result[0] if len(result) == 1 else tuple(result)
 
 
 def sweep2d(
@@ -356,7 +400,8 @@ def sweep2d(
     chunk_size: int | None = None,
     progress: ProgressLike = True,
     threads: int = 0,
-) -> pd.DataFrame:
+    seeds: Any = None,
+) -> pd.DataFrame | tuple[pd.DataFrame, pd.DataFrame]:
     """Regime map over two parameters, as ``beveloid sweep2d``: every pair of the ``x`` values
     (``x_values``, or ``x_steps`` from ``x_start`` to ``x_stop``; ``--x-steps`` defaults to 20) and
     the ``y`` values, row by row (x fastest). Returns one row per cell, the command line's
@@ -364,7 +409,10 @@ def sweep2d(
     ``y_display`` (in ``df.attrs["x_unit"]``, ``df.attrs["y_unit"]``), then the outcome
     columns of :func:`sweep`. ``client``, ``workers``, ``processes``, ``out``, ``resume``,
     ``restart``, ``chunk_size``, ``progress`` and ``threads`` as for :func:`sweep` (``out``
-    gets ``regime.csv``)."""
+    gets ``regime.csv``). ``seeds``: an ensemble as for :func:`sweep` (``--seeds``): one row per
+    (cell, seed) with a ``seed`` column after ``y_display``, and the probability table per cell
+    (``x``, ``y``, ``x_display``, ``y_display``, then the columns of :func:`sweep`'s) returned
+    after it, ``regime_probability.csv`` in ``out``."""
     from . import _params_json, _run
 
     pj = _params_json(params, set)
@@ -374,18 +422,28 @@ def sweep2d(
     both = [name for name in ax[0] if name in ay[0]]
     if both:
         raise ValueError(f"{both[0]} is on both axes; a regime map needs two different variables")
-    n = len(ax[1]) * len(ay[1])
-    if n > 100_000:
-        raise ValueError(f"{len(ax[1])} × {len(ay[1])} = {n} cells: at most 100000 per map")
+    cells = len(ax[1]) * len(ay[1])
+    if cells > _core.LIMITS["points"]:
+        raise ValueError(
+            f"{len(ax[1])} × {len(ay[1])} = {cells} cells: at most {_core.LIMITS['points']} per map"
+        )
+    ens = _seeds(seeds)
+    per = len(ens) if ens is not None else 1
+    if ens is not None and any(name == "surface.seed" for name in ax[0] + ay[0]):
+        raise ValueError("seeds sets surface.seed, which is also swept; sweep it or give seeds, not both")
+    n = cells * per
+    if n > _core.LIMITS["points"]:
+        raise ValueError(f"{cells} cells × {per} seeds = {n} runs: at most {_core.LIMITS['points']}")
     check_executor(client, processes, workers, "sweep2d")
-    manifest = _core.manifest("sweep2d", pj, [ax, ay], run, False)
+    manifest = _core.manifest("sweep2d", pj, [ax, ay], run, False, ens)
     axes = (ax, ay)
-    with Output(out, ["regime.csv"], manifest, resume, restart) as output:
+    finals = ["regime.csv"] + (["regime_probability.csv"] if ens is not None else [])
+    with Output(out, finals, manifest, resume, restart) as output:
         records, unkept = _run_points(
             "sweep2d",
             n,
-            (pj, axes, run, False),
-            lambda i, msg: _core.failed_regime_record(axes, i, msg),
+            (pj, axes, run, False, ens),
+            lambda i, msg: _core.failed_regime_record(axes, i, msg, ens),
             output.record,
             output.done,
             client,
@@ -396,9 +454,18 @@ def sweep2d(
             processes,
         )
         parsed = [json.loads(records[i]) for i in range(n)]
-        header = _core.headers([ax, ay])["regime"]
+        header = _core.headers([ax, ay], ens is not None)["regime"]
         rows = [r["regime"] for r in parsed]
-        output.finish({"regime.csv": header + "".join(rows)}, unkept)
+        files = {"regime.csv": header + "".join(rows)}
+        if ens is not None:
+            files["regime_probability.csv"] = _core.regime_probability([records[i] for i in range(n)], per, [ax, ay])
+        output.finish(files, unkept)
     nx = len(ax[1])
-    si = {"x": [ax[1][k % nx] for k in range(n)], "y": [ay[1][k // nx] for k in range(n)]}
-    return _table(header, rows, si, {**_axis_attrs("x", ax), **_axis_attrs("y", ay)})
+    attrs = {**_axis_attrs("x", ax), **_axis_attrs("y", ay)}
+    si = {"x": [ax[1][(k // per) % nx] for k in range(n)], "y": [ay[1][(k // per) // nx] for k in range(n)]}
+    df = _table(header, rows, si, attrs)
+    if ens is None:
+        return df
+    head, *prob_rows = files["regime_probability.csv"].splitlines(keepends=True)
+    si_cells = {"x": [ax[1][c % nx] for c in range(cells)], "y": [ay[1][c // nx] for c in range(cells)]}
+    return df, _table(head, prob_rows, si_cells, attrs)

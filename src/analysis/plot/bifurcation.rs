@@ -26,7 +26,7 @@ pub fn bifurcation(stem: &Path, b: &Bifurcation) -> Result<Vec<PathBuf>, String>
 }
 
 /// The half-way boundaries around each value of an increasing sequence.
-fn cell_edges(values: &[f64]) -> Vec<(f64, f64)> {
+pub(super) fn cell_edges(values: &[f64]) -> Vec<(f64, f64)> {
     let n = values.len();
     (0..n)
         .map(|i| {
@@ -62,7 +62,8 @@ fn legend(motion: &[Option<Motion>]) -> Vec<(String, RGBColor)> {
         Some(Motion::Period(n)) => *n as i32,
         Some(Motion::QuasiPeriodic) => 100,
         Some(Motion::Chaotic) => 101,
-        None => 102,
+        Some(Motion::Undetermined) => 102,
+        None => 103,
     });
     seen.iter()
         .map(|m| {

@@ -90,6 +90,7 @@ pub fn motion_colour(m: Option<&Motion>) -> RGBColor {
         }
         Some(Motion::QuasiPeriodic) => RGBColor(250, 230, 160),
         Some(Motion::Chaotic) => RGBColor(245, 175, 170),
+        Some(Motion::Undetermined) => RGBColor(225, 210, 235),
         None => RGBColor(210, 210, 210),
     }
 }
@@ -147,9 +148,11 @@ fn axes_format<DB: DrawingBackend>(c: &Chart<'_, DB>) -> (Formatter, Formatter) 
 
 mod bifurcation;
 mod four_panel;
+mod probability;
 
 pub use bifurcation::{bifurcation, regime_map, Bifurcation, RegimePlot};
 pub use four_panel::{four_panel, FourPanel};
+pub use probability::{probability_maps, probability_stack, ProbabilityMaps, ProbabilityPlot};
 
 #[cfg(test)]
 mod tests {

@@ -9,8 +9,8 @@
 
 use super::physics::{MotorParams, MotorState};
 use super::variables;
-use crate::fmi::variables::{check_all, Variable};
-use crate::fmi::{DefaultExperiment, FmuModel, ModelInfo, StepError};
+use crate::variables::{check_all, Variable};
+use beveloid_fmi::fmi::{DefaultExperiment, FmuModel, ModelInfo, StepError};
 use serde::{Deserialize, Serialize};
 
 /// Parameters and inputs of the motor FMU.
@@ -113,7 +113,7 @@ impl FmuModel for MotorFmu {
         variables::variables()
     }
 
-    crate::fmu_guid!(include_str!("modelDescription.xml"));
+    beveloid_fmi::fmu_guid!(include_str!("modelDescription.xml"));
 
     fn exit_initialization(
         params: MotorFmuParams,
@@ -180,7 +180,7 @@ impl FmuModel for MotorFmu {
         Ok(())
     }
 
-    crate::plain_state_snapshots!(MAGIC, FORMAT_VERSION);
+    beveloid_fmi::plain_state_snapshots!(MAGIC, FORMAT_VERSION);
 
     fn set_time(&mut self, t: f64) {
         self.time = t;

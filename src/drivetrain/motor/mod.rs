@@ -2,12 +2,15 @@
 //! torque–speed limit min(T_rated, P_rated/|ω|) and a first-order torque response.
 //!
 //! One FMU, one folder: [`physics`] (parameters and controller state), [`fmu`] (the
-//! [`FmuModel`](crate::fmi::FmuModel)), [`variables`] (its table); the generated
+//! [`FmuModel`](beveloid_fmi::fmi::FmuModel)), [`variables`] (its table); the generated
 //! `modelDescription.xml` and `variables.md` sit beside them.
 
+#[cfg(feature = "fmu")]
 pub mod fmu;
 pub mod physics;
+#[cfg(feature = "fmu")]
 pub mod variables;
 
+#[cfg(feature = "fmu")]
 pub use fmu::{MotorFmu, MotorFmuParams, MotorOutputs, MAX_SUBSTEPS_PER_CALL};
 pub use physics::{MotorParams, MotorState};

@@ -3,8 +3,8 @@
 //! of entries is the order of value references.
 
 use super::fmu::{MotorFmuParams as P, MotorOutputs as O};
-use crate::fmi::variables::{inline_table, local_var, real_output, real_param};
-use crate::fmi::variables::{Access, Bounds, Depends, InlineTable, Variable};
+use crate::variables::{inline_table, local_var, real_output, real_param};
+use crate::variables::{Access, Bounds, Depends, InlineTable, Variable};
 
 /// The inputs the motor's equations read.
 const SPEEDS: &[&str] = &["speed.setpoint", "shaft.speed"];

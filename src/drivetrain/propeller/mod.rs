@@ -2,12 +2,15 @@
 //! Q = K_Q(J)·ρ·n²·D⁵ from shaft speed and ship speed to shaft torque.
 //!
 //! One FMU, one folder: [`physics`] (parameters and the map), [`fmu`] (the
-//! [`FmuModel`](crate::fmi::FmuModel)), [`variables`] (its table); the generated
+//! [`FmuModel`](beveloid_fmi::fmi::FmuModel)), [`variables`] (its table); the generated
 //! `modelDescription.xml` and `variables.md` sit beside them.
 
+#[cfg(feature = "fmu")]
 pub mod fmu;
 pub mod physics;
+#[cfg(feature = "fmu")]
 pub mod variables;
 
+#[cfg(feature = "fmu")]
 pub use fmu::{PropellerFmu, PropellerFmuParams, PropellerOutputs};
 pub use physics::PropellerParams;

@@ -29,6 +29,15 @@
       <DisplayUnit name="kW" factor="1e-3"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="s" unit="s"/>
+    <Float64Type name="m" unit="m"/>
+    <Float64Type name="kg/m3" unit="kg/m3"/>
+    <Float64Type name="rad/s_rpm" unit="rad/s" displayUnit="rpm"/>
+    <Float64Type name="m/s" unit="m/s"/>
+    <Float64Type name="N.m" unit="N.m"/>
+    <Float64Type name="W_kW" unit="W" displayUnit="kW"/>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Mode changes, initialization, reset, FMU state save/restore"/>
     <Category name="logStatusWarning" description="Messages with status fmi3Warning"/>
@@ -39,18 +48,18 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="1" tolerance="1e-7" stepSize="1e-4"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="11" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
-    <Float64 name="propeller.diameter" valueReference="0" description="Propeller diameter D" causality="parameter" variability="fixed" initial="exact" unit="m" min="5e-324" max="49.99999999999999" start="0.57"/>
-    <Float64 name="propeller.water_density" valueReference="1" description="Water density rho" causality="parameter" variability="fixed" initial="exact" unit="kg/m3" min="5e-324" max="1999.9999999999998" start="1025"/>
+    <Float64 name="time" valueReference="11" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
+    <Float64 name="propeller.diameter" valueReference="0" description="Propeller diameter D" causality="parameter" variability="fixed" declaredType="m" initial="exact" min="5e-324" max="49.99999999999999" start="0.57"/>
+    <Float64 name="propeller.water_density" valueReference="1" description="Water density rho" causality="parameter" variability="fixed" declaredType="kg/m3" initial="exact" min="5e-324" max="1999.9999999999998" start="1025"/>
     <Float64 name="propeller.kq0" valueReference="2" description="Open-water torque coefficient K_Q(J) = kq0 + kq1 J + kq2 J^2: constant term (K_Q at J = 0)" causality="parameter" variability="fixed" initial="exact" min="5e-324" max="0.9999999999999999" start="0.045"/>
     <Float64 name="propeller.kq1" valueReference="3" description="K_Q(J): linear coefficient" causality="parameter" variability="fixed" initial="exact" min="-1" max="1" start="-0.015"/>
     <Float64 name="propeller.kq2" valueReference="4" description="K_Q(J): quadratic coefficient" causality="parameter" variability="fixed" initial="exact" min="-1" max="1" start="-0.02"/>
     <Float64 name="propeller.wake_fraction" valueReference="5" description="Wake fraction w: advance speed V_a = V_s (1 - w)" causality="parameter" variability="fixed" initial="exact" min="0" max="0.9999999999999999" start="0.1"/>
-    <Float64 name="shaft.speed" valueReference="6" description="Propeller shaft speed omega (connect the gear&apos;s gear.speed)" causality="input" variability="continuous" unit="rad/s" displayUnit="rpm" min="-1e4" max="1e4" start="167.55160819145564"/>
-    <Float64 name="ship.speed" valueReference="7" description="Ship speed V_s" causality="input" variability="continuous" unit="m/s" min="0" max="99.99999999999999" start="10"/>
-    <Float64 name="shaft.torque" valueReference="8" description="Shaft torque Q = K_Q(J) rho n|n| D^5 absorbed by the propeller, with the sign of omega (connect to the gear&apos;s load.torque)" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="shaft.speed" valueReference="6" description="Propeller shaft speed omega (connect the gear&apos;s gear.speed)" causality="input" variability="continuous" declaredType="rad/s_rpm" min="-1e4" max="1e4" start="167.55160819145564"/>
+    <Float64 name="ship.speed" valueReference="7" description="Ship speed V_s" causality="input" variability="continuous" declaredType="m/s" min="0" max="99.99999999999999" start="10"/>
+    <Float64 name="shaft.torque" valueReference="8" description="Shaft torque Q = K_Q(J) rho n|n| D^5 absorbed by the propeller, with the sign of omega (connect to the gear&apos;s load.torque)" causality="output" variability="continuous" declaredType="N.m"/>
     <Float64 name="propeller.kq" valueReference="9" description="Torque coefficient K_Q(J) in use, J = V_a/(|n| D) (0 at standstill)" causality="output" variability="continuous"/>
-    <Float64 name="shaft.power" valueReference="10" description="Power absorbed Q omega" causality="output" variability="continuous" unit="W" displayUnit="kW"/>
+    <Float64 name="shaft.power" valueReference="10" description="Power absorbed Q omega" causality="output" variability="continuous" declaredType="W_kW"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="8" dependencies="6 7"/>

@@ -3,7 +3,7 @@
 //! The order of entries is the order of value references.
 
 use super::fmu::{PropellerFmuParams as P, PropellerOutputs as O};
-use crate::fmi::variables::{inline_table, real_output, real_param, Bounds, InlineTable, Variable};
+use crate::variables::{inline_table, real_output, real_param, Bounds, InlineTable, Variable};
 
 /// The table, in value-reference order.
 pub fn variables() -> &'static [Variable<P, O>] {

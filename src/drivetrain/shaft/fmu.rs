@@ -3,8 +3,8 @@
 
 use super::physics::propagator;
 use super::variables;
-use crate::fmi::variables::{check_all, Variable};
-use crate::fmi::{DefaultExperiment, FmuModel, ModelInfo, StepError};
+use crate::variables::{check_all, Variable};
+use beveloid_fmi::fmi::{DefaultExperiment, FmuModel, ModelInfo, StepError};
 use serde::{Deserialize, Serialize};
 
 /// Parameters and inputs of the shaft FMU.
@@ -118,7 +118,7 @@ impl FmuModel for ShaftFmu {
         variables::variables()
     }
 
-    crate::fmu_guid!(include_str!("modelDescription.xml"));
+    beveloid_fmi::fmu_guid!(include_str!("modelDescription.xml"));
 
     fn exit_initialization(
         params: ShaftFmuParams,
@@ -176,7 +176,7 @@ impl FmuModel for ShaftFmu {
         Ok(())
     }
 
-    crate::plain_state_snapshots!(MAGIC, FORMAT_VERSION);
+    beveloid_fmi::plain_state_snapshots!(MAGIC, FORMAT_VERSION);
 
     fn set_time(&mut self, t: f64) {
         self.time = t;

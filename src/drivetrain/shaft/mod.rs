@@ -21,11 +21,14 @@
 
 //!
 //! One FMU, one folder: [`physics`] (the propagator), [`fmu`] (parameters, outputs, the
-//! [`FmuModel`](crate::fmi::FmuModel)), [`variables`] (its table); the generated
+//! [`FmuModel`](beveloid_fmi::fmi::FmuModel)), [`variables`] (its table); the generated
 //! `modelDescription.xml` and `variables.md` sit beside them.
 
+#[cfg(feature = "fmu")]
 pub mod fmu;
 pub mod physics;
+#[cfg(feature = "fmu")]
 pub mod variables;
 
+#[cfg(feature = "fmu")]
 pub use fmu::{ShaftFmu, ShaftFmuParams, ShaftOutputs};

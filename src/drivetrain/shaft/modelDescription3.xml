@@ -30,6 +30,18 @@
       <BaseUnit s="-2" rad="1"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="s" unit="s"/>
+    <Float64Type name="N.m/rad" unit="N.m/rad"/>
+    <Float64Type name="N.m.s/rad" unit="N.m.s/rad"/>
+    <Float64Type name="kg.m2" unit="kg.m2"/>
+    <Float64Type name="rad/s_rpm" unit="rad/s" displayUnit="rpm"/>
+    <Float64Type name="N.m" unit="N.m"/>
+    <Float64Type name="rad/s_rpm_nominal100" unit="rad/s" displayUnit="rpm" nominal="100"/>
+    <Float64Type name="rad_deg_nominal0.01" unit="rad" displayUnit="deg" nominal="0.01"/>
+    <Float64Type name="rad/s" unit="rad/s"/>
+    <Float64Type name="rad/s2" unit="rad/s2"/>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Mode changes, initialization, reset, FMU state save/restore"/>
     <Category name="logStatusWarning" description="Messages with status fmi3Warning"/>
@@ -40,20 +52,20 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="1" tolerance="1e-7" stepSize="1e-4"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="13" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
-    <Float64 name="shaft.stiffness" valueReference="0" description="Torsional stiffness k between flange a and the driven-end inertia" causality="parameter" variability="fixed" initial="exact" unit="N.m/rad" min="5e-324" max="1e10" start="2e4"/>
-    <Float64 name="shaft.damping" valueReference="1" description="Torsional damping c in parallel with k" causality="parameter" variability="fixed" initial="exact" unit="N.m.s/rad" min="0" max="1e7" start="20"/>
-    <Float64 name="shaft.inertia" valueReference="2" description="Inertia J lumped at the driven end b (propeller, entrained water, shaft)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="5e-324" max="1e5" start="0.5"/>
-    <Float64 name="shaft.initial_speed" valueReference="3" description="Driven-end speed omega_b at the start time" causality="parameter" variability="fixed" initial="exact" unit="rad/s" displayUnit="rpm" min="-1e4" max="1e4" start="167.55160819145564"/>
-    <Float64 name="shaft.initial_torque" valueReference="4" description="Spring torque k phi at the start time (initial twist = this / k)" causality="parameter" variability="fixed" initial="exact" unit="N.m" min="-1e7" max="1e7" start="0"/>
-    <Float64 name="flange_a.speed" valueReference="5" description="Speed omega_a of the driving flange (connect the gear&apos;s gear.speed)" causality="input" variability="continuous" unit="rad/s" displayUnit="rpm" min="-1e4" max="1e4" start="167.55160819145564"/>
-    <Float64 name="flange_b.torque" valueReference="6" description="Load torque T_b on the driven end, opposing its rotation (connect the propeller&apos;s shaft.torque)" causality="input" variability="continuous" unit="N.m" min="-1e7" max="1e7" start="0"/>
-    <Float64 name="flange_a.torque" valueReference="7" description="Torque k phi + c (omega_a - omega_b) at flange a, opposing the driving side&apos;s rotation (connect to the gear&apos;s load.torque)" causality="output" variability="continuous" unit="N.m"/>
-    <Float64 name="flange_b.speed" valueReference="8" description="Driven-end speed omega_b (connect to the propeller&apos;s shaft.speed)" causality="output" variability="continuous" unit="rad/s" displayUnit="rpm" nominal="100"/>
-    <Float64 name="shaft.twist" valueReference="9" description="Twist phi = theta_a - theta_b" causality="output" variability="continuous" unit="rad" displayUnit="deg" nominal="0.01"/>
-    <Float64 name="shaft.spring_torque" valueReference="10" description="Spring torque k phi" causality="output" variability="continuous" unit="N.m"/>
-    <Float64 name="der(shaft.twist)" valueReference="11" description="d phi/dt = omega_a - omega_b (continuous state 0: shaft.twist)" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="9"/>
-    <Float64 name="der(flange_b.speed)" valueReference="12" description="d omega_b/dt = (k phi + c (omega_a - omega_b) - T_b)/J (continuous state 1: flange_b.speed)" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="8"/>
+    <Float64 name="time" valueReference="13" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
+    <Float64 name="shaft.stiffness" valueReference="0" description="Torsional stiffness k between flange a and the driven-end inertia" causality="parameter" variability="fixed" declaredType="N.m/rad" initial="exact" min="5e-324" max="1e10" start="2e4"/>
+    <Float64 name="shaft.damping" valueReference="1" description="Torsional damping c in parallel with k" causality="parameter" variability="fixed" declaredType="N.m.s/rad" initial="exact" min="0" max="1e7" start="20"/>
+    <Float64 name="shaft.inertia" valueReference="2" description="Inertia J lumped at the driven end b (propeller, entrained water, shaft)" causality="parameter" variability="fixed" declaredType="kg.m2" initial="exact" min="5e-324" max="1e5" start="0.5"/>
+    <Float64 name="shaft.initial_speed" valueReference="3" description="Driven-end speed omega_b at the start time" causality="parameter" variability="fixed" declaredType="rad/s_rpm" initial="exact" min="-1e4" max="1e4" start="167.55160819145564"/>
+    <Float64 name="shaft.initial_torque" valueReference="4" description="Spring torque k phi at the start time (initial twist = this / k)" causality="parameter" variability="fixed" declaredType="N.m" initial="exact" min="-1e7" max="1e7" start="0"/>
+    <Float64 name="flange_a.speed" valueReference="5" description="Speed omega_a of the driving flange (connect the gear&apos;s gear.speed)" causality="input" variability="continuous" declaredType="rad/s_rpm" min="-1e4" max="1e4" start="167.55160819145564"/>
+    <Float64 name="flange_b.torque" valueReference="6" description="Load torque T_b on the driven end, opposing its rotation (connect the propeller&apos;s shaft.torque)" causality="input" variability="continuous" declaredType="N.m" min="-1e7" max="1e7" start="0"/>
+    <Float64 name="flange_a.torque" valueReference="7" description="Torque k phi + c (omega_a - omega_b) at flange a, opposing the driving side&apos;s rotation (connect to the gear&apos;s load.torque)" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="flange_b.speed" valueReference="8" description="Driven-end speed omega_b (connect to the propeller&apos;s shaft.speed)" causality="output" variability="continuous" declaredType="rad/s_rpm_nominal100"/>
+    <Float64 name="shaft.twist" valueReference="9" description="Twist phi = theta_a - theta_b" causality="output" variability="continuous" declaredType="rad_deg_nominal0.01"/>
+    <Float64 name="shaft.spring_torque" valueReference="10" description="Spring torque k phi" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="der(shaft.twist)" valueReference="11" description="d phi/dt = omega_a - omega_b (continuous state 0: shaft.twist)" causality="local" variability="continuous" declaredType="rad/s" initial="calculated" derivative="9"/>
+    <Float64 name="der(flange_b.speed)" valueReference="12" description="d omega_b/dt = (k phi + c (omega_a - omega_b) - T_b)/J (continuous state 1: flange_b.speed)" causality="local" variability="continuous" declaredType="rad/s2" initial="calculated" derivative="8"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="7" dependencies="5 8 9"/>

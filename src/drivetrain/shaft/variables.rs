@@ -3,8 +3,8 @@
 //! of entries is the order of value references.
 
 use super::fmu::{ShaftFmuParams as P, ShaftOutputs as O};
-use crate::fmi::variables::{inline_table, local_var, real_output, real_param};
-use crate::fmi::variables::{Access, Bounds, Depends, InlineTable, Variable};
+use crate::variables::{inline_table, local_var, real_output, real_param};
+use crate::variables::{Access, Bounds, Depends, InlineTable, Variable};
 
 /// The table, in value-reference order.
 pub fn variables() -> &'static [Variable<P, O>] {

@@ -1,0 +1,907 @@
+//! One FMU instance: the Co-Simulation and Model Exchange state machines over an [`FmuModel`],
+//! in safe Rust, for both standards. The C functions of [`super::abi`], [`super::abi2`] and
+//! [`crate::fmi3::abi`] look their handles up in [`super::registry`], check their pointer
+//! arguments and call these methods.
+
+use super::logger::{Category, Logger, Number};
+use super::mode::{Interface, Mode};
+use super::registry;
+pub use super::session::{Experiment, Session};
+use super::state::FmuState;
+use super::status::{Failure, FmiResult, Status};
+use super::types::fmi2FMUstate;
+use super::{FmuModel, Standard};
+use crate::fmi::variables::{self, Access, Causality, VarType, Variable};
+use std::sync::atomic::{AtomicU64, Ordering};
+
+/// The tag of model `M`'s instances and FMU states: FNV-1a-64 of its GUID (never 0), so each
+/// FMU has its own; it is part of every handle the registry ([`super::registry`]) issues.
+pub fn model_tag<M: FmuModel>() -> u64 {
+    M::tag()
+}
+
+/// The registry's kind of an instance of model `M` made by `standard`'s functions.
+pub fn kind<M: FmuModel>(standard: Standard) -> registry::Kind {
+    registry::Kind {
+        standard: standard.number(),
+        tag: model_tag::<M>(),
+    }
+}
+
+/// When `handle`, refused by a function of FMI `standard`, is a live instance of model `M` of the
+/// other standard (an `fmi2Component` given to an fmi3 function or the reverse), logs the
+/// refusal through that instance's logger: the one case of a refused handle with a reachable
+/// logger. The registry stores the address of the shared [`Instance`] for both standards.
+///
+/// # Safety
+/// Called from an exported function, with no other call on that instance running (as FMI
+/// requires of the importer).
+pub unsafe fn report_other_standard<M: FmuModel>(
+    handle: *const std::ffi::c_void,
+    standard: Standard,
+    function: &str,
+) {
+    let other = match standard {
+        Standard::Fmi2 => Standard::Fmi3,
+        Standard::Fmi3 => Standard::Fmi2,
+    };
+    let Some(address) = registry::lookup(handle, kind::<M>(other)) else {
+        return;
+    };
+    let inst = &*(address as *const Instance<M>);
+    let instantiate = match other {
+        Standard::Fmi2 => "fmi2Instantiate",
+        Standard::Fmi3 => "an fmi3Instantiate function",
+    };
+    let message = format!(
+        "this is an {} instance of this FMU (made by {instantiate}), not an instance of the \
+         {} function called",
+        other.name(),
+        standard.name()
+    );
+    inst.report(function, &Failure::error(message));
+}
+
+/// Source of FMU-state handles in this library: every handle handed out is new, never reused
+/// (a plain atomic, no heap: nothing is left behind at `dlclose`).
+static NEXT_STATE: AtomicU64 = AtomicU64::new(1);
+
+/// Bits of a state handle that count states (the others carry the model tag).
+const STATE_COUNTER_BITS: u32 = 40;
+
+/// A new FMU-state handle of model `M`: a counter that never repeats in the upper bits of the
+/// model's tag. It is an opaque token, never dereferenced: the instance looks it up in its own
+/// list, so a stale handle whose state was freed stays invalid even when the memory is reused,
+/// and a handle of another instance or of a sibling FMU is not found. (On 32-bit targets only the
+/// counter's low bits remain, still unique for 2³² states.)
+fn new_state_handle<M: FmuModel>() -> usize {
+    let n = NEXT_STATE.fetch_add(1, Ordering::Relaxed) & ((1 << STATE_COUNTER_BITS) - 1);
+    let tag = model_tag::<M>() >> STATE_COUNTER_BITS << STATE_COUNTER_BITS;
+    (tag | n.max(1)) as usize
+}
+
+/// Communication points may differ from the instance's time by this fraction of the
+/// communication step size (masters compute t + h in floating point), or by
+/// [`TIME_TOLERANCE_FLOOR`] when that is larger: a skipped or repeated step is always refused,
+/// at any t.
+pub const TIME_TOLERANCE: f64 = 1e-6;
+
+/// The absolute floor of the time tolerance (s); it is raised to 8 units in the last place of t
+/// where t is so large that its own rounding is coarser.
+pub const TIME_TOLERANCE_FLOOR: f64 = 1e-12;
+
+/// Spacing of the f64 values at `t` (one unit in the last place), 0 for non-finite `t`.
+pub fn ulp(t: f64) -> f64 {
+    let a = t.abs();
+    if !a.is_finite() {
+        return 0.0;
+    }
+    f64::from_bits(a.to_bits() + 1) - a
+}
+
+/// How far a communication point may be from the FMU's time `now` for a step of `h` (s):
+/// max([`TIME_TOLERANCE`]·h, [`TIME_TOLERANCE_FLOOR`], 8 ulp(|t|, |now|)).
+pub fn time_tolerance(h: f64, t: f64, now: f64) -> f64 {
+    (TIME_TOLERANCE * h)
+        .max(TIME_TOLERANCE_FLOOR)
+        .max(8.0 * ulp(t.abs().max(now.abs())))
+}
+
+/// The words of one standard in the shared instance's messages ([`Standard::words`]): each
+/// importer reads its own standard's functions, types and states.
+#[derive(Debug)]
+pub struct Words {
+    /// The standard (it names the variable types and states).
+    pub standard: Standard,
+    /// The function that sets start, stop time and tolerance.
+    pub setup_experiment: &'static str,
+    /// The function that leaves initialization mode.
+    pub exit_initialization: &'static str,
+    /// The step function.
+    pub do_step: &'static str,
+    /// The function that restores an FMU state.
+    pub set_state: &'static str,
+    /// What tells the importer that retrying a discarded step cannot help.
+    pub terminated: &'static str,
+}
+
+impl Standard {
+    /// The standard's words in the shared instance's messages.
+    pub fn words(self) -> &'static Words {
+        match self {
+            Standard::Fmi2 => &Words {
+                standard: Standard::Fmi2,
+                setup_experiment: "fmi2SetupExperiment",
+                exit_initialization: "fmi2ExitInitializationMode",
+                do_step: "fmi2DoStep",
+                set_state: "fmi2SetFMUstate",
+                terminated: "fmi2Terminated",
+            },
+            Standard::Fmi3 => &Words {
+                standard: Standard::Fmi3,
+                setup_experiment: "fmi3EnterInitializationMode",
+                exit_initialization: "fmi3ExitInitializationMode",
+                do_step: "fmi3DoStep",
+                set_state: "fmi3SetFMUState",
+                terminated: "terminateSimulation",
+            },
+        }
+    }
+}
+
+/// An FMU instance. The importer holds a handle of the registry ([`super::registry`]), never its
+/// address.
+pub struct Instance<M: FmuModel> {
+    /// The instance name given to `fmi2Instantiate`.
+    pub name: String,
+    /// The logger.
+    pub logger: Logger,
+    interface: Interface,
+    session: Session,
+    params: M::Params,
+    model: Option<M>,
+    /// The model built before the last parameter change (before initialization), for
+    /// [`FmuModel::rebuild`].
+    previous: Option<M>,
+    outputs: Option<M::Outputs>,
+    /// FMU states handed out: handle and state.
+    states: Vec<(usize, Box<FmuState<M>>)>,
+    /// The standard's words in messages.
+    words: &'static Words,
+}
+
+type Var<M> = Variable<<M as FmuModel>::Params, <M as FmuModel>::Outputs>;
+
+impl<M: FmuModel> Instance<M> {
+    /// A freshly instantiated instance of `interface` with the default parameters.
+    pub fn new(name: &str, logger: Logger, interface: Interface) -> Self {
+        Self {
+            name: name.to_string(),
+            logger,
+            interface,
+            session: Session::default(),
+            params: M::Params::default(),
+            model: None,
+            previous: None,
+            outputs: None,
+            states: Vec::new(),
+            words: Standard::Fmi2.words(),
+        }
+    }
+
+    /// Makes the instance speak `standard`'s words in its messages (FMI 2.0's by default).
+    pub fn set_standard(&mut self, standard: Standard) {
+        self.words = standard.words();
+    }
+
+    /// Current state.
+    pub fn mode(&self) -> Mode {
+        self.session.mode
+    }
+
+    /// Current time (s).
+    pub fn time(&self) -> f64 {
+        self.session.time
+    }
+
+    /// The interface the instance was instantiated for.
+    pub fn interface(&self) -> Interface {
+        self.interface
+    }
+
+    /// Refuses a function of the other interface (`function` names it in the message).
+    pub fn require(&self, interface: Interface) -> FmiResult<()> {
+        if self.interface == interface {
+            return Ok(());
+        }
+        Err(Failure::error(format!(
+            "a {} function, but this instance was instantiated for {}",
+            interface.name(),
+            self.interface.name()
+        )))
+    }
+
+    /// Enters the `error` state (after an internal failure).
+    pub fn enter_error_mode(&mut self) {
+        self.session.mode = Mode::Error;
+    }
+
+    /// Refuses the call unless the current state is in `allowed` (a mask of [`super::mode`]).
+    pub fn check_mode(&self, allowed: u16) -> FmiResult<()> {
+        if allowed & self.session.mode.bit() != 0 {
+            return Ok(());
+        }
+        Err(Failure::error(format!(
+            "illegal call sequence: not allowed in state {} (allowed in: {})",
+            self.session.mode.name_in(self.words.standard),
+            Mode::describe_in(allowed, self.words.standard)
+        )))
+    }
+
+    /// Logs a failed call, prefixed with the function name.
+    pub fn report(&self, function: &str, failure: &Failure) {
+        let category = Category::of_status(failure.status);
+        self.logger.log(
+            failure.status,
+            category,
+            &format!("{function}: {}", failure.message),
+        );
+    }
+
+    /// `fmi2SetupExperiment`.
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> FmiResult {
+        if !start.is_finite() {
+            return Err(Failure::error(format!(
+                "startTime = {} must be finite",
+                Number(start)
+            )));
+        }
+        if let Some(stop) = stop {
+            if !stop.is_finite() || stop < start {
+                return Err(Failure::error(format!(
+                    "stopTime = {} must be finite and not before startTime = {}",
+                    Number(stop),
+                    Number(start)
+                )));
+            }
+        }
+        if let Some(tol) = tolerance {
+            if !(tol > 0.0 && tol.is_finite()) {
+                return Err(Failure::error(format!(
+                    "tolerance = {} must be positive and finite, allowed (0, inf)",
+                    Number(tol)
+                )));
+            }
+            M::apply_tolerance(&mut self.params, tol)
+                .map_err(|e| Failure::error(format!("tolerance = {tol} rejected: {e}")))?;
+            self.keep_previous_model();
+        }
+        self.session.experiment = Experiment {
+            start,
+            stop,
+            tolerance,
+        };
+        self.session.time = start;
+        Ok(Status::Ok)
+    }
+
+    /// `fmi2EnterInitializationMode`.
+    pub fn enter_initialization_mode(&mut self) -> FmiResult {
+        self.session.mode = Mode::InitializationMode;
+        self.session.time = self.session.experiment.start;
+        self.logger.event(|| "entered initializationMode".into());
+        Ok(Status::Ok)
+    }
+
+    /// `fmi2ExitInitializationMode`: builds the model (a parameter error keeps the instance in
+    /// initialization mode so that the parameters can be corrected).
+    pub fn exit_initialization_mode(&mut self) -> FmiResult {
+        let exchange = self.interface == Interface::ModelExchange;
+        let model = self.ensure_model()?;
+        if exchange {
+            model.update_discrete_states();
+        }
+        self.session.mode = match self.interface {
+            Interface::CoSimulation => Mode::StepComplete,
+            Interface::ModelExchange => Mode::EventMode,
+        };
+        self.session.time = self.session.experiment.start;
+        self.session.last_successful_time = self.session.time;
+        self.logger.event(|| {
+            format!(
+                "initialized at t = {} s, now in {}",
+                Number(self.session.time),
+                self.session.mode.name_in(self.words.standard)
+            )
+        });
+        Ok(Status::Ok)
+    }
+
+    /// `fmi2Terminate`.
+    pub fn terminate(&mut self) -> FmiResult {
+        self.session.mode = Mode::Terminated;
+        self.logger
+            .event(|| format!("terminated at t = {} s", Number(self.session.time)));
+        Ok(Status::Ok)
+    }
+
+    /// `fmi2Reset`: back to the state after `fmi2Instantiate`, with the default values (the
+    /// debug-logging settings and the saved FMU states are kept).
+    pub fn reset(&mut self) -> FmiResult {
+        self.session.mode = Mode::Instantiated;
+        self.params = M::Params::default();
+        self.model = None;
+        self.previous = None;
+        self.outputs = None;
+        self.session.experiment = Experiment::default();
+        self.session.time = 0.0;
+        self.session.last_successful_time = 0.0;
+        self.session.wants_termination = false;
+        self.logger.event(|| "reset to instantiated".into());
+        Ok(Status::Ok)
+    }
+
+    /// The model, if built: e.g. to inspect it in tests.
+    pub fn model(&self) -> Option<&M> {
+        self.model.as_ref()
+    }
+
+    /// The parameters changed before initialization: the model is out of date, but kept for
+    /// [`FmuModel::rebuild`].
+    fn keep_previous_model(&mut self) {
+        if let Some(model) = self.model.take() {
+            self.previous = Some(model);
+        }
+    }
+
+    fn ensure_model(&mut self) -> FmiResult<&mut M> {
+        if self.model.is_none() {
+            let (params, start, stop) = (
+                self.params.clone(),
+                self.session.experiment.start,
+                self.session.experiment.stop,
+            );
+            let mut model = match self.previous.take() {
+                Some(previous) => M::rebuild(previous, params, start, stop),
+                None => M::exit_initialization(params, start, stop),
+            }
+            .map_err(|e| {
+                Failure::error(format!("the parameters do not give a valid model: {e}"))
+            })?;
+            if let Some(warning) = model.take_warning() {
+                self.logger
+                    .log(Status::Warning, Category::StatusWarning, &warning);
+            }
+            self.model = Some(model);
+            self.outputs = None;
+        }
+        match self.model.as_mut() {
+            Some(m) => Ok(m),
+            None => Err(Failure::error("model not built")),
+        }
+    }
+
+    fn variable(&self, vr: u32, ty: VarType) -> FmiResult<&'static Var<M>> {
+        let vars = M::variables();
+        let var = vars.get(vr as usize).ok_or_else(|| {
+            Failure::error(format!(
+                "unknown value reference {vr} (this FMU has 0 to {})",
+                vars.len().saturating_sub(1)
+            ))
+        })?;
+        if var.ty != ty {
+            return Err(Failure::error(format!(
+                "value reference {vr} is {} of type {}, not {}",
+                var.name,
+                self.words.standard.type_name(var.ty),
+                self.words.standard.type_name(ty)
+            )));
+        }
+        Ok(var)
+    }
+
+    /// Refuses String access: the model has no String variables.
+    pub fn no_strings(&self, vrs: &[u32]) -> FmiResult<()> {
+        let Some(&vr) = vrs.first() else {
+            return Ok(());
+        };
+        Err(Failure::error(match M::variables().get(vr as usize) {
+            Some(var) => format!(
+                "value reference {vr} is {} of type {}, not String (this FMU has no String \
+                 variables)",
+                var.name,
+                self.words.standard.type_name(var.ty)
+            ),
+            None => format!("unknown value reference {vr} (this FMU has no String variables)"),
+        }))
+    }
+
+    /// Reads variables of type `ty`; `write(i, value)` receives the i-th value.
+    pub fn get(
+        &mut self,
+        ty: VarType,
+        vrs: &[u32],
+        mut write: impl FnMut(usize, f64),
+    ) -> FmiResult<()> {
+        let mut vars = Vec::with_capacity(vrs.len());
+        for &vr in vrs {
+            vars.push(self.variable(vr, ty)?);
+        }
+        let computed =
+            |v: &&Var<M>| !matches!(v.access, Access::Param { .. } | Access::Calculated { .. });
+        if vars.iter().any(computed) && self.model.is_none() {
+            match self.session.mode {
+                Mode::InitializationMode => {
+                    self.ensure_model()?;
+                }
+                mode => {
+                    return Err(Failure::error(format!(
+                        "computed variables are not available in state {} before \
+                         initialization",
+                        mode.name_in(self.words.standard)
+                    )))
+                }
+            }
+        }
+        let any = |f: fn(&Access<M::Params, M::Outputs>) -> bool| vars.iter().any(|v| f(&v.access));
+        let model = self.model.as_ref();
+        if self.outputs.is_none() && any(|a| matches!(a, Access::Output { .. })) {
+            self.outputs = model.map(|m| m.outputs());
+        }
+        let table = M::variables();
+        let mut states = Vec::new();
+        let mut derivatives = Vec::new();
+        let mut indicators = Vec::new();
+        if let Some(m) = model {
+            if any(|a| matches!(a, Access::State { .. })) {
+                states = vec![0.0; variables::state_count(table)];
+                m.continuous_states(&mut states);
+            }
+            if any(|a| matches!(a, Access::Derivative { .. })) {
+                derivatives = vec![0.0; variables::state_count(table)];
+                m.derivatives(&mut derivatives);
+            }
+            if any(|a| matches!(a, Access::EventIndicator { .. })) {
+                indicators = vec![0.0; variables::event_indicator_count(table)];
+                m.event_indicators(&mut indicators);
+            }
+        }
+        let params = model.map_or(&self.params, |m| m.params());
+        let missing = || Failure::error("the model has no such value");
+        for (i, var) in vars.iter().enumerate() {
+            let value = match var.access {
+                Access::Param { get, .. } | Access::Calculated { get } => get(params),
+                Access::Output { get, .. } => get(self.outputs.as_ref().ok_or_else(missing)?),
+                Access::State { index } => *states.get(index).ok_or_else(missing)?,
+                Access::Derivative { index, .. } => *derivatives.get(index).ok_or_else(missing)?,
+                Access::EventIndicator { index } => *indicators.get(index).ok_or_else(missing)?,
+            };
+            write(i, value);
+        }
+        Ok(())
+    }
+
+    /// Writes variables of type `ty`: all values are checked first, then all are applied.
+    /// Before initialization parameters and inputs can be set; afterwards inputs only.
+    pub fn set(&mut self, ty: VarType, vrs: &[u32], values: &[f64]) -> FmiResult<()> {
+        let before_init = matches!(
+            self.session.mode,
+            Mode::Instantiated | Mode::InitializationMode
+        );
+        let mut writes = Vec::with_capacity(vrs.len());
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let var = self.variable(vr, ty)?;
+            let check = |v: f64| var.check(v).map_err(|e| Failure::error(e.to_string()));
+            let Access::Param { set, .. } = var.access else {
+                check(value)?;
+                return Err(Failure::error(format!("{} cannot be set", var.name)));
+            };
+            if !before_init && var.causality == Causality::Parameter {
+                return Err(Failure::error(format!(
+                    "{} = {value}: {} is a fixed parameter, it can be set only before {}",
+                    var.name, var.name, self.words.exit_initialization
+                )));
+            }
+            check(value)?;
+            writes.push((set, value));
+        }
+        if writes.is_empty() {
+            return Ok(());
+        }
+        self.outputs = None;
+        if before_init {
+            for (set, value) in writes {
+                set(&mut self.params, value);
+            }
+            self.keep_previous_model();
+            return Ok(());
+        }
+        let model = self
+            .model
+            .as_mut()
+            .ok_or_else(|| Failure::error("no model to set inputs on"))?;
+        let mut params = model.params().clone();
+        for (set, value) in writes {
+            set(&mut params, value);
+        }
+        model.set_inputs(&params).map_err(Failure::error)?;
+        if let Some(warning) = model.take_warning() {
+            self.logger
+                .log(Status::Warning, Category::StatusWarning, &warning);
+        }
+        Ok(())
+    }
+
+    /// `fmi2DoStep`: from `t` (which must be the instance's time) to `t + h`. A solver failure
+    /// is `fmi2Discard`: the instance stays at the last good time, in stepFailed, and asks to be
+    /// terminated (or rolled back with `fmi2SetFMUstate`).
+    pub fn do_step(&mut self, t: f64, h: f64) -> FmiResult {
+        if !t.is_finite() {
+            return Err(Failure::error(format!(
+                "currentCommunicationPoint = {t} must be finite"
+            )));
+        }
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(Failure::error(format!(
+                "communicationStepSize = {h} must be positive and finite"
+            )));
+        }
+        let tol = time_tolerance(h, t, self.session.time);
+        if (t - self.session.time).abs() > tol {
+            return Err(Failure::error(format!(
+                "currentCommunicationPoint = {} s differs from the FMU's time {} s by more \
+                 than the tolerance {tol:e} s",
+                Number(t),
+                Number(self.session.time)
+            )));
+        }
+        let mut t_end = (t + h).max(self.session.time);
+        if t_end <= self.session.time {
+            return Err(self.refuse_step(format!(
+                "the step from {} s by communicationStepSize = {h:e} s cannot change the time: \
+                 it is below the resolution of t (the spacing of doubles there is {:e} s); \
+                 {} is now true: a shorter step cannot advance either (terminate, or roll back \
+                 with {} and take a longer step)",
+                Number(t),
+                ulp(self.session.time),
+                self.words.terminated,
+                self.words.set_state
+            )));
+        }
+        if let Some(stop) = self.session.experiment.stop {
+            if t_end - stop > time_tolerance(h, t_end, stop) {
+                return Err(Failure::error(format!(
+                    "the step to t = {t_end} s ends after stopTime = {stop} s of {}",
+                    self.words.setup_experiment
+                )));
+            }
+            t_end = t_end.min(stop).max(self.session.time);
+        }
+        let model = self
+            .model
+            .as_mut()
+            .ok_or_else(|| Failure::error("no model to step"))?;
+        self.outputs = None;
+        match model.do_step(t_end) {
+            Ok(()) => {
+                self.session.time = t_end;
+                self.session.last_successful_time = t_end;
+                Ok(Status::Ok)
+            }
+            Err(e) => {
+                self.session.time = model.time();
+                self.session.last_successful_time = self.session.time;
+                self.session.wants_termination = !e.retryable;
+                self.session.mode = Mode::StepFailed;
+                let w = self.words;
+                let next = match self.session.wants_termination {
+                    true => format!(
+                        "{} is now true: retrying cannot get past this point (terminate, or \
+                         roll back with {})",
+                        w.terminated, w.set_state
+                    ),
+                    false => format!(
+                        "{} stays false: roll back with {} and retry with a shorter \
+                         communication step",
+                        w.terminated, w.set_state
+                    ),
+                };
+                // The model names the FMI 2.0 step function in its own messages.
+                let reason = e.message.replace("fmi2DoStep", w.do_step);
+                Err(Failure::discard(format!(
+                    "the step from {} s to {} s failed at t = {} s: {reason}; {next}",
+                    Number(t),
+                    Number(t_end),
+                    Number(self.session.time)
+                )))
+            }
+        }
+    }
+
+    /// A step refused before it starts with `fmi2Discard`: the instance stays at its time, in
+    /// stepFailed, and asks to be terminated.
+    fn refuse_step(&mut self, message: String) -> Failure {
+        self.session.last_successful_time = self.session.time;
+        self.session.wants_termination = true;
+        self.session.mode = Mode::StepFailed;
+        Failure::discard(message)
+    }
+
+    /// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime`.
+    pub fn last_successful_time(&self) -> f64 {
+        self.session.last_successful_time
+    }
+
+    /// `fmi2GetBooleanStatus`: `fmi2Terminated`.
+    pub fn wants_termination(&self) -> bool {
+        self.session.wants_termination || self.session.mode == Mode::Terminated
+    }
+
+    /// A copy of the whole instance state.
+    pub fn save_state(&self) -> FmuState<M> {
+        FmuState::new(
+            self.session,
+            self.params.clone(),
+            self.model.as_ref().map(|m| m.snapshot()),
+        )
+    }
+
+    /// Restores a saved state (all or nothing); a state of the other interface's state machine
+    /// (saved by an instance instantiated for the other interface) is refused.
+    pub fn restore_state(&mut self, state: &FmuState<M>) -> FmiResult<()> {
+        let mode_name = |mode: Mode| mode.name_in(self.words.standard);
+        if state.session.mode == Mode::Error {
+            return Err(Failure::error(format!(
+                "the FMU state was saved in state {} (after an internal error): restored, the \
+                 instance could not go on; restore a state saved before the error, or reset",
+                mode_name(Mode::Error)
+            )));
+        }
+        if !self.interface.has_mode(state.session.mode) {
+            return Err(Failure::error(format!(
+                "the FMU state was saved in state {} of {}, this instance is a {} instance",
+                mode_name(state.session.mode),
+                match self.interface {
+                    Interface::CoSimulation => Interface::ModelExchange.name(),
+                    Interface::ModelExchange => Interface::CoSimulation.name(),
+                },
+                self.interface.name()
+            )));
+        }
+        match (&state.model, self.model.as_mut()) {
+            (Some(snap), Some(model)) => model.restore(snap).map_err(Failure::error)?,
+            (Some(snap), None) => {
+                self.model = Some(M::from_snapshot(snap).map_err(Failure::error)?)
+            }
+            (None, _) => self.model = None,
+        }
+        self.session = state.session;
+        self.params = state.params.clone();
+        self.outputs = None;
+        self.logger.event(|| {
+            format!(
+                "FMU state restored: {} at t = {} s",
+                mode_name(self.session.mode),
+                Number(self.session.time)
+            )
+        });
+        Ok(())
+    }
+
+    /// Takes ownership of a state handed out to the importer; returns its new handle.
+    pub fn register_state(&mut self, state: FmuState<M>) -> fmi2FMUstate {
+        let handle = new_state_handle::<M>();
+        self.states.push((handle, Box::new(state)));
+        handle as fmi2FMUstate
+    }
+
+    /// The live state of this instance behind `handle`, if it is one.
+    pub fn state(&self, handle: fmi2FMUstate) -> Option<&FmuState<M>> {
+        let h = handle as usize;
+        self.states.iter().find(|s| s.0 == h).map(|s| &*s.1)
+    }
+
+    /// As [`Instance::state`], writable.
+    pub fn state_mut(&mut self, handle: fmi2FMUstate) -> Option<&mut FmuState<M>> {
+        let h = handle as usize;
+        self.states.iter_mut().find(|s| s.0 == h).map(|s| &mut *s.1)
+    }
+
+    /// Restores the live state behind `handle` ([`Instance::restore_state`]); an error if it
+    /// is not one of this instance.
+    pub fn restore_handle(&mut self, handle: fmi2FMUstate) -> FmiResult<()> {
+        let h = handle as usize;
+        let states = std::mem::take(&mut self.states);
+        let result = match states.iter().find(|s| s.0 == h) {
+            Some((_, state)) => self.restore_state(state),
+            None => Err(Failure::error(format!(
+                "FMUstate {handle:p} is not an FMU state of this instance (NULL, foreign or freed)"
+            ))),
+        };
+        self.states = states;
+        result
+    }
+
+    /// Frees the state behind `handle`; false if it is not a live state of this instance.
+    pub fn free_state(&mut self, handle: fmi2FMUstate) -> bool {
+        let h = handle as usize;
+        let Some(i) = self.states.iter().position(|s| s.0 == h) else {
+            return false;
+        };
+        self.states.swap_remove(i);
+        true
+    }
+
+    /// Number of FMU states this instance holds for the importer.
+    pub fn state_count(&self) -> usize {
+        self.states.len()
+    }
+
+    /// The built model, for the Model Exchange calls (built at `fmi2ExitInitializationMode`, or
+    /// on demand in initialization mode).
+    fn exchange_model(&mut self) -> FmiResult<&mut M> {
+        self.require(Interface::ModelExchange)?;
+        self.ensure_model()
+    }
+
+    /// A state or event-indicator array's length must be the model's.
+    fn check_length(what: &str, n: usize, expected: usize) -> FmiResult<()> {
+        if n == expected {
+            return Ok(());
+        }
+        Err(Failure::error(format!(
+            "{what} has length {n}, this FMU has {expected} (numberOf{})",
+            if what.starts_with("eventIndicators") {
+                "EventIndicators"
+            } else {
+                "ContinuousStates: the <Derivatives> of the model description"
+            }
+        )))
+    }
+
+    /// `fmi2EnterEventMode`.
+    pub fn enter_event_mode(&mut self) -> FmiResult {
+        self.require(Interface::ModelExchange)?;
+        self.session.mode = Mode::EventMode;
+        self.logger
+            .event(|| format!("entered eventMode at t = {} s", Number(self.session.time)));
+        Ok(Status::Ok)
+    }
+
+    /// `fmi2NewDiscreteStates`: the model re-evaluates its switches
+    /// ([`FmuModel::update_discrete_states`]); they depend on the continuous states only and
+    /// there are no time events, so the event iteration converges at once (every flag false,
+    /// no next event time).
+    pub fn new_discrete_states(&mut self) -> FmiResult<EventInfo> {
+        self.exchange_model()?.update_discrete_states();
+        self.outputs = None;
+        Ok(EventInfo::default())
+    }
+
+    /// `fmi2EnterContinuousTimeMode`.
+    pub fn enter_continuous_time_mode(&mut self) -> FmiResult {
+        self.require(Interface::ModelExchange)?;
+        self.session.mode = Mode::ContinuousTimeMode;
+        Ok(Status::Ok)
+    }
+
+    /// `fmi2CompletedIntegratorStep`: no step events, never asks to terminate; the states
+    /// must be finite.
+    pub fn completed_integrator_step(&mut self) -> FmiResult<EventInfo> {
+        self.require(Interface::ModelExchange)?;
+        self.session.last_successful_time = self.session.time;
+        Ok(EventInfo::default())
+    }
+
+    /// `fmi2SetTime`: a finite time, not before the start time. A time after the stop time is
+    /// accepted: variable-step solvers (CVode through fmpy) evaluate the right-hand side beyond
+    /// the end of the interval and interpolate back.
+    pub fn set_time(&mut self, t: f64) -> FmiResult {
+        if !t.is_finite() || t < self.session.experiment.start {
+            return Err(Failure::error(format!(
+                "time = {t} must be finite and not before the start time {} s",
+                self.session.experiment.start
+            )));
+        }
+        self.exchange_model()?.set_time(t);
+        self.session.time = t;
+        self.outputs = None;
+        Ok(Status::Ok)
+    }
+
+    /// `fmi2SetContinuousStates`: `x` must have the model's length and be finite.
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> FmiResult {
+        let n = variables::state_count(M::variables());
+        Self::check_length("x[]", x.len(), n)?;
+        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+            return Err(Failure::error(format!(
+                "x[{i}] = {} ({}) is not finite",
+                x[i],
+                state_name::<M>(i)
+            )));
+        }
+        self.exchange_model()?
+            .set_continuous_states(x)
+            .map_err(Failure::error)?;
+        self.outputs = None;
+        Ok(Status::Ok)
+    }
+
+    /// `fmi2GetContinuousStates`.
+    pub fn continuous_states(&mut self, x: &mut [f64]) -> FmiResult {
+        let n = variables::state_count(M::variables());
+        Self::check_length("x[]", x.len(), n)?;
+        self.exchange_model()?.continuous_states(x);
+        Ok(Status::Ok)
+    }
+
+    /// `fmi2GetDerivatives`.
+    pub fn derivatives(&mut self, dx: &mut [f64]) -> FmiResult {
+        let n = variables::state_count(M::variables());
+        Self::check_length("derivatives[]", dx.len(), n)?;
+        self.exchange_model()?.derivatives(dx);
+        if let Some(i) = dx.iter().position(|v| !v.is_finite()) {
+            // The states are finite (checked when set): they overflow the model. Discard, as
+            // the standards suggest: the importer may retry from a smaller step.
+            return Err(Failure::discard(format!(
+                "the derivative of {} is {} at t = {} s: the states are outside the model's \
+                 range (retry with a smaller step)",
+                state_name::<M>(i),
+                dx[i],
+                Number(self.session.time)
+            )));
+        }
+        Ok(Status::Ok)
+    }
+
+    /// `fmi2GetEventIndicators`.
+    pub fn event_indicators(&mut self, z: &mut [f64]) -> FmiResult {
+        let n = variables::event_indicator_count(M::variables());
+        Self::check_length("eventIndicators[]", z.len(), n)?;
+        self.exchange_model()?.event_indicators(z);
+        Ok(Status::Ok)
+    }
+
+    /// `fmi2GetNominalsOfContinuousStates`: the table's nominal values (also the `nominal`
+    /// attributes of the model description), in initialization mode and after it.
+    pub fn nominals(&mut self, nominals: &mut [f64]) -> FmiResult {
+        self.require(Interface::ModelExchange)?;
+        let table = variables::state_nominals(M::variables());
+        Self::check_length("x_nominal[]", nominals.len(), table.len())?;
+        nominals.copy_from_slice(&table);
+        Ok(Status::Ok)
+    }
+}
+
+/// The name of the variable of continuous state `i` (for messages).
+fn state_name<M: FmuModel>(i: usize) -> &'static str {
+    M::variables()
+        .iter()
+        .find_map(|v| match v.access {
+            Access::Derivative { index, of, .. } if index == i => Some(of),
+            _ => None,
+        })
+        .unwrap_or("a state")
+}
+
+/// What `fmi2NewDiscreteStates` and `fmi2CompletedIntegratorStep` report (`fmi2EventInfo`
+/// and the flags of `fmi2CompletedIntegratorStep`).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct EventInfo {
+    /// Another event iteration is needed (`newDiscreteStatesNeeded`; `enterEventMode` after
+    /// an integrator step).
+    pub new_discrete_states_needed: bool,
+    /// The model asks to terminate (`terminateSimulation`).
+    pub terminate_simulation: bool,
+    /// The nominals changed (`nominalsOfContinuousStatesChanged`).
+    pub nominals_changed: bool,
+    /// The states were changed by the event (`valuesOfContinuousStatesChanged`).
+    pub values_changed: bool,
+    /// The next time event (`nextEventTime`, if `nextEventTimeDefined`).
+    pub next_event_time: Option<f64>,
+}

@@ -1,0 +1,296 @@
+//! The gear pair as an [`FmuModel`]: a thin wrapper of [`Simulation`], exported by the FMU crate
+//! `fmus/beveloid_gear`. Its variables are [`super::variables`]; its generated model
+//! description is committed beside this file (`modelDescription.xml`, `variables.md`).
+
+use super::variables::{self, Variable};
+use super::{SimError, Simulation, Snapshot};
+use crate::dynamics::{Inputs, Outputs, State};
+use crate::params::{DriveMode, Params};
+use crate::solver::SolverError;
+use crate::text::Number;
+use beveloid_fmi::fmi::{DefaultExperiment, FmuModel, ModelInfo, StepError};
+
+/// The crossed beveloid gear-pair FMU.
+#[derive(Debug, Clone)]
+pub struct GearFmu {
+    sim: Simulation,
+    /// The nominal-speed mode's input warning was given (once per instance).
+    warned_nominal_inputs: bool,
+    /// A warning for the importer, taken by the FMI layer.
+    warning: Option<String>,
+}
+
+impl GearFmu {
+    fn wrap(sim: Simulation) -> Self {
+        Self {
+            sim,
+            warned_nominal_inputs: false,
+            warning: None,
+        }
+    }
+
+    /// The wrapped simulation.
+    pub fn simulation(&self) -> &Simulation {
+        &self.sim
+    }
+
+    /// Sets the work budget of one step ([`Simulation::set_evaluation_budget`]; default
+    /// [`crate::simulation::MAX_EVALUATIONS_PER_CALL`]), e.g. a small one to test the limit.
+    pub fn set_evaluation_budget(&mut self, evaluations: u64) {
+        self.sim.set_evaluation_budget(evaluations);
+    }
+}
+
+static INFO: ModelInfo = ModelInfo {
+    model_name: "BeveloidGearPair",
+    model_identifier: "beveloid_gear",
+    description: "Crossed beveloid gear pair: 8-DOF nonlinear dynamics with time-varying mesh \
+                  stiffness, backlash, fractal tooth roughness and EHL friction",
+    generation_tool: "beveloid-gear-fmu (Rust)",
+    default_experiment: DefaultExperiment {
+        start_time: 0.0,
+        stop_time: 0.1,
+        tolerance: 1e-7,
+        step_size: 1e-5,
+    },
+    user_guide: &[
+        (
+            "Drive modes",
+            &[
+                "model.drive_mode = 1 (nominal speed, the default): the pinion turns at \
+                 operating.speed; the mesh phase follows time and the torsional coordinates are \
+                 vibratory. For gear-dynamics studies at an operating point (spectra, Poincare \
+                 maps, bifurcations). drive.holding_torque is the torque the speed-holding \
+                 drive adds at the pinion: the imbalance of drive.torque and load.torque through \
+                 the ratio, friction losses included. Set load.torque = drive.torque * \
+                 gear.teeth / pinion.teeth for a balanced operating point: initialization warns \
+                 (a log line of status Warning) when the two differ by more than 1 %. A change of \
+                 drive.torque or load.torque during the run changes the mesh load but not the \
+                 speed; the FMU warns once when that happens.",
+                "model.drive_mode = 2 (drivetrain): the speeds follow from the torques and the \
+                 inertias; operating.speed is the initial pinion speed (0 starts from rest). Use \
+                 it in any chain with a motor and a load.",
+            ],
+        ),
+        (
+            "Connections: torques in, speeds out",
+            &[
+                "Inputs drive.torque [N.m] (on the pinion, positive in its direction of \
+                 rotation; from a motor's torque) and load.torque [N.m] (on the gear, positive \
+                 opposing its rotation; from a propeller's or a shaft's torque).",
+                "Outputs pinion.speed and gear.speed [rad/s] (to the speed inputs of the motor \
+                 controller and of the load), pinion.theta and gear.theta (absolute angles in \
+                 the drivetrain mode). The speeds are states: no output depends on an input at \
+                 a communication point except drive.holding_torque, so a chain with \
+                 feedthrough loads has no algebraic loop (see ModelStructure).",
+            ],
+        ),
+        (
+            "Communication step",
+            &[
+                "The FMU integrates the mesh with its own adaptive Dormand-Prince solver and \
+                 dense output: the step need not resolve the mesh period nor the mesh and \
+                 bearing modes. Inputs are held over a step, so choose the step for the \
+                 coupling loops the gear is in: about 1/10 of their fastest time constant, and \
+                 a phase lag omega h below about 0.1 rad (100 us for the project's motor -> gear \
+                 -> propeller chain).",
+                "A step is refused with Discard (fmi2Discard, fmi3Discard) when the solver fails \
+                 or needs more than its per-call budget of 2e7 evaluations of the equations of \
+                 motion (rejected solver steps included; about 5 to 10 s of CPU on a current \
+                 x86_64 core); roll back with fmi2SetFMUstate / fmi3SetFMUState and retry \
+                 shorter (fmi2Terminated / terminateSimulation of fmi3DoStep is then false), or \
+                 terminate. A communication point must equal the FMU's time within \
+                 max(1e-6 h, 1e-12 s, 8 ulp of t); a step too short to change the time at a \
+                 large t is a Discard.",
+            ],
+        ),
+        (
+            "Outputs are point values",
+            &[
+                "mesh.dte, mesh.force and the bearing forces are values at the communication \
+                 points: content above the Nyquist frequency of the output interval aliases. \
+                 The fractal roughness puts energy up to about 160 kHz into mesh.dte (which \
+                 contains the static transmission error directly); the bearing forces are \
+                 filtered by the supports and alias far less.",
+            ],
+        ),
+    ],
+};
+
+impl FmuModel for GearFmu {
+    type Params = Params;
+    type Outputs = Outputs;
+    type Snapshot = Snapshot;
+
+    fn info() -> &'static ModelInfo {
+        &INFO
+    }
+
+    fn variables() -> &'static [Variable] {
+        variables::variables()
+    }
+
+    beveloid_fmi::fmu_guid!(include_str!("modelDescription.xml"));
+
+    /// The tolerance of `fmi2SetupExperiment` becomes `solver.rel_tol` (a later `fmi2SetReal`
+    /// of `solver.rel_tol` overrides it).
+    fn apply_tolerance(params: &mut Params, tolerance: f64) -> Result<(), String> {
+        variables::set_by_name(params, "solver.rel_tol", tolerance).map_err(|e| e.to_string())
+    }
+
+    fn exit_initialization(
+        params: Params,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Result<Self, String> {
+        let warning = variables::load_balance_warning(&params);
+        let mut sim = Simulation::with_start_time(params, start_time).map_err(|e| e.to_string())?;
+        if let Some(stop) = stop_time {
+            sim.set_time_limit(stop);
+        }
+        Ok(Self {
+            warning,
+            ..Self::wrap(sim)
+        })
+    }
+
+    /// Reuses the mesh table of `previous` when no parameter it depends on changed
+    /// ([`Simulation::rebuild`]): an input set in initialization mode costs no table build.
+    /// The rest of `previous` carries nothing over: before initialization it is as built.
+    fn rebuild(
+        mut previous: Self,
+        params: Params,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Result<Self, String> {
+        let warning = variables::load_balance_warning(&params);
+        previous
+            .sim
+            .rebuild(params, start_time)
+            .map_err(|e| e.to_string())?;
+        if let Some(stop) = stop_time {
+            previous.sim.set_time_limit(stop);
+        }
+        previous.warning = warning;
+        Ok(previous)
+    }
+
+    fn params(&self) -> &Params {
+        self.sim.params()
+    }
+
+    /// In the nominal-speed mode a change of the input torques during the run changes the
+    /// mesh load but not the speed (the holding drive absorbs the imbalance): the first such
+    /// change gives a warning that names the drivetrain mode, which chains want.
+    fn set_inputs(&mut self, params: &Params) -> Result<(), String> {
+        let inputs = Inputs {
+            drive_torque: params.operating.drive_torque,
+            load_torque: params.operating.load_torque,
+        };
+        let before = &self.sim.params().operating;
+        let changed =
+            (before.drive_torque, before.load_torque) != (inputs.drive_torque, inputs.load_torque);
+        let (speed, nominal) = (
+            before.speed,
+            self.sim.params().model.drive_mode == DriveMode::NominalSpeed,
+        );
+        self.sim.set_inputs(inputs).map_err(|e| e.to_string())?;
+        if changed && nominal && !self.warned_nominal_inputs {
+            self.warned_nominal_inputs = true;
+            self.warning = Some(format!(
+                "drive.torque = {} N.m, load.torque = {} N.m set at t = {} s in the nominal-speed \
+                 mode (model.drive_mode = 1): the speed stays at operating.speed = {} rad/s and \
+                 the torques change only the mesh load (drive.holding_torque absorbs the \
+                 imbalance). For speeds that follow the torques, as in a drivetrain chain, set \
+                 model.drive_mode = 2. (Reported once.)",
+                Number(inputs.drive_torque),
+                Number(inputs.load_torque),
+                Number(self.sim.time()),
+                Number(speed)
+            ));
+        }
+        Ok(())
+    }
+
+    fn take_warning(&mut self) -> Option<String> {
+        self.warning.take()
+    }
+
+    fn outputs(&self) -> Outputs {
+        self.sim.outputs()
+    }
+
+    fn time(&self) -> f64 {
+        self.sim.time()
+    }
+
+    /// Only a step that exhausted the work budget of one call
+    /// ([`crate::simulation::MAX_EVALUATIONS_PER_CALL`]) can succeed when retried shorter;
+    /// divergence, non-finite values and step-size underflow are final.
+    fn do_step(&mut self, t_end: f64) -> Result<(), StepError> {
+        self.sim.advance_to(t_end).map_err(|e| match e {
+            SimError::Solver(SolverError::TooManySteps { .. }) => StepError::retryable(format!(
+                "the work budget of one fmi2DoStep ({} evaluations of the equations of motion, \
+                 about 10 s of CPU) is not enough: {e}",
+                self.sim.evaluation_budget()
+            )),
+            e => StepError::fatal(e.to_string()),
+        })
+    }
+
+    fn snapshot(&self) -> Snapshot {
+        self.sim.snapshot()
+    }
+
+    fn restore(&mut self, snapshot: &Snapshot) -> Result<(), String> {
+        self.sim.restore(snapshot).map_err(|e| e.to_string())
+    }
+
+    fn from_snapshot(snapshot: &Snapshot) -> Result<Self, String> {
+        let mut sim = Simulation::with_start_time(snapshot.params.clone(), snapshot.time)
+            .map_err(|e| e.to_string())?;
+        sim.restore(snapshot).map_err(|e| e.to_string())?;
+        Ok(Self::wrap(sim))
+    }
+
+    fn snapshot_to_bytes(snapshot: &Snapshot) -> Vec<u8> {
+        snapshot.to_bytes()
+    }
+
+    fn snapshot_from_bytes(bytes: &[u8]) -> Result<Snapshot, String> {
+        Snapshot::from_bytes(bytes).map_err(|e| e.to_string())
+    }
+
+    fn set_time(&mut self, t: f64) {
+        let y = *self.sim.state();
+        self.sim.place(t, y);
+    }
+
+    /// [q, q̇] (m, rad, m/s, rad/s), the states of [`crate::dynamics::State`].
+    fn continuous_states(&self, x: &mut [f64]) {
+        x.copy_from_slice(self.sim.state());
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
+        let y: State = x.try_into().map_err(|_| "the gear pair has 16 states")?;
+        self.sim.place(self.sim.time(), y);
+        Ok(())
+    }
+
+    /// The equations of motion at (t, x) ([`Simulation::derivatives`]).
+    fn derivatives(&self, dx: &mut [f64]) {
+        dx.copy_from_slice(&self.sim.derivatives());
+    }
+
+    /// [δ − δ_d, δ − δ_c] (m): the drive flanks touch where the first becomes positive, the
+    /// coast flanks where the second becomes negative; in between is the dead zone, where the
+    /// mesh force (and, with `mesh.damping_in_contact_only`, the mesh damping) is switched off.
+    fn event_indicators(&self, z: &mut [f64]) {
+        let m = self
+            .sim
+            .system()
+            .mesh_state(self.sim.time(), self.sim.state());
+        z[0] = m.delta - m.sample.drive_threshold();
+        z[1] = m.delta - m.sample.coast_threshold();
+    }
+}
