@@ -127,13 +127,7 @@ pub fn describe_in(bounds: &Bounds, d: &DisplayUnit) -> String {
     } else {
         format!(" {}", d.name)
     };
-    format!(
-        "{}{}, {}{}{unit}",
-        if bounds.min_open { '(' } else { '[' },
-        at(bounds.min),
-        at(bounds.max),
-        if bounds.max_open { ')' } else { ']' }
-    )
+    format!("{}{unit}", bounds.describe_with(at))
 }
 
 /// The units a variable's values can be written in: its SI unit first, then its display units.

@@ -25,31 +25,6 @@ pub fn bifurcation(stem: &Path, b: &Bifurcation) -> Result<Vec<PathBuf>, String>
     render!(stem, (1400, 800), |root| draw_bifurcation(root, b))
 }
 
-/// The half-way boundaries around each value of an increasing sequence.
-pub(super) fn cell_edges(values: &[f64]) -> Vec<(f64, f64)> {
-    let n = values.len();
-    (0..n)
-        .map(|i| {
-            let w = |a: usize, b: usize| 0.5 * (values[b] - values[a]);
-            let lo = if i > 0 {
-                values[i] - w(i - 1, i)
-            } else if n > 1 {
-                values[0] - w(0, 1)
-            } else {
-                values[0] - 0.5
-            };
-            let hi = if i + 1 < n {
-                values[i] + w(i, i + 1)
-            } else if n > 1 {
-                values[i] + w(i - 1, i)
-            } else {
-                values[0] + 0.5
-            };
-            (lo, hi)
-        })
-        .collect()
-}
-
 /// Legend entries for the motion types present.
 fn legend(motion: &[Option<Motion>]) -> Vec<(String, RGBColor)> {
     let mut seen: Vec<Option<Motion>> = Vec::new();
@@ -169,38 +144,7 @@ where
     let root = title_block(root, &r.title, 24)?;
     let (legend_area, plot) = root.split_vertically(40);
     draw_legend(&legend_area, &legend(&r.motion))?;
-    let (ex, ey) = (cell_edges(&r.x), cell_edges(&r.y));
-    let span = |e: &[(f64, f64)]| match (e.first(), e.last()) {
-        (Some(a), Some(z)) => a.0..z.1,
-        _ => 0.0..1.0,
-    };
-    let mut c = ChartBuilder::on(&plot)
-        .margin(15)
-        .x_label_area_size(55)
-        .y_label_area_size(90)
-        .build_cartesian_2d(span(&ex), span(&ey))
-        .map_err(err)?;
-    let (fx, fy) = axes_format(&c);
-    c.draw_series(ey.iter().enumerate().flat_map(|(j, &(y0, y1))| {
-        let motion = &r.motion;
-        let nx = ex.len();
-        ex.iter().enumerate().map(move |(i, &(x0, x1))| {
-            Rectangle::new(
-                [(x0, y0), (x1, y1)],
-                motion_colour(motion[j * nx + i].as_ref()).filled(),
-            )
-        })
-    }))
-    .map_err(err)?;
-    c.configure_mesh()
-        .x_desc(&r.x_label)
-        .y_desc(&r.y_label)
-        .axis_desc_style((FONT, 19))
-        .label_style((FONT, 15))
-        .x_label_formatter(&fx)
-        .y_label_formatter(&fy)
-        .disable_mesh()
-        .draw()
-        .map_err(err)?;
-    Ok(())
+    heat_map(&plot, None, (&r.x, &r.y), (&r.x_label, &r.y_label), &|k| {
+        motion_colour(r.motion[k].as_ref())
+    })
 }

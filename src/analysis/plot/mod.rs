@@ -146,6 +146,80 @@ fn axes_format<DB: DrawingBackend>(c: &Chart<'_, DB>) -> (Formatter, Formatter) 
     (Box::new(ticks(&x)), Box::new(ticks(&y)))
 }
 
+/// Edges (lo, hi) of the cells centred on `values` (increasing): halfway to each neighbour, the
+/// outer cells as wide as their inner half, a single value ±0.5.
+fn cell_edges(values: &[f64]) -> Vec<(f64, f64)> {
+    let n = values.len();
+    (0..n)
+        .map(|i| {
+            let w = |a: usize, b: usize| 0.5 * (values[b] - values[a]);
+            let lo = if i > 0 {
+                values[i] - w(i - 1, i)
+            } else if n > 1 {
+                values[0] - w(0, 1)
+            } else {
+                values[0] - 0.5
+            };
+            let hi = if i + 1 < n {
+                values[i] + w(i, i + 1)
+            } else if n > 1 {
+                values[i] + w(i - 1, i)
+            } else {
+                values[0] + 0.5
+            };
+            (lo, hi)
+        })
+        .collect()
+}
+
+/// A map of cells over the grid `x` × `y` (display units, increasing) in `area`: the cell at
+/// (x_i, y_j) filled with `colour(j * x.len() + i)`, the axes labelled, an optional caption.
+fn heat_map<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    caption: Option<&str>,
+    (x, y): (&[f64], &[f64]),
+    (x_label, y_label): (&str, &str),
+    colour: &dyn Fn(usize) -> RGBColor,
+) -> DrawResult
+where
+    DB::ErrorType: 'static,
+{
+    let (ex, ey) = (cell_edges(x), cell_edges(y));
+    let span = |e: &[(f64, f64)]| match (e.first(), e.last()) {
+        (Some(a), Some(z)) => a.0..z.1,
+        _ => 0.0..1.0,
+    };
+    let mut builder = ChartBuilder::on(area);
+    if let Some(caption) = caption {
+        builder.caption(caption, (FONT, 20));
+    }
+    let mut c = builder
+        .margin(15)
+        .x_label_area_size(55)
+        .y_label_area_size(90)
+        .build_cartesian_2d(span(&ex), span(&ey))
+        .map_err(err)?;
+    let (fx, fy) = axes_format(&c);
+    let nx = ex.len();
+    c.draw_series(ey.iter().enumerate().flat_map(|(j, &(y0, y1))| {
+        ex.iter().enumerate().map(move |(i, &(x0, x1))| {
+            Rectangle::new([(x0, y0), (x1, y1)], colour(j * nx + i).filled())
+        })
+    }))
+    .map_err(err)?;
+    c.configure_mesh()
+        .x_desc(x_label)
+        .y_desc(y_label)
+        .axis_desc_style((FONT, 19))
+        .label_style((FONT, 15))
+        .x_label_formatter(&fx)
+        .y_label_formatter(&fy)
+        .disable_mesh()
+        .draw()
+        .map_err(err)?;
+    Ok(())
+}
+
 mod bifurcation;
 mod four_panel;
 mod probability;

@@ -73,7 +73,7 @@ where
             .draw(&Text::new(name.clone(), (x + 34, 10), (FONT, 17)))
             .map_err(err)?;
     }
-    let edges = super::bifurcation::cell_edges(&p.values);
+    let edges = cell_edges(&p.values);
     let xr = match (edges.first(), edges.last()) {
         (Some(a), Some(z)) => a.0..z.1,
         _ => 0.0..1.0,
@@ -164,44 +164,15 @@ where
             f64::NAN
         }
     };
-    let (ex, ey) = (
-        super::bifurcation::cell_edges(&m.x),
-        super::bifurcation::cell_edges(&m.y),
-    );
-    let span = |e: &[(f64, f64)]| match (e.first(), e.last()) {
-        (Some(a), Some(z)) => a.0..z.1,
-        _ => 0.0..1.0,
-    };
     let which: [(&str, &Of); 2] = [("P(chaotic)", &chaotic), ("P(not period-1)", &not_p1)];
     for (area, (name, f)) in panels.iter().zip(which) {
-        let mut c = ChartBuilder::on(area)
-            .caption(name, (FONT, 20))
-            .margin(15)
-            .x_label_area_size(55)
-            .y_label_area_size(90)
-            .build_cartesian_2d(span(&ex), span(&ey))
-            .map_err(err)?;
-        let (fx, fy) = axes_format(&c);
-        let nx = ex.len();
-        c.draw_series(ey.iter().enumerate().flat_map(|(j, &(y0, y1))| {
-            ex.iter().enumerate().map(move |(i, &(x0, x1))| {
-                Rectangle::new(
-                    [(x0, y0), (x1, y1)],
-                    heat(f(&m.fractions[j * nx + i])).filled(),
-                )
-            })
-        }))
-        .map_err(err)?;
-        c.configure_mesh()
-            .x_desc(&m.x_label)
-            .y_desc(&m.y_label)
-            .axis_desc_style((FONT, 19))
-            .label_style((FONT, 15))
-            .x_label_formatter(&fx)
-            .y_label_formatter(&fy)
-            .disable_mesh()
-            .draw()
-            .map_err(err)?;
+        heat_map(
+            area,
+            Some(name),
+            (&m.x, &m.y),
+            (&m.x_label, &m.y_label),
+            &|k| heat(f(&m.fractions[k])),
+        )?;
     }
     Ok(())
 }

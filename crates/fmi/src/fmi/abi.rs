@@ -245,6 +245,19 @@ pub fn same_length(nvr: usize, n_values: usize) -> FmiResult<()> {
     }
 }
 
+/// The value references of a get or set call, checked (not NULL when `nvr` > 0, `n_values` equal
+/// to `nvr`), with the name of the values array in this standard's words.
+unsafe fn value_references<'a>(
+    standard: Standard,
+    vr: *const u32,
+    nvr: size_t,
+    n_values: size_t,
+) -> FmiResult<(&'a [u32], &'static str)> {
+    let (vr_name, value_name) = array_names(standard);
+    same_length(nvr, n_values)?;
+    Ok((slice(vr, nvr, vr_name)?, value_name))
+}
+
 /// The value reference of FMI 3.0's independent variable `time`: the one after the variable
 /// table's last (FMI 3.0 requires exactly one independent variable; FMI 2.0 has none).
 pub fn time_vr<M: FmuModel>() -> u32 {
@@ -265,9 +278,7 @@ pub unsafe fn get<M: FmuModel, T>(
     conv: fn(f64) -> T,
 ) -> c_int {
     call::<M>(standard, c, function, mode::GET, |inst| {
-        let (vr_name, value_name) = array_names(standard);
-        same_length(nvr, n_values)?;
-        let vrs = slice(vr, nvr, vr_name)?;
+        let (vrs, value_name) = value_references(standard, vr, nvr, n_values)?;
         let values = slice_mut(value, nvr, value_name)?;
         let time = time_vr::<M>();
         if standard == Standard::Fmi2 || ty != VarType::Real || !vrs.contains(&time) {
@@ -305,9 +316,7 @@ pub unsafe fn set<M: FmuModel, T: Copy>(
     conv: fn(T) -> f64,
 ) -> c_int {
     call::<M>(standard, c, function, mode::SET, |inst| {
-        let (vr_name, value_name) = array_names(standard);
-        same_length(nvr, n_values)?;
-        let vrs = slice(vr, nvr, vr_name)?;
+        let (vrs, value_name) = value_references(standard, vr, nvr, n_values)?;
         let time = time_vr::<M>();
         if standard == Standard::Fmi3 && ty == VarType::Real && vrs.contains(&time) {
             return Err(Failure::error(format!(

@@ -31,13 +31,7 @@ pub fn rows<M: FmuModel>(standard: Standard) -> (Vec<&'static str>, Vec<Vec<Stri
             };
             let range = match v.access {
                 Access::Param { bounds, .. } if v.ty != VarType::Boolean => {
-                    let (lo, hi) = (format_value(v, bounds.min), format_value(v, bounds.max));
-                    let open = |o: bool, a: char, b: char| if o { a } else { b };
-                    format!(
-                        "{}{lo}, {hi}{}",
-                        open(bounds.min_open, '(', '['),
-                        open(bounds.max_open, ')', ']')
-                    )
+                    bounds.describe_with(|x| format_value(v, x))
                 }
                 _ => String::new(),
             };

@@ -122,11 +122,16 @@ impl Bounds {
     }
     /// The range in interval notation, e.g. "(0, 1e-4]".
     pub fn describe(&self) -> String {
+        self.describe_with(|v| v.to_string())
+    }
+    /// The range in interval notation with each bound written by `value` (e.g. in a display
+    /// unit).
+    pub fn describe_with(&self, value: impl Fn(f64) -> String) -> String {
         format!(
             "{}{}, {}{}",
             if self.min_open { '(' } else { '[' },
-            self.min,
-            self.max,
+            value(self.min),
+            value(self.max),
             if self.max_open { ')' } else { ']' }
         )
     }
