@@ -12,7 +12,8 @@ share; shorter runs understate ME's cost), with output every 10 us:
 Prints a Markdown table. The ratios are what to quote: the absolute times depend on the machine
 (the table names it).
 
-    .venv/bin/python scripts/bench-model-exchange.py [--stop 0.05] [--repeat 3] [--fmu out/beveloid_gear.fmu]
+    .venv/bin/python scripts/bench-model-exchange.py [--stop 0.05] [--repeat 3] [--fmu out/beveloid_gear.fmu] \\
+        [--models cheap,pe,pe+friction,full]
 """
 
 import argparse
@@ -26,6 +27,15 @@ from fmpy import simulate_fmu
 
 ROOT = Path(__file__).resolve().parents[1]
 CHEAP = {"mesh.stiffness_model": 2, "model.roughness": False, "model.friction": False}
+# The models by name: the cheap one (no tooth-pair entries or exits, no friction), the PE
+# stiffness on smooth flanks without and with friction (tooth-pair entries and exits, then the
+# friction reversal at the pitch point: the kinks that are not event indicators), the full one.
+MODELS = {
+    "cheap": CHEAP,
+    "pe": {"model.roughness": False, "model.friction": False},
+    "pe+friction": {"model.roughness": False},
+    "full": {},
+}
 
 
 def cpu_time(run, repeat):
@@ -54,6 +64,8 @@ def main():
     ap.add_argument("--stop", type=float, default=0.05)
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--fmu", default=str(ROOT / "out" / "beveloid_gear.fmu"))
+    ap.add_argument("--models", default="cheap,full",
+                    help=f"comma-separated, of {', '.join(MODELS)}")
     args = ap.parse_args()
     interval = 1e-5
     out = ["mesh.dte"]
@@ -61,7 +73,12 @@ def main():
           f"10 us, best CPU time of {args.repeat}; {machine()}\n")
     print("| model | Co-Simulation | ME, CVode rtol 1e-6 | ME, CVode rtol 1e-8 |")
     print("|---|---|---|---|")
-    for name, start in [("cheap", CHEAP), ("full", {})]:
+    names = args.models.split(",")
+    unknown = [n for n in names if n not in MODELS]
+    if unknown:
+        ap.error(f"unknown model {', '.join(unknown)}; known: {', '.join(MODELS)}")
+    for name in names:
+        start = MODELS[name]
         def cs(rtol=None):
             extra = {} if rtol is None else {"solver.rel_tol": rtol}
             return simulate_fmu(args.fmu, fmi_type="CoSimulation", stop_time=args.stop,
