@@ -27,8 +27,17 @@ case "$installed" in
 esac
 [ "${1:-}" != --installed ] || exit 0
 
-if ! ls /usr/lib/llvm-*/lib/libclang.so* >/dev/null 2>&1 \
-    && ! ls /usr/lib/*/libclang*.so* >/dev/null 2>&1; then
+# bindgen loads libclang.so, libclang-<version>.so or libclang.so.<version>; libclang-cpp
+# (which Debian's llvm pulls in) is another library and does not count.
+has_libclang() {
+    local f
+    for f in /usr/lib/llvm-*/lib/libclang.so* /usr/lib/llvm-*/lib/libclang-[0-9]*.so* \
+        /usr/lib/*/libclang.so* /usr/lib/*/libclang-[0-9]*.so* /usr/lib/libclang.so*; do
+        [ -e "$f" ] && return 0
+    done
+    return 1
+}
+if ! has_libclang; then
     sudo=()
     if [ "$(id -u)" -ne 0 ]; then
         command -v sudo >/dev/null 2>&1 && sudo -n true 2>/dev/null \

@@ -31,7 +31,10 @@ export BEVELOID_FMU3_DIR="$BEVELOID_FMU_DIR/fmi3"
 export BEVELOID_REFERENCE_RUN="$target/release/examples/reference_run"
 export BEVELOID_CLI="$target/release/beveloid"
 # rust-fmi's fmi-sim 0.7.0 for test_fmi_sim.py, installed pinned on the first run (minutes).
-export BEVELOID_FMI_SIM="$(scripts/fmi-sim.sh)"
+# (An install that fails stops the tests here: `export VAR="$(...)"` would hide the failure and
+# the tests would be skipped.)
+fmi_sim="$(scripts/fmi-sim.sh)"
+export BEVELOID_FMI_SIM="$fmi_sim"
 status=0
 "$py" -m pytest tests/python -q "$@" || status=$?
 case "$status" in
