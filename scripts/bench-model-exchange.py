@@ -8,7 +8,7 @@ share; shorter runs understate ME's cost), with output every 10 us:
 - Model Exchange: fmpy's CVode (BDF, finite-difference Jacobian) at rtol 1e-6 and 1e-8;
 - the CPU time of each (time.process_time, the best of REPEAT runs) and its ratio to the
   Co-Simulation of the same model, and the largest difference of mesh.dte from a Co-Simulation
-  at rtol 1e-10, over the range of mesh.dte.
+  at rtol 1e-10 (abs_tol 1e-14 m), over the range of mesh.dte.
 Prints a Markdown table. The ratios are what to quote: the absolute times depend on the machine
 (the table names it).
 
@@ -80,7 +80,9 @@ def main():
     for name in names:
         start = MODELS[name]
         def cs(rtol=None):
-            extra = {} if rtol is None else {"solver.rel_tol": rtol}
+            # The reference's absolute tolerance follows its relative one (abs_tol = rtol x
+            # 1e-4 m): the angles and rates are held to the absolute tolerance only.
+            extra = {} if rtol is None else {"solver.rel_tol": rtol, "solver.abs_tol": rtol * 1e-4}
             return simulate_fmu(args.fmu, fmi_type="CoSimulation", stop_time=args.stop,
                                 output_interval=interval, output=out,
                                 start_values={**start, **extra})

@@ -12,7 +12,7 @@ use beveloid::analysis::study::{self, RunOptions};
 use beveloid::analysis::sweep::par_map;
 use beveloid::analysis::{ensemble, values, Axis};
 use beveloid::params::Params;
-use beveloid::simulation::variables::{load_balance_warning, set_by_name, validate, variables};
+use beveloid::simulation::variables::{initialization_warnings, set_by_name, validate, variables};
 use beveloid::variables::{Access, VarType};
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
@@ -145,11 +145,13 @@ fn calculated_values<'py>(py: Python<'py>, params_json: &str) -> PyResult<Bound<
     Ok(out)
 }
 
-/// The warning the FMU logs at initialization for this parameter set (unbalanced input torques
-/// in the nominal-speed mode), or None.
+/// The warnings the FMU logs at initialization for this parameter set (unbalanced input torques
+/// in the nominal-speed mode, an absolute tolerance looser than the relative one asks for), one
+/// per line, or None.
 #[pyfunction]
 fn initialization_warning(params_json: &str) -> PyResult<Option<String>> {
-    Ok(load_balance_warning(&params_of(params_json)?))
+    let warnings = initialization_warnings(&params_of(params_json)?);
+    Ok((!warnings.is_empty()).then(|| warnings.join("\n")))
 }
 
 /// Simulates one operating point as `beveloid simulate` does: returns a dict with the tables

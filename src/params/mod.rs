@@ -170,6 +170,12 @@ pub struct SolverParams {
     pub fixed_step: f64,
 }
 
+/// L_tol (m): the length that turns the relative tolerance into the absolute one on the
+/// displacements, abs_tol = rel_tol · L_tol; the ratio of the defaults (1e-11 m / 1e-7), the
+/// scale of the half backlash. The tolerance of `fmi2SetupExperiment` (and of
+/// `fmi3EnterInitializationMode`) sets both with it.
+pub const TOLERANCE_LENGTH: f64 = 1e-4;
+
 /// The complete parameter set of the gear-pair model.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]

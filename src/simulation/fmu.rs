@@ -5,7 +5,7 @@
 use super::variables::{self, Variable};
 use super::{SimError, Simulation, Snapshot};
 use crate::dynamics::{Inputs, Outputs, State};
-use crate::params::{DriveMode, Params};
+use crate::params::{DriveMode, Params, TOLERANCE_LENGTH};
 use crate::solver::SolverError;
 use crate::text::Number;
 use beveloid_fmi::fmi::{DefaultExperiment, FmuModel, ModelInfo, StepError};
@@ -16,8 +16,8 @@ pub struct GearFmu {
     sim: Simulation,
     /// The nominal-speed mode's input warning was given (once per instance).
     warned_nominal_inputs: bool,
-    /// A warning for the importer, taken by the FMI layer.
-    warning: Option<String>,
+    /// Warnings for the importer, taken one by one by the FMI layer.
+    warnings: Vec<String>,
 }
 
 impl GearFmu {
@@ -25,7 +25,7 @@ impl GearFmu {
         Self {
             sim,
             warned_nominal_inputs: false,
-            warning: None,
+            warnings: Vec::new(),
         }
     }
 
@@ -132,10 +132,14 @@ impl FmuModel for GearFmu {
 
     beveloid_fmi::fmu_guid!(include_str!("modelDescription.xml"));
 
-    /// The tolerance of `fmi2SetupExperiment` becomes `solver.rel_tol` (a later `fmi2SetReal`
-    /// of `solver.rel_tol` overrides it).
+    /// The tolerance of `fmi2SetupExperiment` becomes `solver.rel_tol` and, times
+    /// [`TOLERANCE_LENGTH`], `solver.abs_tol` (the angles and rates are held to the absolute
+    /// tolerance only, so a relative tolerance alone would not tighten them); a later
+    /// `fmi2SetReal` of either overrides it.
     fn apply_tolerance(params: &mut Params, tolerance: f64) -> Result<(), String> {
-        variables::set_by_name(params, "solver.rel_tol", tolerance).map_err(|e| e.to_string())
+        variables::set_by_name(params, "solver.rel_tol", tolerance).map_err(|e| e.to_string())?;
+        variables::set_by_name(params, "solver.abs_tol", tolerance * TOLERANCE_LENGTH)
+            .map_err(|e| e.to_string())
     }
 
     fn exit_initialization(
@@ -143,13 +147,13 @@ impl FmuModel for GearFmu {
         start_time: f64,
         stop_time: Option<f64>,
     ) -> Result<Self, String> {
-        let warning = variables::load_balance_warning(&params);
+        let warnings = variables::initialization_warnings(&params);
         let mut sim = Simulation::with_start_time(params, start_time).map_err(|e| e.to_string())?;
         if let Some(stop) = stop_time {
             sim.set_time_limit(stop);
         }
         Ok(Self {
-            warning,
+            warnings,
             ..Self::wrap(sim)
         })
     }
@@ -163,7 +167,7 @@ impl FmuModel for GearFmu {
         start_time: f64,
         stop_time: Option<f64>,
     ) -> Result<Self, String> {
-        let warning = variables::load_balance_warning(&params);
+        let warnings = variables::initialization_warnings(&params);
         previous
             .sim
             .rebuild(params, start_time)
@@ -171,7 +175,7 @@ impl FmuModel for GearFmu {
         if let Some(stop) = stop_time {
             previous.sim.set_time_limit(stop);
         }
-        previous.warning = warning;
+        previous.warnings = warnings;
         Ok(previous)
     }
 
@@ -197,7 +201,7 @@ impl FmuModel for GearFmu {
         self.sim.set_inputs(inputs).map_err(|e| e.to_string())?;
         if changed && nominal && !self.warned_nominal_inputs {
             self.warned_nominal_inputs = true;
-            self.warning = Some(format!(
+            self.warnings.push(format!(
                 "drive.torque = {} N.m, load.torque = {} N.m set at t = {} s in the nominal-speed \
                  mode (model.drive_mode = 1): the speed stays at operating.speed = {} rad/s and \
                  the torques change only the mesh load (drive.holding_torque absorbs the \
@@ -213,7 +217,7 @@ impl FmuModel for GearFmu {
     }
 
     fn take_warning(&mut self) -> Option<String> {
-        self.warning.take()
+        (!self.warnings.is_empty()).then(|| self.warnings.remove(0))
     }
 
     fn outputs(&self) -> Outputs {

@@ -239,7 +239,7 @@ impl Common {
             .check("--rel-tol", self.rel_tol)
             .map_err(|e| e.to_string())?;
         let p = self.params()?;
-        if let Some(warning) = beveloid::simulation::variables::load_balance_warning(&p) {
+        for warning in beveloid::simulation::variables::initialization_warnings(&p) {
             eprintln!("warning: {warning}");
         }
         std::fs::create_dir_all(&self.out).map_err(|e| format!("{}: {e}", self.out.display()))?;

@@ -4,7 +4,7 @@
 
 mod common;
 
-use beveloid::params::Params;
+use beveloid::params::{Params, TOLERANCE_LENGTH};
 use beveloid::simulation::Simulation;
 use beveloid_fmi::fmi::signatures::FUNCTIONS;
 use beveloid_fmi::fmi::types::*;
@@ -400,6 +400,39 @@ fn logger_honours_logging_on_and_categories() {
     assert!(loud.logged(&["fmi2SetReal: drive.torque = NaN: must be finite"]));
 }
 
+/// A relative tolerance set alone, with the default absolute one, is logged at initialization:
+/// the absolute tolerance bounds the accuracy of the angles and rates.
+#[test]
+fn a_relative_tolerance_without_its_absolute_one_is_a_warning() {
+    let fmu = Fmu::load();
+    let a = fmu.instance("a", true);
+    assert_eq!(a.set_real("solver.rel_tol", 1e-10), OK);
+    assert_eq!(a.enter(), OK);
+    assert_eq!(a.exit(), OK);
+    assert!(a.logged(&[
+        "solver.abs_tol = 1e-11 m is looser than solver.rel_tol = 1e-10 asks for",
+        "Set solver.abs_tol = 1e-14 m"
+    ]));
+    let b = fmu.instance("b", true);
+    assert_eq!(b.set_real("solver.rel_tol", 1e-10), OK);
+    assert_eq!(b.set_real("solver.abs_tol", 1e-14), OK);
+    assert_eq!(b.enter(), OK);
+    assert_eq!(b.exit(), OK);
+    assert!(!b.logged(&["solver.abs_tol"]));
+    // The tolerance of fmi2SetupExperiment sets both.
+    let c = fmu.instance("c", true);
+    assert_eq!(
+        // SAFETY: symbols of the library loaded for this test, with the FMI 2.0 signatures (checked
+        // against fmi_headers/ at build time); the instance is live.
+        unsafe { (fmu.f.fmi2SetupExperiment)(c.c, fmi2True, 1e-10, 0.0, 0, 0.0) },
+        OK
+    );
+    assert_eq!(c.enter(), OK);
+    assert_eq!(c.exit(), OK);
+    assert!(c.logged(&["fmi2ExitInitializationMode"]), "the log is on");
+    assert!(!c.logged(&["solver.abs_tol"]));
+}
+
 #[test]
 fn start_time_and_tolerance_of_setup_experiment_are_used() {
     let fmu = Fmu::load();
@@ -418,9 +451,15 @@ fn start_time_and_tolerance_of_setup_experiment_are_used() {
         1e-9,
         "tolerance becomes solver.rel_tol"
     );
+    assert_eq!(
+        a.get_real("solver.abs_tol"),
+        1e-9 * TOLERANCE_LENGTH,
+        "and, times the tolerance length, solver.abs_tol"
+    );
     assert_eq!(a.exit(), OK);
     let mut p = Params::default();
     p.solver.rel_tol = 1e-9;
+    p.solver.abs_tol = 1e-9 * TOLERANCE_LENGTH;
     let mut sim = Simulation::with_start_time(p, t0).unwrap();
     sim.set_time_limit(stop);
     assert_eq!(

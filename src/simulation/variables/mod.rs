@@ -8,7 +8,7 @@ mod table;
 pub use table::variables;
 
 use crate::dynamics::Outputs;
-use crate::params::{DriveMode, GearParams, MeshParams, Params, StiffnessModel};
+use crate::params::{DriveMode, GearParams, MeshParams, Params, StiffnessModel, TOLERANCE_LENGTH};
 use crate::text::Number;
 use crate::variables::{self as generic, ValueError};
 
@@ -105,4 +105,40 @@ pub fn load_balance_warning(params: &Params) -> Option<String> {
         Number(balanced),
         Number(balanced),
     ))
+}
+
+/// A warning when `solver.abs_tol` is looser than `solver.rel_tol` asks for: more than 10 times
+/// rel_tol · [`TOLERANCE_LENGTH`]. The angles and rates are held to the absolute tolerance only
+/// (in the drivetrain mode they grow without bound), so there the absolute tolerance, not the
+/// relative one, bounds the accuracy: a tighter `rel_tol` alone buys no accuracy.
+pub fn tolerance_warning(params: &Params) -> Option<String> {
+    let (rel, abs) = (params.solver.rel_tol, params.solver.abs_tol);
+    let matching = rel * TOLERANCE_LENGTH;
+    if abs <= 10.0 * matching {
+        return None;
+    }
+    Some(format!(
+        "solver.abs_tol = {} m is looser than solver.rel_tol = {} asks for: the angles and \
+         rates are held to the absolute tolerance only, so it bounds the accuracy. Set \
+         solver.abs_tol = {} m (rel_tol x {} m, as the tolerance of fmi2SetupExperiment does)",
+        Number(abs),
+        Number(rel),
+        Number(three_digits(matching)),
+        format_args!("{TOLERANCE_LENGTH:e}")
+    ))
+}
+
+/// `x` rounded to three significant digits (for a suggested value: 1e-14, not
+/// 1.0000000000000002e-14).
+fn three_digits(x: f64) -> f64 {
+    format!("{x:.2e}").parse().unwrap_or(x)
+}
+
+/// Every warning the FMU logs at initialization for `params`, in order: the input torques'
+/// balance ([`load_balance_warning`]), the tolerances ([`tolerance_warning`]).
+pub fn initialization_warnings(params: &Params) -> Vec<String> {
+    [load_balance_warning(params), tolerance_warning(params)]
+        .into_iter()
+        .flatten()
+        .collect()
 }

@@ -373,7 +373,7 @@ impl<M: FmuModel> Instance<M> {
             .map_err(|e| {
                 Failure::error(format!("the parameters do not give a valid model: {e}"))
             })?;
-            if let Some(warning) = model.take_warning() {
+            while let Some(warning) = model.take_warning() {
                 self.logger
                     .log(Status::Warning, Category::StatusWarning, &warning);
             }
@@ -530,7 +530,7 @@ impl<M: FmuModel> Instance<M> {
             set(&mut params, value);
         }
         model.set_inputs(&params).map_err(Failure::error)?;
-        if let Some(warning) = model.take_warning() {
+        while let Some(warning) = model.take_warning() {
             self.logger
                 .log(Status::Warning, Category::StatusWarning, &warning);
         }

@@ -235,7 +235,8 @@ pub trait FmuModel: Sized + 'static {
     fn set_inputs(&mut self, params: &Self::Params) -> Result<(), String>;
     /// A warning the model has for the importer after it was built (an inconsistent but
     /// admissible parameter set) or after [`FmuModel::set_inputs`] (logged with status
-    /// `fmi2Warning`, category `logStatusWarning`), taken once. Default: none.
+    /// `fmi2Warning`, category `logStatusWarning`); the layer takes them until none is left,
+    /// each once. Default: none.
     fn take_warning(&mut self) -> Option<String> {
         None
     }
