@@ -10,7 +10,7 @@ use beveloid::drivetrain::propeller::PropellerFmu;
 use beveloid::drivetrain::shaft::ShaftFmu;
 use beveloid::params::{DriveMode, StiffnessModel};
 use beveloid::simulation::fmu::GearFmu;
-use beveloid::variables::{Access, Causality, Variable};
+use beveloid::variables::{Access, Causality, VarType, Variable};
 use beveloid_fmi::fmi::model_description::model_description;
 use beveloid_fmi::fmi::FmuModel;
 use std::collections::BTreeSet;
@@ -187,8 +187,26 @@ fn check_xml<M: FmuModel>() {
         };
         assert_eq!((*i, *i), (*oi, *ii));
         let mut step: Vec<usize> = feedthrough.step.iter().map(|n| index(n)).collect();
-        if feedthrough.states {
-            step.extend(&states);
+        match M::dependencies(var.name) {
+            // The model's own declaration: its inputs are the table's feedthrough.
+            Some(declared) => {
+                let mut inputs: Vec<usize> = declared
+                    .iter()
+                    .map(|(n, _)| index(n))
+                    .filter(|&d| vars[d - 1].causality == Causality::Input)
+                    .collect();
+                inputs.sort_unstable();
+                let mut table = step.clone();
+                table.sort_unstable();
+                assert_eq!(
+                    inputs, table,
+                    "{}: declared inputs vs feedthrough",
+                    var.name
+                );
+                step = declared.iter().map(|(n, _)| index(n)).collect();
+            }
+            None if feedthrough.states => step.extend(&states),
+            None => {}
         }
         step.sort_unstable();
         step.dedup();
@@ -281,6 +299,97 @@ fn check_exchange_dependencies<M: FmuModel>(configure: fn(&mut M::Params), warm_
     );
 }
 
+/// The declared `<Outputs>` and `<Derivatives>` dependencies against the model's exact
+/// Jacobian ([`FmuModel::directional_derivative`]) at a point after `warm_up` seconds of each
+/// parameter set, both ways: every non-zero partial derivative of a Real unknown is declared,
+/// and every declared dependency of a Real unknown is non-zero for at least one of the
+/// parameter sets (the declaration is no wider than the model).
+fn check_jacobian_sparsity<M: FmuModel>(configs: &[fn(&mut M::Params)], warm_up: f64) {
+    if !M::PROVIDES_DERIVATIVES {
+        return;
+    }
+    let vars = M::variables();
+    let xml = model_description::<M>();
+    let index = |name: &str| vars.iter().position(|v| v.name == name).unwrap() + 1;
+    let n = beveloid::variables::state_count(vars);
+    // Knowns: (index, state index or input index).
+    let mut knowns: Vec<(usize, Result<usize, usize>)> = vars
+        .iter()
+        .filter_map(|v| match v.access {
+            Access::Derivative { index: i, of, .. } => Some((index(of), Ok(i))),
+            _ => None,
+        })
+        .collect();
+    let inputs: Vec<usize> = (1..=vars.len())
+        .filter(|&i| vars[i - 1].causality == Causality::Input && vars[i - 1].ty == VarType::Real)
+        .collect();
+    knowns.extend(inputs.iter().enumerate().map(|(j, &i)| (i, Err(j))));
+    let mut declared: Vec<(usize, Vec<usize>)> = Vec::new();
+    for list in ["Outputs", "Derivatives"] {
+        if xml.contains(&format!("<{list}>")) {
+            declared.extend(
+                unknowns(&xml, list)
+                    .into_iter()
+                    .filter(|(i, _)| vars[i - 1].ty == VarType::Real),
+            );
+        }
+    }
+    let mut seen: BTreeSet<(usize, usize)> = BTreeSet::new();
+    let mut wrong = Vec::new();
+    for configure in configs {
+        let mut params = M::Params::default();
+        configure(&mut params);
+        let mut m = M::exit_initialization(params, 0.0, None).expect("a valid model");
+        m.do_step(warm_up).expect("the warm-up steps");
+        for &(known, which) in &knowns {
+            let (mut dx, mut du) = (vec![0.0; n], vec![0.0; inputs.len()]);
+            match which {
+                Ok(i) => dx[i] = 1.0,
+                Err(j) => du[j] = 1.0,
+            }
+            let mut d_derivatives = vec![0.0; n];
+            let d_outputs = m
+                .directional_derivative(&dx, &du, &mut d_derivatives)
+                .expect("the model provides derivatives");
+            for (unknown, deps) in &declared {
+                let value = match vars[unknown - 1].access {
+                    Access::Output { get, .. } => get(&d_outputs),
+                    Access::Derivative { index: i, .. } => d_derivatives[i],
+                    _ => unreachable!(),
+                };
+                if value != 0.0 {
+                    seen.insert((*unknown, known));
+                    if !deps.contains(&known) {
+                        wrong.push(format!(
+                            "d {} / d {} = {value:e}, not declared",
+                            vars[unknown - 1].name,
+                            vars[known - 1].name
+                        ));
+                    }
+                }
+            }
+        }
+    }
+    for (unknown, deps) in &declared {
+        for known in deps {
+            if !seen.contains(&(*unknown, *known)) {
+                wrong.push(format!(
+                    "{} is declared to depend on {}, but d/d{} is 0 for every parameter set",
+                    vars[unknown - 1].name,
+                    vars[known - 1].name,
+                    vars[known - 1].name
+                ));
+            }
+        }
+    }
+    assert!(
+        wrong.is_empty(),
+        "{}:\n{}",
+        M::info().model_identifier,
+        wrong.join("\n")
+    );
+}
+
 #[test]
 fn gear_outputs_depend_on_what_the_model_description_says() {
     use beveloid::params::Params;
@@ -305,6 +414,9 @@ fn gear_outputs_depend_on_what_the_model_description_says() {
     ];
     check_dependencies::<GearFmu>(&configs, 2e-4);
     check_xml::<GearFmu>();
+    let mut sparsity = configs.to_vec();
+    sparsity.push(|p| p.model.drive_mode = DriveMode::Drivetrain);
+    check_jacobian_sparsity::<GearFmu>(&sparsity, 2e-4);
     for configure in configs {
         check_exchange_dependencies::<GearFmu>(configure, 2e-4);
     }

@@ -12,6 +12,8 @@ use crate::params::{DriveMode, GearParams, Params};
 use crate::solver::OdeSystem;
 use std::f64::consts::TAU;
 
+mod tangent;
+
 /// The gear pair's equations of motion, ready to be integrated.
 #[derive(Debug, Clone)]
 pub struct GearPair {
@@ -71,6 +73,23 @@ impl FrictionTable {
             })
             .collect();
         Some(Self { slots, terms })
+    }
+
+    /// [`FrictionTable::at`] and the slope of its interpolant (per mesh cycle, the table having
+    /// `resolution` cells per cycle).
+    fn at_with_slope(
+        &self,
+        cell: Cell,
+        slot: usize,
+        resolution: f64,
+    ) -> (ContactTerms, ContactTerms) {
+        let a = cell.index * self.slots + slot;
+        let (p, q) = (&self.terms[a], &self.terms[a + self.slots]);
+        let slope = ContactTerms {
+            pressure_factor: (q.pressure_factor - p.pressure_factor) * resolution,
+            ln_geometry: (q.ln_geometry - p.ln_geometry) * resolution,
+        };
+        (self.at(cell, slot), slope)
     }
 
     /// The terms of pair slot `slot` in `cell`, interpolated linearly like the mesh table.

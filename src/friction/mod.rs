@@ -14,6 +14,7 @@
 //! E' = 2E* of EHL texts the same pressure reads sqrt(w E'/(2π R)). No factor is lost either way.
 
 mod tables;
+mod tangent;
 mod validity;
 
 use crate::params::{ranges, Range, RangeError};

@@ -151,6 +151,38 @@ impl HarmonicMesh {
     }
 }
 
+impl HarmonicMesh {
+    /// d/dφ of [`HarmonicMesh::scalars`] at phase φ (each field per mesh cycle): dk/dφ =
+    /// k_m Σ_j k_j 2πj sin(2πjφ + φ_j) (N/m), de/dφ (m) and, in `ste_slope`, d²e/dφ² =
+    /// −e_a (2π)² sin(2πφ + φ_e) (m); the clearances are constant (0).
+    pub fn scalar_slopes(&self, phase: f64) -> MeshScalars {
+        let a = Angle::of_phase(phase);
+        let mut dk = 0.0;
+        let (mut cj, mut sj) = (a.cos, a.sin);
+        for j in 0..3 {
+            if self.k_amp[j] != 0.0 {
+                let (sp, cp) = self.k_rotation[j];
+                let sine = if self.k_phase[j] == 0.0 {
+                    sj
+                } else {
+                    sj * cp + cj * sp
+                };
+                dk += self.k_amp[j] * TAU * (j + 1) as f64 * sine;
+            }
+            (cj, sj) = (cj * a.cos - sj * a.sin, sj * a.cos + cj * a.sin);
+        }
+        let (ste, slope) = self.ste_at(&a);
+        MeshScalars {
+            stiffness: self.k_mean * dk,
+            ste: slope,
+            ste_slope: -TAU * TAU * ste,
+            backlash: 0.0,
+            drive_clearance: 0.0,
+            roughness_ste: 0.0,
+        }
+    }
+}
+
 /// The mesh angle θ = 2π·frac(φ) of a phase φ (cycles) with its sine and cosine: one sincos
 /// per evaluation, of an argument in [0, 2π) (the phase grows without bound in a run, and a
 /// large argument costs libm a long argument reduction).

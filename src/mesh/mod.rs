@@ -210,6 +210,18 @@ impl MeshExcitation {
         }
     }
 
+    /// d/dφ of the scalars of [`MeshExcitation::scalars`] at phase φ in `cell` (the cell
+    /// [`MeshExcitation::scalars`] gave; None for the harmonic mesh): the exact derivative of
+    /// what the right-hand side evaluates ([`HarmonicMesh::scalar_slopes`],
+    /// [`TabulatedMesh::scalar_slopes`]).
+    pub fn scalar_slopes(&self, phase: f64, cell: Option<Cell>) -> MeshScalars {
+        match (self, cell) {
+            (MeshExcitation::Tabulated(t), Some(cell)) => t.scalar_slopes(phase, cell),
+            (MeshExcitation::Tabulated(t), None) => t.scalar_slopes(phase, t.cell(phase)),
+            (MeshExcitation::Harmonic(h), _) => h.scalar_slopes(phase),
+        }
+    }
+
     /// Mean mesh stiffness k̄ over one cycle (N/m).
     pub fn mean_stiffness(&self) -> f64 {
         match self {

@@ -455,6 +455,66 @@ impl TabulatedMesh {
         }
     }
 
+    /// d/dφ of [`TabulatedMesh::scalars`] at phase φ in its cell (each field per mesh cycle):
+    /// the slope of the linear interpolant of the cell for the stiffness and the backlash, the
+    /// derivative of the STE cubics (the second derivative in `ste_slope`), the harmonic
+    /// series' derivatives where it gives the stiffness: the exact derivative of what
+    /// [`TabulatedMesh::scalars`] evaluates inside the cell.
+    pub fn scalar_slopes(&self, phase: f64, cell: Cell) -> MeshScalars {
+        let Cell { index: i, t } = cell;
+        let n = self.resolution_f64;
+        let a = &self.rows[i * self.stride..(i + 1) * self.stride];
+        let b = &self.rows[(i + 1) * self.stride..(i + 2) * self.stride];
+        let slope = |q: usize| (b[q] - a[q]) * n;
+        let SteCubics {
+            roughness: r,
+            whole: e,
+        } = &self.ste_cubics[i];
+        let mut ste = (e[1] + t * (2.0 * e[2] + t * (3.0 * e[3]))) * n;
+        let mut curvature = (2.0 * e[2] + 6.0 * e[3] * t) * n * n;
+        let mut stiffness = slope(0);
+        if self.harmonic_stiffness {
+            let h = self.harmonic.scalar_slopes(phase);
+            ste += h.ste;
+            curvature += h.ste_slope;
+            stiffness = h.stiffness;
+        }
+        MeshScalars {
+            stiffness,
+            ste,
+            ste_slope: curvature,
+            backlash: slope(2),
+            drive_clearance: 0.0,
+            roughness_ste: (r[1] + t * (2.0 * r[2] + t * (3.0 * r[3]))) * n,
+        }
+    }
+
+    /// As [`TabulatedMesh::for_each_pair`], with the d/dφ of each pair's data (the slope of
+    /// the cell's linear interpolant, per mesh cycle): `f(slot, pair, slope)`.
+    pub fn for_each_pair_with_slopes(
+        &self,
+        cell: Cell,
+        mut f: impl FnMut(usize, PairSample, PairSample),
+    ) {
+        let n = self.resolution_f64;
+        let (a, b) = (cell.index * self.stride, (cell.index + 1) * self.stride);
+        self.for_each_pair(cell, |j, pair| {
+            let q = FIXED + PER_PAIR * j;
+            let slope = |k: usize| (self.rows[b + q + k] - self.rows[a + q + k]) * n;
+            f(
+                j,
+                pair,
+                PairSample {
+                    share: slope(0),
+                    position: slope(1),
+                    rho_pinion: slope(2),
+                    rho_gear: slope(3),
+                    length: slope(4),
+                },
+            );
+        });
+    }
+
     /// Calls `f(slot, pair)` for every tooth pair in contact (share > 0) in the cell, in the
     /// order of [`TabulatedMesh::sample`]'s pairs (the same bits); `slot` is the pair's column
     /// in the table (see [`TabulatedMesh::grid_pair`]).

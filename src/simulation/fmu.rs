@@ -8,6 +8,7 @@ use crate::dynamics::{Inputs, Outputs, State};
 use crate::params::{DriveMode, Params};
 use crate::solver::SolverError;
 use crate::text::Number;
+use crate::variables::DependencyKind;
 use beveloid_fmi::fmi::{DefaultExperiment, FmuModel, ModelInfo, StepError};
 
 /// The crossed beveloid gear-pair FMU.
@@ -292,5 +293,33 @@ impl FmuModel for GearFmu {
             .mesh_state(self.sim.time(), self.sim.state());
         z[0] = m.delta - m.sample.drive_threshold();
         z[1] = m.delta - m.sample.coast_threshold();
+    }
+
+    const PROVIDES_DERIVATIVES: bool = true;
+
+    /// The exact derivative of the equations of motion and the outputs
+    /// ([`crate::dynamics::GearPair::directional_derivative`]); the inputs are drive.torque and
+    /// load.torque, in that order.
+    fn directional_derivative(
+        &self,
+        dx: &[f64],
+        du: &[f64],
+        d_derivatives: &mut [f64],
+    ) -> Option<Outputs> {
+        let seed: State = dx.try_into().ok()?;
+        let d_inputs: [f64; 2] = du.try_into().ok()?;
+        let (dy, outputs) = self.sim.system().directional_derivative(
+            self.sim.time(),
+            self.sim.state(),
+            &seed,
+            d_inputs,
+        );
+        d_derivatives.copy_from_slice(&dy);
+        Some(outputs)
+    }
+
+    /// [`variables::dependencies`].
+    fn dependencies(unknown: &str) -> Option<Vec<(&'static str, DependencyKind)>> {
+        variables::dependencies(unknown)
     }
 }

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BeveloidGearPair" guid="{cde9da41-5c9e-3d12-7b3e-8dc9aaac3ea7}" description="Crossed beveloid gear pair: 8-DOF nonlinear dynamics with time-varying mesh stiffness, backlash, fractal tooth roughness and EHL friction" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured" numberOfEventIndicators="2">
-  <ModelExchange modelIdentifier="beveloid_gear" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
-  <CoSimulation modelIdentifier="beveloid_gear" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="BeveloidGearPair" guid="{745e953e-31ba-4d9e-b2d1-a9633de82031}" description="Crossed beveloid gear pair: 8-DOF nonlinear dynamics with time-varying mesh stiffness, backlash, fractal tooth roughness and EHL friction" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured" numberOfEventIndicators="2">
+  <ModelExchange modelIdentifier="beveloid_gear" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="beveloid_gear" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -547,66 +547,66 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="75" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="76" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="77" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="78" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="79" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="80" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="81" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="82" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="83" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="84" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="85" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="86" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="87" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="88" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="89" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="90" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="91" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="92" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="93" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="94" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="95" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="96" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="97" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="98" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="99" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="100" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="101" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="102" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="103" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="104" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="105" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="106" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="107" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="108" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="109" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="110" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="111" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="112" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="113" dependencies="73 74 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="114" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="115" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="116" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="75" dependencies="119 120 121 122 123 124 125 126" dependenciesKind="fixed fixed fixed dependent fixed fixed fixed fixed"/>
+      <Unknown index="76" dependencies="122 127 128 129 130 131 132 133 134" dependenciesKind="dependent fixed fixed fixed dependent fixed fixed fixed fixed"/>
+      <Unknown index="77" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="78" dependencies="122" dependenciesKind="dependent"/>
+      <Unknown index="79" dependencies="122" dependenciesKind="dependent"/>
+      <Unknown index="80" dependencies="122" dependenciesKind="dependent"/>
+      <Unknown index="81" dependencies="119 120 121 122 123 124 125 126" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="82" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="83" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="84" dependencies="122" dependenciesKind="dependent"/>
+      <Unknown index="85" dependencies="122" dependenciesKind="dependent"/>
+      <Unknown index="86" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="87" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="88" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="89" dependencies="119" dependenciesKind="constant"/>
+      <Unknown index="90" dependencies="120" dependenciesKind="constant"/>
+      <Unknown index="91" dependencies="121" dependenciesKind="constant"/>
+      <Unknown index="92" dependencies="122" dependenciesKind="constant"/>
+      <Unknown index="93" dependencies="127" dependenciesKind="constant"/>
+      <Unknown index="94" dependencies="128" dependenciesKind="constant"/>
+      <Unknown index="95" dependencies="129" dependenciesKind="constant"/>
+      <Unknown index="96" dependencies="130" dependenciesKind="constant"/>
+      <Unknown index="97" dependencies="130" dependenciesKind="constant"/>
+      <Unknown index="98" dependencies="119 127" dependenciesKind="fixed fixed"/>
+      <Unknown index="99" dependencies="120 128" dependenciesKind="fixed fixed"/>
+      <Unknown index="100" dependencies="121 129" dependenciesKind="fixed fixed"/>
+      <Unknown index="101" dependencies="123" dependenciesKind="constant"/>
+      <Unknown index="102" dependencies="124" dependenciesKind="constant"/>
+      <Unknown index="103" dependencies="125" dependenciesKind="constant"/>
+      <Unknown index="104" dependencies="126" dependenciesKind="constant"/>
+      <Unknown index="105" dependencies="131" dependenciesKind="constant"/>
+      <Unknown index="106" dependencies="132" dependenciesKind="constant"/>
+      <Unknown index="107" dependencies="133" dependenciesKind="constant"/>
+      <Unknown index="108" dependencies="134" dependenciesKind="constant"/>
+      <Unknown index="109" dependencies="134" dependenciesKind="constant"/>
+      <Unknown index="110" dependencies="123 131" dependenciesKind="fixed fixed"/>
+      <Unknown index="111" dependencies="124 132" dependenciesKind="fixed fixed"/>
+      <Unknown index="112" dependencies="125 133" dependenciesKind="fixed fixed"/>
+      <Unknown index="113" dependencies="73 74 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134" dependenciesKind="fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="114" dependencies="119 120 121 122 123 124 125 126" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="115" dependencies="" dependenciesKind=""/>
+      <Unknown index="116" dependencies="122" dependenciesKind="dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="135" dependencies="127"/>
-      <Unknown index="136" dependencies="128"/>
-      <Unknown index="137" dependencies="129"/>
-      <Unknown index="138" dependencies="130"/>
-      <Unknown index="139" dependencies="131"/>
-      <Unknown index="140" dependencies="132"/>
-      <Unknown index="141" dependencies="133"/>
-      <Unknown index="142" dependencies="134"/>
-      <Unknown index="143" dependencies="73 74 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="144" dependencies="73 74 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="145" dependencies="73 74 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="146" dependencies="73 74 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="147" dependencies="73 74 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="148" dependencies="73 74 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="149" dependencies="73 74 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
-      <Unknown index="150" dependencies="73 74 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="135" dependencies="127" dependenciesKind="constant"/>
+      <Unknown index="136" dependencies="128" dependenciesKind="constant"/>
+      <Unknown index="137" dependencies="129" dependenciesKind="constant"/>
+      <Unknown index="138" dependencies="130" dependenciesKind="constant"/>
+      <Unknown index="139" dependencies="131" dependenciesKind="constant"/>
+      <Unknown index="140" dependencies="132" dependenciesKind="constant"/>
+      <Unknown index="141" dependencies="133" dependenciesKind="constant"/>
+      <Unknown index="142" dependencies="134" dependenciesKind="constant"/>
+      <Unknown index="143" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="144" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="145" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="146" dependencies="73 74 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134" dependenciesKind="fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="147" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="148" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="149" dependencies="119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="150" dependencies="73 74 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134" dependenciesKind="fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 117 118 153 154"/>

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="BeveloidGearPair" instantiationToken="{cde9da41-5c9e-3d12-7b3e-8dc9aaac3ea7}" description="Crossed beveloid gear pair: 8-DOF nonlinear dynamics with time-varying mesh stiffness, backlash, fractal tooth roughness and EHL friction" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured">
-  <ModelExchange modelIdentifier="beveloid_gear" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
-  <CoSimulation modelIdentifier="beveloid_gear" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
+<fmiModelDescription fmiVersion="3.0" modelName="BeveloidGearPair" instantiationToken="{745e953e-31ba-4d9e-b2d1-a9633de82031}" description="Crossed beveloid gear pair: 8-DOF nonlinear dynamics with time-varying mesh stiffness, backlash, fractal tooth roughness and EHL friction" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured">
+  <ModelExchange modelIdentifier="beveloid_gear" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
+  <CoSimulation modelIdentifier="beveloid_gear" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -258,64 +258,64 @@
     <Float64 name="gear.body_inertia" valueReference="157" description="Gear polar inertia J_g in use: gear.inertia, or from the geometry where it is 0" causality="calculatedParameter" variability="fixed" declaredType="kg.m2" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="74" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="75" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="76" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="77" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="78" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="79" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="80" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="81" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="82" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="83" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="84" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="85" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="86" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="87" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="88" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="89" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="90" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="91" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="92" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="93" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="94" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="95" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="96" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="97" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="98" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="99" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="100" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="101" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="102" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="103" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="104" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="105" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="106" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="107" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="108" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="109" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="110" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="111" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="112" dependencies="72 73 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="113" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="114" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <Output valueReference="115" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <ContinuousStateDerivative valueReference="134" dependencies="126"/>
-    <ContinuousStateDerivative valueReference="135" dependencies="127"/>
-    <ContinuousStateDerivative valueReference="136" dependencies="128"/>
-    <ContinuousStateDerivative valueReference="137" dependencies="129"/>
-    <ContinuousStateDerivative valueReference="138" dependencies="130"/>
-    <ContinuousStateDerivative valueReference="139" dependencies="131"/>
-    <ContinuousStateDerivative valueReference="140" dependencies="132"/>
-    <ContinuousStateDerivative valueReference="141" dependencies="133"/>
-    <ContinuousStateDerivative valueReference="142" dependencies="72 73 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <ContinuousStateDerivative valueReference="143" dependencies="72 73 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <ContinuousStateDerivative valueReference="144" dependencies="72 73 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <ContinuousStateDerivative valueReference="145" dependencies="72 73 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <ContinuousStateDerivative valueReference="146" dependencies="72 73 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <ContinuousStateDerivative valueReference="147" dependencies="72 73 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <ContinuousStateDerivative valueReference="148" dependencies="72 73 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <ContinuousStateDerivative valueReference="149" dependencies="72 73 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <Output valueReference="74" dependencies="118 119 120 121 122 123 124 125" dependenciesKind="fixed fixed fixed dependent fixed fixed fixed fixed"/>
+    <Output valueReference="75" dependencies="121 126 127 128 129 130 131 132 133" dependenciesKind="dependent fixed fixed fixed dependent fixed fixed fixed fixed"/>
+    <Output valueReference="76" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="77" dependencies="121" dependenciesKind="dependent"/>
+    <Output valueReference="78" dependencies="121" dependenciesKind="dependent"/>
+    <Output valueReference="79" dependencies="121" dependenciesKind="dependent"/>
+    <Output valueReference="80" dependencies="118 119 120 121 122 123 124 125" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="81" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="82" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="83" dependencies="121" dependenciesKind="dependent"/>
+    <Output valueReference="84" dependencies="121" dependenciesKind="dependent"/>
+    <Output valueReference="85" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="86" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="87" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="88" dependencies="118" dependenciesKind="constant"/>
+    <Output valueReference="89" dependencies="119" dependenciesKind="constant"/>
+    <Output valueReference="90" dependencies="120" dependenciesKind="constant"/>
+    <Output valueReference="91" dependencies="121" dependenciesKind="constant"/>
+    <Output valueReference="92" dependencies="126" dependenciesKind="constant"/>
+    <Output valueReference="93" dependencies="127" dependenciesKind="constant"/>
+    <Output valueReference="94" dependencies="128" dependenciesKind="constant"/>
+    <Output valueReference="95" dependencies="129" dependenciesKind="constant"/>
+    <Output valueReference="96" dependencies="129" dependenciesKind="constant"/>
+    <Output valueReference="97" dependencies="118 126" dependenciesKind="fixed fixed"/>
+    <Output valueReference="98" dependencies="119 127" dependenciesKind="fixed fixed"/>
+    <Output valueReference="99" dependencies="120 128" dependenciesKind="fixed fixed"/>
+    <Output valueReference="100" dependencies="122" dependenciesKind="constant"/>
+    <Output valueReference="101" dependencies="123" dependenciesKind="constant"/>
+    <Output valueReference="102" dependencies="124" dependenciesKind="constant"/>
+    <Output valueReference="103" dependencies="125" dependenciesKind="constant"/>
+    <Output valueReference="104" dependencies="130" dependenciesKind="constant"/>
+    <Output valueReference="105" dependencies="131" dependenciesKind="constant"/>
+    <Output valueReference="106" dependencies="132" dependenciesKind="constant"/>
+    <Output valueReference="107" dependencies="133" dependenciesKind="constant"/>
+    <Output valueReference="108" dependencies="133" dependenciesKind="constant"/>
+    <Output valueReference="109" dependencies="122 130" dependenciesKind="fixed fixed"/>
+    <Output valueReference="110" dependencies="123 131" dependenciesKind="fixed fixed"/>
+    <Output valueReference="111" dependencies="124 132" dependenciesKind="fixed fixed"/>
+    <Output valueReference="112" dependencies="72 73 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133" dependenciesKind="fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="113" dependencies="118 119 120 121 122 123 124 125" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="114" dependencies="" dependenciesKind=""/>
+    <Output valueReference="115" dependencies="121" dependenciesKind="dependent"/>
+    <ContinuousStateDerivative valueReference="134" dependencies="126" dependenciesKind="constant"/>
+    <ContinuousStateDerivative valueReference="135" dependencies="127" dependenciesKind="constant"/>
+    <ContinuousStateDerivative valueReference="136" dependencies="128" dependenciesKind="constant"/>
+    <ContinuousStateDerivative valueReference="137" dependencies="129" dependenciesKind="constant"/>
+    <ContinuousStateDerivative valueReference="138" dependencies="130" dependenciesKind="constant"/>
+    <ContinuousStateDerivative valueReference="139" dependencies="131" dependenciesKind="constant"/>
+    <ContinuousStateDerivative valueReference="140" dependencies="132" dependenciesKind="constant"/>
+    <ContinuousStateDerivative valueReference="141" dependencies="133" dependenciesKind="constant"/>
+    <ContinuousStateDerivative valueReference="142" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="143" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="144" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="145" dependencies="72 73 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133" dependenciesKind="fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="146" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="147" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="148" dependencies="118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="149" dependencies="72 73 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133" dependenciesKind="fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="74" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 116 117 152 153"/>
     <InitialUnknown valueReference="75" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 116 117 152 153"/>
     <InitialUnknown valueReference="76" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 116 117 152 153"/>

@@ -30,6 +30,8 @@ FMU3_DIR = Path(os.environ.get("BEVELOID_FMU3_DIR", FMU_DIR / "fmi3"))
 GEAR = FMU_DIR / "beveloid_gear.fmu"
 STATES = {"beveloid_gear": 16, "drive_motor": 2, "flexible_shaft": 2, "marine_propeller": 0}
 INDICATORS = {"beveloid_gear": 2, "drive_motor": 2, "flexible_shaft": 0, "marine_propeller": 0}
+# The FMUs with exact directional derivatives (fmi2GetDirectionalDerivative).
+DERIVATIVES = {"beveloid_gear"}
 CHEAP = {"mesh.stiffness_model": 2, "model.roughness": False, "model.friction": False}
 
 
@@ -71,7 +73,9 @@ def test_both_interfaces_are_declared_and_validate(stem):
     assert validate_fmu(path(stem)) == []
     md = read_model_description(path(stem))
     assert md.modelExchange.modelIdentifier == md.coSimulation.modelIdentifier == stem
-    assert md.modelExchange.providesDirectionalDerivative in (False, None)
+    provides = stem in DERIVATIVES
+    assert bool(md.modelExchange.providesDirectionalDerivative) == provides
+    assert bool(md.coSimulation.providesDirectionalDerivative) == provides
     assert len(md.derivatives) == STATES[stem]
     assert md.numberOfEventIndicators == INDICATORS[stem]
     for d in md.derivatives:

@@ -201,6 +201,7 @@ fn state_rows() -> Vec<(&'static str, Call, &'static [State])> {
             |i| unsafe { (i.fmu.f.fmi3EnterContinuousTimeMode)(i.c) },
             &[],
         ),
+        // Empty requests: the partial derivatives are allowed where the values are.
         (
             "fmi3GetDirectionalDerivative",
             |i| unsafe {
@@ -216,7 +217,24 @@ fn state_rows() -> Vec<(&'static str, Call, &'static [State])> {
                     0,
                 )
             },
-            &[],
+            &[Initialization, Step, StepDiscarded, Terminated],
+        ),
+        (
+            "fmi3GetAdjointDerivative",
+            |i| unsafe {
+                (i.fmu.f.fmi3GetAdjointDerivative)(
+                    i.c,
+                    null(),
+                    0,
+                    null(),
+                    0,
+                    null(),
+                    0,
+                    null_mut(),
+                    0,
+                )
+            },
+            &[Initialization, Step, StepDiscarded, Terminated],
         ),
     ]
 }

@@ -385,8 +385,9 @@ fn rows() -> Vec<Row> {
         (StepComplete, |i| unsafe { (i.fmu.f.fmi2GetBooleanStatus)(i.c, fmi2LastSuccessfulTime, &mut 0) }, Discard, Same, "fmi2GetBooleanStatus", &["not available"]),
         (StepComplete, |i| unsafe { (i.fmu.f.fmi2GetBooleanStatus)(i.c, fmi2Terminated, null_mut()) }, Error, Same, "fmi2GetBooleanStatus", &["value is NULL"]),
         (StepComplete, |i| unsafe { (i.fmu.f.fmi2GetStringStatus)(i.c, fmi2PendingStatus, &mut null()) }, Discard, Same, "fmi2GetStringStatus", &["not available"]),
-        // Derivatives: none provided, inputs not interpolated, outputs of order 0 only.
-        (StepComplete, |i| unsafe { (i.fmu.f.fmi2GetDirectionalDerivative)(i.c, &0, 1, &0, 1, &1.0, &mut 0.0) }, Error, Same, "fmi2GetDirectionalDerivative", &["not provided"]),
+        // Derivatives: directional derivatives of outputs only (vr 0 is a parameter), inputs not
+        // interpolated, outputs of order 0 only.
+        (StepComplete, |i| unsafe { (i.fmu.f.fmi2GetDirectionalDerivative)(i.c, &0, 1, &0, 1, &1.0, &mut 0.0) }, Error, Same, "fmi2GetDirectionalDerivative", &["pinion.teeth", "is not an unknown of the partial derivatives"]),
         (StepComplete, |i| unsafe { (i.fmu.f.fmi2SetRealInputDerivatives)(i.c, &vr("drive.torque"), 1, &1, &1.0) }, Error, Same, "fmi2SetRealInputDerivatives", &["canInterpolateInputs"]),
         // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live
         // local, NULL or a handle the instance does not own, and the FMI layer must refuse the last

@@ -3,8 +3,10 @@
 //! [`variables.md`](../variables.md). Entries are [`crate::variables::Variable`]s over the
 //! gear's [`Params`] and [`Outputs`].
 
+mod dependencies;
 mod table;
 
+pub use dependencies::dependencies;
 pub use table::variables;
 
 use crate::dynamics::Outputs;

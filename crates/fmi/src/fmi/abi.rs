@@ -470,3 +470,65 @@ pub unsafe fn vector<M: FmuModel>(
         }
     })
 }
+
+/// The arrays of a partial-derivative call: each pointer with its length (FMI 3.0 passes the
+/// lengths of `seed` and `sensitivity`, FMI 2.0 implies them: None).
+pub struct DerivativeArrays {
+    /// The unknowns' value references and their number.
+    pub unknowns: (*const u32, size_t),
+    /// The knowns' value references and their number.
+    pub knowns: (*const u32, size_t),
+    /// The seed and its length (FMI 3.0).
+    pub seed: (*const f64, Option<size_t>),
+    /// The sensitivity and its length (FMI 3.0).
+    pub sensitivity: (*mut f64, Option<size_t>),
+}
+
+/// `fmi2GetDirectionalDerivative`, `fmi3GetDirectionalDerivative`, `fmi3GetAdjointDerivative`:
+/// the arrays are checked (NULL with a non-zero length, FMI 3.0's lengths against the numbers of
+/// knowns and unknowns), then [`Instance::partial_derivatives`] checks the value references and
+/// computes.
+pub unsafe fn partial_derivatives<M: FmuModel>(
+    standard: Standard,
+    c: *mut c_void,
+    function: &'static str,
+    which: super::instance::Derivative,
+    arrays: DerivativeArrays,
+) -> c_int {
+    use super::instance::Derivative;
+    call::<M>(standard, c, function, mode::GET, |inst| {
+        let names = match standard {
+            Standard::Fmi2 => ["vUnknown_ref[]", "vKnown_ref[]", "dvKnown[]", "dvUnknown[]"],
+            Standard::Fmi3 => ["unknowns[]", "knowns[]", "seed[]", "sensitivity[]"],
+        };
+        let (n_unknowns, n_knowns) = (arrays.unknowns.1, arrays.knowns.1);
+        let (n_seed, n_sensitivity) = match which {
+            Derivative::Directional => (n_knowns, n_unknowns),
+            Derivative::Adjoint => (n_unknowns, n_knowns),
+        };
+        for ((given, expected), (name, of)) in [arrays.seed.1, arrays.sensitivity.1]
+            .into_iter()
+            .zip([n_seed, n_sensitivity])
+            .zip([("nSeed", names[2]), ("nSensitivity", names[3])])
+        {
+            if let Some(n) = given {
+                if n != expected {
+                    return Err(Failure::error(format!(
+                        "{name} = {n}, but {of} must have {expected} elements (one per {}: \
+                         every variable of this FMU is a scalar)",
+                        match (name, which) {
+                            ("nSeed", Derivative::Directional)
+                            | ("nSensitivity", Derivative::Adjoint) => "known",
+                            _ => "unknown",
+                        }
+                    )));
+                }
+            }
+        }
+        let unknowns = slice(arrays.unknowns.0, n_unknowns, names[0])?.to_vec();
+        let knowns = slice(arrays.knowns.0, n_knowns, names[1])?.to_vec();
+        let seed = slice(arrays.seed.0, n_seed, names[2])?.to_vec();
+        let sensitivity = slice_mut(arrays.sensitivity.0, n_sensitivity, names[3])?;
+        inst.partial_derivatives(which, &unknowns, &knowns, &seed, sensitivity)
+    })
+}

@@ -86,21 +86,6 @@ pub unsafe fn strings<M: FmuModel>(
     })
 }
 
-/// `fmi2GetDirectionalDerivative`: not provided.
-pub unsafe fn get_directional_derivative<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    abi::call::<M>(
-        STANDARD,
-        c,
-        "fmi2GetDirectionalDerivative",
-        mode::GET,
-        |_| {
-            Err(Failure::error(
-            "directional derivatives are not provided (providesDirectionalDerivative=\"false\")",
-        ))
-        },
-    )
-}
-
 /// `fmi2DoStep`.
 pub unsafe fn do_step<M: FmuModel>(c: fmi2Component, t: fmi2Real, h: fmi2Real) -> fmi2Status {
     abi::call::<M>(STANDARD, c, "fmi2DoStep", mode::DO_STEP, |inst| {

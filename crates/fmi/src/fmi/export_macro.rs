@@ -47,7 +47,7 @@ macro_rules! fmi_export {
         pub mod $module {
             use super::*;
             use ::std::ffi::c_char;
-            use $crate::fmi::{abi, abi2, variables::VarType};
+            use $crate::fmi::{abi, abi2, instance::Derivative, variables::VarType};
             use $crate::fmi3::abi as abi3;
             use $crate::$layer::{signatures::*, types::*};
             use $crate::fmi_export;

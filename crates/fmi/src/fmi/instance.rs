@@ -878,6 +878,204 @@ impl<M: FmuModel> Instance<M> {
     }
 }
 
+/// Which partial derivatives `fmi2GetDirectionalDerivative`, `fmi3GetDirectionalDerivative`
+/// and `fmi3GetAdjointDerivative` compute: J·seed over the knowns, or seedᵀ·J over the
+/// unknowns.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Derivative {
+    /// Forward: sensitivity[i] = Σ_j ∂unknown_i/∂known_j seed[j].
+    Directional,
+    /// Reverse: sensitivity[j] = Σ_i seed[i] ∂unknown_i/∂known_j.
+    Adjoint,
+}
+
+/// One unknown of a partial derivative: a state derivative (by state index) or a Real output.
+#[derive(Clone, Copy)]
+enum Unknown<O> {
+    Derivative(usize),
+    Output(fn(&O) -> f64),
+}
+
+/// One known of a partial derivative: a continuous state or a Real input (by state or input
+/// index).
+#[derive(Debug, Clone, Copy)]
+enum Known {
+    State(usize),
+    Input(usize),
+}
+
+impl<M: FmuModel> Instance<M> {
+    /// The unknown behind value reference `vr`: a state derivative (Model Exchange) or a Real
+    /// output.
+    fn unknown(&self, vr: u32) -> FmiResult<Unknown<M::Outputs>> {
+        let vars = M::variables();
+        let var = vars.get(vr as usize).ok_or_else(|| {
+            Failure::error(format!(
+                "unknown value reference {vr} among the unknowns (this FMU has 0 to {})",
+                vars.len().saturating_sub(1)
+            ))
+        })?;
+        let exchange = self.interface == Interface::ModelExchange;
+        match var.access {
+            Access::Output { get, .. } if var.ty == VarType::Real => Ok(Unknown::Output(get)),
+            Access::Derivative { index, .. } if exchange => Ok(Unknown::Derivative(index)),
+            _ => Err(Failure::error(format!(
+                "value reference {vr} ({}) is not an unknown of the partial derivatives: \
+                 those are the {} outputs{}",
+                var.name,
+                self.words.standard.type_name(VarType::Real),
+                if exchange {
+                    " and the state derivatives"
+                } else {
+                    " (in Co-Simulation)"
+                }
+            ))),
+        }
+    }
+
+    /// The known behind value reference `vr`: a continuous state (Model Exchange) or a Real
+    /// input.
+    fn known(&self, vr: u32) -> FmiResult<Known> {
+        let vars = M::variables();
+        let var = vars.get(vr as usize).ok_or_else(|| {
+            Failure::error(format!(
+                "unknown value reference {vr} among the knowns (this FMU has 0 to {})",
+                vars.len().saturating_sub(1)
+            ))
+        })?;
+        let exchange = self.interface == Interface::ModelExchange;
+        let state = vars.iter().find_map(|v| match v.access {
+            Access::Derivative { index, of, .. } if of == var.name => Some(index),
+            _ => None,
+        });
+        if let (Some(index), true) = (state, exchange) {
+            return Ok(Known::State(index));
+        }
+        if var.causality == Causality::Input && var.ty == VarType::Real {
+            let index = vars[..vr as usize]
+                .iter()
+                .filter(|v| v.causality == Causality::Input && v.ty == VarType::Real)
+                .count();
+            return Ok(Known::Input(index));
+        }
+        Err(Failure::error(format!(
+            "value reference {vr} ({}) is not a known of the partial derivatives: those are \
+             the {} inputs{}",
+            var.name,
+            self.words.standard.type_name(VarType::Real),
+            if exchange {
+                " and the continuous states"
+            } else {
+                " (in Co-Simulation)"
+            }
+        )))
+    }
+
+    /// `fmi2GetDirectionalDerivative`, `fmi3GetDirectionalDerivative` and
+    /// `fmi3GetAdjointDerivative` at the current point, from the model's exact directional
+    /// derivatives ([`FmuModel::directional_derivative`]): the unknowns are the Real outputs
+    /// (and in Model Exchange the state derivatives), the knowns the Real inputs (and in Model
+    /// Exchange the continuous states). `seed` and `sensitivity` have the lengths of the knowns
+    /// and unknowns ([`Derivative::Directional`]) or the reverse ([`Derivative::Adjoint`]),
+    /// checked by the caller. The adjoint takes one directional derivative per known.
+    pub fn partial_derivatives(
+        &mut self,
+        which: Derivative,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        sensitivity: &mut [f64],
+    ) -> FmiResult {
+        if !M::PROVIDES_DERIVATIVES {
+            return Err(Failure::error(match self.words.standard {
+                Standard::Fmi2 => {
+                    "directional derivatives are not provided (providesDirectionalDerivative=\"false\")"
+                }
+                Standard::Fmi3 => {
+                    "partial derivatives are not provided (providesDirectionalDerivatives=\"false\", \
+                     providesAdjointDerivatives=\"false\")"
+                }
+            }));
+        }
+        let rows: Vec<Unknown<M::Outputs>> = unknowns
+            .iter()
+            .map(|&vr| self.unknown(vr))
+            .collect::<FmiResult<_>>()?;
+        let columns: Vec<Known> = knowns
+            .iter()
+            .map(|&vr| self.known(vr))
+            .collect::<FmiResult<_>>()?;
+        if let Some(i) = seed.iter().position(|v| !v.is_finite()) {
+            return Err(Failure::error(format!(
+                "seed[{i}] = {} is not finite",
+                seed[i]
+            )));
+        }
+        if rows.is_empty() || columns.is_empty() {
+            sensitivity.fill(0.0);
+            return Ok(Status::Ok);
+        }
+        if self.session.mode == Mode::InitializationMode {
+            return Err(Failure::error(
+                "partial derivatives are provided after initialization (in initialization mode \
+                 the unknowns depend on the parameters, whose derivatives are not provided)",
+            ));
+        }
+        let model = self
+            .model
+            .as_ref()
+            .ok_or_else(|| Failure::error("no model to differentiate"))?;
+        let vars = M::variables();
+        let n_states = variables::state_count(vars);
+        let n_inputs = vars
+            .iter()
+            .filter(|v| v.causality == Causality::Input && v.ty == VarType::Real)
+            .count();
+        // J·v for one direction v over the knowns: the unknowns' derivatives.
+        let along = |weights: &mut dyn Iterator<Item = (Known, f64)>| -> FmiResult<Vec<f64>> {
+            let (mut dx, mut du) = (vec![0.0; n_states], vec![0.0; n_inputs]);
+            for (known, w) in weights {
+                match known {
+                    Known::State(i) => dx[i] += w,
+                    Known::Input(i) => du[i] += w,
+                }
+            }
+            let mut d_derivatives = vec![0.0; n_states];
+            let d_outputs = model
+                .directional_derivative(&dx, &du, &mut d_derivatives)
+                .ok_or_else(|| Failure::error("partial derivatives are not provided"))?;
+            Ok(rows
+                .iter()
+                .map(|row| match *row {
+                    Unknown::Derivative(i) => d_derivatives[i],
+                    Unknown::Output(get) => get(&d_outputs),
+                })
+                .collect())
+        };
+        match which {
+            Derivative::Directional => {
+                let d = along(&mut columns.iter().copied().zip(seed.iter().copied()))?;
+                sensitivity.copy_from_slice(&d);
+            }
+            Derivative::Adjoint => {
+                for (j, &known) in columns.iter().enumerate() {
+                    let column = along(&mut std::iter::once((known, 1.0)))?;
+                    sensitivity[j] = column.iter().zip(seed).map(|(c, s)| c * s).sum();
+                }
+            }
+        }
+        if let Some(i) = sensitivity.iter().position(|v| !v.is_finite()) {
+            return Err(Failure::error(format!(
+                "the partial derivative sensitivity[{i}] is {} at t = {} s: the point is \
+                 outside the model's range",
+                sensitivity[i],
+                Number(self.session.time)
+            )));
+        }
+        Ok(Status::Ok)
+    }
+}
+
 /// The name of the variable of continuous state `i` (for messages).
 fn state_name<M: FmuModel>(i: usize) -> &'static str {
     M::variables()

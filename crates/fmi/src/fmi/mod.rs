@@ -47,7 +47,7 @@ pub mod status;
 pub mod types;
 pub use beveloid_interface::variables;
 
-use variables::{VarType, Variable};
+use variables::{DependencyKind, VarType, Variable};
 
 /// The standard one rendering of the shared layer speaks: what it calls its types, what its
 /// model description and archive look like.
@@ -277,4 +277,33 @@ pub trait FmuModel: Sized + 'static {
     /// stay frozen, so the right-hand side is smooth between events and a switch is taken once,
     /// at its event, instead of chattering. Default: nothing to update.
     fn update_discrete_states(&mut self) {}
+
+    /// The model gives exact partial derivatives ([`FmuModel::directional_derivative`]): the
+    /// model description says `providesDirectionalDerivative(s)` and
+    /// `providesAdjointDerivatives`. Default: false.
+    const PROVIDES_DERIVATIVES: bool = false;
+    /// The directional derivative at the current point (time, states, inputs), exact to
+    /// rounding (analytic or automatic differentiation, never finite differences): along the
+    /// seed `dx` of the continuous states (state order) and `du` of the Real inputs (in table
+    /// order), the derivative of the state derivatives is written into `d_derivatives` (state
+    /// order) and that of the outputs is returned, each output's accessor reading its own
+    /// derivative from it (Integer and Boolean outputs read 0). Switches (contact, sign,
+    /// saturation) stay on their current branch. Default: None, not provided.
+    fn directional_derivative(
+        &self,
+        _dx: &[f64],
+        _du: &[f64],
+        _d_derivatives: &mut [f64],
+    ) -> Option<Self::Outputs> {
+        None
+    }
+    /// The knowns (continuous states and inputs, by name) the output or state derivative
+    /// called `unknown` truly depends on, with the kind of each dependency: the `dependencies`
+    /// and `dependenciesKind` of `<ModelStructure>`, over every parameter set (a known whose
+    /// partial derivative is zero for every parameter set is left out). Default: None, the
+    /// table's declaration ([`variables::Feedthrough`], [`variables::Depends`]), every kind
+    /// `dependent`.
+    fn dependencies(_unknown: &str) -> Option<Vec<(&'static str, DependencyKind)>> {
+        None
+    }
 }

@@ -12,7 +12,7 @@
 use super::logger::CATEGORIES;
 use super::{FmuModel, Standard};
 use crate::fmi::variables::{
-    event_indicator_count, Access, Causality, Depends, Unit, VarType, Variable,
+    event_indicator_count, Access, Causality, DependencyKind, Depends, Unit, VarType, Variable,
 };
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
@@ -264,9 +264,35 @@ fn render<M: FmuModel>(standard: Standard, token: &str, generated: Option<&str>)
 }
 
 /// The capability flags of `<ModelExchange>` and `<CoSimulation>` (after `modelIdentifier`) in
-/// each standard's words: the same FMU (FMU states, variable steps, no directional derivatives,
-/// no intermediate update or event mode) described twice.
-fn interfaces(standard: Standard) -> [&'static [(&'static str, &'static str)]; 2] {
+/// each standard's words: the same FMU (FMU states, variable steps, no intermediate update or
+/// event mode) described twice; `derivatives`: the model provides exact directional (and, in
+/// FMI 3.0, adjoint) derivatives ([`FmuModel::PROVIDES_DERIVATIVES`]).
+fn interfaces(standard: Standard, derivatives: bool) -> [Vec<(&'static str, &'static str)>; 2] {
+    let flag = if derivatives { "true" } else { "false" };
+    let derivative_flags = [
+        "providesDirectionalDerivative",
+        "providesDirectionalDerivatives",
+        "providesAdjointDerivatives",
+    ];
+    interface_flags(standard).map(|flags| {
+        flags
+            .iter()
+            .map(|&(k, v)| {
+                (
+                    k,
+                    if derivative_flags.contains(&k) {
+                        flag
+                    } else {
+                        v
+                    },
+                )
+            })
+            .collect()
+    })
+}
+
+/// [`interfaces`] of a model without derivatives.
+fn interface_flags(standard: Standard) -> [&'static [(&'static str, &'static str)]; 2] {
     match standard {
         Standard::Fmi2 => [
             &[
@@ -358,7 +384,7 @@ fn write_document<M: FmuModel>(
     w.create_element("fmiModelDescription")
         .with_attributes(attrs)
         .write_inner_content(|w| {
-            let [exchange, cosimulation] = interfaces(standard);
+            let [exchange, cosimulation] = interfaces(standard, M::PROVIDES_DERIVATIVES);
             for (element, flags) in [("ModelExchange", exchange), ("CoSimulation", cosimulation)] {
                 w.create_element(element)
                     .with_attribute(("modelIdentifier", info.model_identifier))
@@ -406,7 +432,7 @@ fn write_document<M: FmuModel>(
                     }
                     Ok(())
                 })?;
-            write_structure(w, standard, &ModelStructure::of(vars))
+            write_structure(w, standard, &ModelStructure::of_model::<M>())
         })?;
     Ok(())
 }
@@ -670,6 +696,9 @@ pub struct ModelStructure {
     pub initial: Vec<(usize, Vec<usize>)>,
     /// The event indicators.
     pub indicators: Vec<usize>,
+    /// The `dependenciesKind` of the outputs and derivatives whose model declares them
+    /// ([`FmuModel::dependencies`]): (unknown, the kind of each of its knowns, in their order).
+    pub kinds: Vec<(usize, Vec<DependencyKind>)>,
 }
 
 impl ModelStructure {
@@ -757,8 +786,61 @@ impl ModelStructure {
             derivatives: derivative_unknowns,
             initial,
             indicators: indicators.into_iter().map(|(_, vr)| vr).collect(),
+            kinds: Vec::new(),
         }
     }
+
+    /// The graph of model `M`: [`ModelStructure::of`] its table, with the outputs' and
+    /// derivatives' dependencies (and kinds) the model declares ([`FmuModel::dependencies`])
+    /// in place of the table's.
+    pub fn of_model<M: FmuModel>() -> Self {
+        let vars = M::variables();
+        let mut graph = Self::of(vars);
+        let states: Vec<usize> = vars
+            .iter()
+            .filter_map(|v| match v.access {
+                Access::Derivative { of, .. } => Some(vr_of(vars, of)),
+                _ => None,
+            })
+            .collect();
+        let mut kinds = Vec::new();
+        for (vr, knowns) in graph.outputs.iter_mut().chain(graph.derivatives.iter_mut()) {
+            let Some(mut declared) = M::dependencies(vars[*vr].name) else {
+                continue;
+            };
+            let mut pairs: Vec<(usize, DependencyKind)> = declared
+                .drain(..)
+                .map(|(name, kind)| {
+                    let known = vr_of(vars, name);
+                    assert!(
+                        states.contains(&known) || vars[known].causality == Causality::Input,
+                        "{}: a dependency on {name}, neither a continuous state nor an input",
+                        vars[*vr].name
+                    );
+                    (known, kind)
+                })
+                .collect();
+            pairs.sort_by_key(|p| p.0);
+            pairs.dedup_by_key(|p| p.0);
+            *knowns = pairs.iter().map(|p| p.0).collect();
+            kinds.push((*vr, pairs.into_iter().map(|p| p.1).collect()));
+        }
+        graph.kinds = kinds;
+        graph
+    }
+
+    /// The declared kinds of `unknown`'s dependencies, if the model declares them.
+    pub fn kinds_of(&self, unknown: usize) -> Option<&[DependencyKind]> {
+        self.kinds
+            .iter()
+            .find(|(vr, _)| *vr == unknown)
+            .map(|(_, k)| k.as_slice())
+    }
+}
+
+/// The `dependenciesKind` attribute of a list of kinds.
+fn kind_list(kinds: &[DependencyKind]) -> String {
+    kinds.iter().map(|k| k.name()).collect::<Vec<_>>().join(" ")
 }
 
 /// `<ModelStructure>` of `graph`: FMI 2.0's `<Outputs>`, `<Derivatives>`, `<InitialUnknowns>`
@@ -791,14 +873,20 @@ fn write_structure(
                         if unknowns.is_empty() {
                             continue;
                         }
+                        let with_kinds = element != "InitialUnknowns";
                         w.create_element(element).write_inner_content(|w| {
                             for (vr, knowns) in unknowns.iter() {
-                                w.create_element("Unknown")
-                                    .with_attributes([
-                                        ("index", reference(standard, *vr).as_str()),
-                                        ("dependencies", list(knowns).as_str()),
-                                    ])
-                                    .write_empty()?;
+                                let mut el = w.create_element("Unknown").with_attributes([
+                                    ("index", reference(standard, *vr).as_str()),
+                                    ("dependencies", list(knowns).as_str()),
+                                ]);
+                                if let (true, Some(k)) = (with_kinds, graph.kinds_of(*vr)) {
+                                    el = el.with_attribute((
+                                        "dependenciesKind",
+                                        kind_list(k).as_str(),
+                                    ));
+                                }
+                                el.write_empty()?;
                             }
                             Ok(())
                         })?;
@@ -812,13 +900,18 @@ fn write_structure(
                         ("EventIndicator", &indicators, false),
                     ];
                     for (element, unknowns, dependencies) in sections {
-                        for (vr, knowns) in unknowns.iter() {
-                            let vr = reference(standard, *vr);
+                        let initial = element == "InitialUnknown";
+                        for (unknown, knowns) in unknowns.iter() {
+                            let vr = reference(standard, *unknown);
                             let mut el = w
                                 .create_element(element)
                                 .with_attribute(("valueReference", vr.as_str()));
                             if dependencies {
                                 el = el.with_attribute(("dependencies", list(knowns).as_str()));
+                                if let (false, Some(k)) = (initial, graph.kinds_of(*unknown)) {
+                                    let kinds = kind_list(k);
+                                    el = el.with_attribute(("dependenciesKind", kinds.as_str()));
+                                }
                             }
                             el.write_empty()?;
                         }

@@ -153,19 +153,6 @@ pub unsafe fn other_type<M: FmuModel>(
     })
 }
 
-/// `fmi3GetDirectionalDerivative`, `fmi3GetAdjointDerivative`: not provided.
-pub unsafe fn partial_derivative<M: FmuModel>(
-    c: fmi3Instance,
-    function: &'static str,
-) -> fmi3Status {
-    abi::call::<M>(STANDARD, c, function, mode::GET, |_| {
-        Err(Failure::error(
-            "partial derivatives are not provided (providesDirectionalDerivatives=\"false\", \
-             providesAdjointDerivatives=\"false\")",
-        ))
-    })
-}
-
 /// `fmi3DoStep`: as `fmi2DoStep` (the same [`Instance::do_step`](crate::fmi::instance::Instance::do_step)); `eventHandlingNeeded` and
 /// `earlyReturn` are always false, `terminateSimulation` is FMI 2.0's `fmi2Terminated`, and
 /// `lastSuccessfulTime` the time reached (also after `fmi3Discard`).

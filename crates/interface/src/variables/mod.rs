@@ -202,6 +202,35 @@ pub enum Depends {
     Only(&'static [&'static str]),
 }
 
+/// How an unknown (an output or a state derivative) depends on one known (a continuous state or
+/// an input): FMI's `dependenciesKind`, the nature of the partial derivative ∂v/∂z.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DependencyKind {
+    /// ∂v/∂z varies with the knowns (no particular structure).
+    Dependent,
+    /// ∂v/∂z is a constant (e.g. 1: the output is the state).
+    Constant,
+    /// ∂v/∂z depends on fixed parameters only (e.g. a stiffness or an inverse mass).
+    Fixed,
+    /// ∂v/∂z depends on tunable parameters.
+    Tunable,
+    /// ∂v/∂z changes only at events (depends on discrete-time variables).
+    Discrete,
+}
+
+impl DependencyKind {
+    /// The value of the `dependenciesKind` attribute.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Dependent => "dependent",
+            Self::Constant => "constant",
+            Self::Fixed => "fixed",
+            Self::Tunable => "tunable",
+            Self::Discrete => "discrete",
+        }
+    }
+}
+
 /// Which inputs an output depends on directly, by name: the `dependencies` of its
 /// `<Unknown>` in `<ModelStructure>`. An output that is a function of the model's state only
 /// (a displacement, a speed) depends on no input at a communication point; one computed with an
