@@ -427,6 +427,7 @@ fn propeller_outputs_depend_on_what_the_model_description_says() {
     check_dependencies::<PropellerFmu>(&[|_| {}], 1e-3);
     check_xml::<PropellerFmu>();
     check_exchange_dependencies::<PropellerFmu>(|_| {}, 1e-3);
+    check_jacobian_sparsity::<PropellerFmu>(&[|_| {}], 1e-3);
 }
 
 #[test]
@@ -442,6 +443,24 @@ fn motor_outputs_depend_on_what_the_model_description_says() {
         1e-3,
     );
     check_xml::<MotorFmu>();
+    // At the power limit (the limit follows the speed, the integral is held) and inside the
+    // limits (integrating, the command follows both states and inputs).
+    check_jacobian_sparsity::<MotorFmu>(
+        &[
+            |p| {
+                p.motor.speed_setpoint = 200.0;
+                p.shaft_speed = 150.0;
+                p.initial_torque = 300.0;
+                p.motor.rated_power = 1e4;
+            },
+            |p| {
+                p.motor.speed_setpoint = 155.0;
+                p.shaft_speed = 150.0;
+                p.initial_torque = 300.0;
+            },
+        ],
+        1e-3,
+    );
     check_exchange_dependencies::<MotorFmu>(
         |p| {
             p.motor.speed_setpoint = 200.0;
@@ -457,6 +476,13 @@ fn motor_outputs_depend_on_what_the_model_description_says() {
 fn shaft_outputs_depend_on_what_the_model_description_says() {
     check_dependencies::<ShaftFmu>(&[|_| {}], 1e-3);
     check_xml::<ShaftFmu>();
+    check_jacobian_sparsity::<ShaftFmu>(
+        &[|p| {
+            p.speed_a = 150.0;
+            p.torque_b = 1200.0;
+        }],
+        1e-3,
+    );
     check_exchange_dependencies::<ShaftFmu>(
         |p| {
             p.speed_a = 150.0;

@@ -30,8 +30,8 @@ FMU3_DIR = Path(os.environ.get("BEVELOID_FMU3_DIR", FMU_DIR / "fmi3"))
 GEAR = FMU_DIR / "beveloid_gear.fmu"
 STATES = {"beveloid_gear": 16, "drive_motor": 2, "flexible_shaft": 2, "marine_propeller": 0}
 INDICATORS = {"beveloid_gear": 2, "drive_motor": 2, "flexible_shaft": 0, "marine_propeller": 0}
-# The FMUs with exact directional derivatives (fmi2GetDirectionalDerivative).
-DERIVATIVES = {"beveloid_gear"}
+# The FMUs with exact directional derivatives (fmi2GetDirectionalDerivative): all.
+DERIVATIVES = set(STATES)
 CHEAP = {"mesh.stiffness_model": 2, "model.roughness": False, "model.friction": False}
 
 

@@ -6,7 +6,9 @@
 //!   sibling's instance exactly as it was;
 //! - time at large t: at start times 0, 1e5, 1e6, 1e9 and 1e12 s a skipped communication step is
 //!   refused, a communication point a few ulps off is accepted, and a step too short to change the
-//!   time is `fmi2Discard` (with `fmi2Terminated` true), for each FMU.
+//!   time is `fmi2Discard` (with `fmi2Terminated` true), for each FMU;
+//! - each drivetrain library's `fmi2GetDirectionalDerivative` gives its model's exact partial
+//!   derivatives bit for bit (their accuracy: `tests/drivetrain_jacobians.rs`).
 //!
 //! The gear's library is the one `cargo test` builds; the three drivetrain libraries are built
 //! here with `cargo build -p ...` into a target directory of their own under
@@ -551,4 +553,90 @@ fn time_at_large_start_times_for_every_fmu() {
             assert_eq!(unsafe { (inst.fmu.f.fmi2Terminate)(inst.c) }, OK, "{what}");
         }
     }
+}
+
+/// The partial derivatives of model `M` through its library's `fmi2GetDirectionalDerivative`
+/// (a Model Exchange instance at its initial point, with the default parameters) equal the
+/// model's own exact derivatives in process, bit for bit, for every unknown (Real outputs and
+/// state derivatives) and every known (continuous states and Real inputs).
+fn abi_derivatives_are_the_models<M: FmuModel>(lib: &Library) {
+    use beveloid::variables::{state_count, Access, Causality, VarType};
+    let vars = M::variables();
+    let n = state_count(vars);
+    let index = |name: &str| vars.iter().position(|v| v.name == name).unwrap() as u32;
+    type Getter<O> = fn(&O) -> f64;
+    let outputs: Vec<(u32, Getter<M::Outputs>)> = vars
+        .iter()
+        .enumerate()
+        .filter_map(|(i, v)| match v.access {
+            Access::Output { get, .. } if v.ty == VarType::Real => Some((i as u32, get)),
+            _ => None,
+        })
+        .collect();
+    let mut states = vec![0; n];
+    let mut derivatives = vec![0; n];
+    for (i, v) in vars.iter().enumerate() {
+        if let Access::Derivative { index: k, of, .. } = v.access {
+            states[k] = index(of);
+            derivatives[k] = i as u32;
+        }
+    }
+    let inputs: Vec<u32> = (0..vars.len() as u32)
+        .filter(|&i| {
+            let v = &vars[i as usize];
+            v.causality == Causality::Input && v.ty == VarType::Real
+        })
+        .collect();
+    let mut unknowns: Vec<u32> = outputs.iter().map(|o| o.0).collect();
+    unknowns.extend(&derivatives);
+    let knowns: Vec<u32> = states.iter().chain(&inputs).copied().collect();
+
+    let inst = lib
+        .fmu
+        .try_instance("derivatives", fmi2ModelExchange, &lib.guid, false)
+        .unwrap();
+    initialize_at(&inst, 0.0);
+    let mut model = M::exit_initialization(M::Params::default(), 0.0, None).unwrap();
+    model.update_discrete_states();
+    for (j, &known) in knowns.iter().enumerate() {
+        let mut abi = vec![f64::NAN; unknowns.len()];
+        // SAFETY: the FMI 2.0 functions of a loaded FMU library; live arrays of the lengths
+        // passed.
+        let s = unsafe {
+            (inst.fmu.f.fmi2GetDirectionalDerivative)(
+                inst.c,
+                unknowns.as_ptr(),
+                unknowns.len(),
+                &known,
+                1,
+                &1.0,
+                abi.as_mut_ptr(),
+            )
+        };
+        assert_eq!(s, OK, "{}: {:?}", lib.id, inst.log.messages());
+        let (mut dx, mut du) = (vec![0.0; n], vec![0.0; inputs.len()]);
+        if j < n {
+            dx[j] = 1.0;
+        } else {
+            du[j - n] = 1.0;
+        }
+        let mut dd = vec![0.0; n];
+        let o = model.directional_derivative(&dx, &du, &mut dd).unwrap();
+        let mut direct: Vec<f64> = outputs.iter().map(|(_, get)| get(&o)).collect();
+        direct.extend(dd);
+        assert!(
+            same_bits(&abi, &direct),
+            "{}: d/d{}: {abi:?} vs {direct:?}",
+            lib.id,
+            vars[known as usize].name
+        );
+    }
+}
+
+#[test]
+fn the_drivetrain_libraries_give_their_models_exact_derivatives() {
+    let libs = libraries();
+    abi_derivatives_are_the_models::<PropellerFmu>(&libs[1]);
+    abi_derivatives_are_the_models::<MotorFmu>(&libs[2]);
+    abi_derivatives_are_the_models::<ShaftFmu>(&libs[3]);
 }

@@ -9,6 +9,7 @@
 
 use super::physics::{MotorParams, MotorState};
 use super::variables;
+use crate::variables::DependencyKind::{self, Constant, Dependent, Discrete, Fixed};
 use crate::variables::{check_all, Variable};
 use beveloid_fmi::fmi::{DefaultExperiment, FmuModel, ModelInfo, StepError};
 use serde::{Deserialize, Serialize};
@@ -204,6 +205,58 @@ impl FmuModel for MotorFmu {
             .state
             .rates(motor, motor.speed_setpoint, omega, self.integrating);
         dx.copy_from_slice(&rates);
+    }
+
+    const PROVIDES_DERIVATIVES: bool = true;
+
+    /// The exact derivatives ([`MotorState::rates_tangent`], [`MotorParams::torque_limit_slope`])
+    /// along the states (∫e, T) and the inputs (speed.setpoint, shaft.speed).
+    fn directional_derivative(
+        &self,
+        dx: &[f64],
+        du: &[f64],
+        d_derivatives: &mut [f64],
+    ) -> Option<MotorOutputs> {
+        let (&[di, dt], &[d_setpoint, d_omega]) = (dx, du) else {
+            return None;
+        };
+        let (motor, omega) = (&self.params.motor, self.params.shaft_speed);
+        let rates = self.state.rates_tangent(
+            motor,
+            motor.speed_setpoint,
+            omega,
+            self.integrating,
+            [di, dt],
+            d_setpoint,
+            d_omega,
+        );
+        d_derivatives.copy_from_slice(&rates);
+        Some(MotorOutputs {
+            torque: dt,
+            torque_limit: motor.torque_limit_slope(omega) * d_omega,
+            speed_error: d_setpoint - d_omega,
+            power: dt * omega + self.state.torque * d_omega,
+        })
+    }
+
+    /// The integral's rate is the speed error or 0, as the relation frozen at the last event
+    /// says (`discrete`); the torque's rate follows the command inside the limits and the limit
+    /// beyond them.
+    fn dependencies(unknown: &str) -> Option<Vec<(&'static str, DependencyKind)>> {
+        Some(match unknown {
+            "der(motor.integral)" => vec![("speed.setpoint", Discrete), ("shaft.speed", Discrete)],
+            "der(motor.torque)" => vec![
+                ("motor.integral", Dependent),
+                ("motor.torque", Fixed),
+                ("speed.setpoint", Dependent),
+                ("shaft.speed", Dependent),
+            ],
+            "motor.torque" => vec![("motor.torque", Constant)],
+            "motor.torque_limit" => vec![("shaft.speed", Dependent)],
+            "motor.speed_error" => vec![("speed.setpoint", Constant), ("shaft.speed", Constant)],
+            "motor.power" => vec![("motor.torque", Dependent), ("shaft.speed", Dependent)],
+            _ => return None,
+        })
     }
 
     /// Re-evaluates the conditional-integration relation at the event.

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DriveMotor" guid="{5d7a0ed0-73f0-020d-ce0e-182547f18ffa}" description="Electric drive motor: PI speed controller with anti-windup, torque-speed limit min(T_rated, P_rated/|omega|), first-order torque response" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured" numberOfEventIndicators="2">
-  <ModelExchange modelIdentifier="drive_motor" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
-  <CoSimulation modelIdentifier="drive_motor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="DriveMotor" guid="{0e57cabd-5ade-b220-21a5-0a9677221c29}" description="Electric drive motor: PI speed controller with anti-windup, torque-speed limit min(T_rated, P_rated/|omega|), first-order torque response" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured" numberOfEventIndicators="2">
+  <ModelExchange modelIdentifier="drive_motor" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="drive_motor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="rad">
       <BaseUnit rad="1"/>
@@ -95,14 +95,14 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="9" dependencies="9 13"/>
-      <Unknown index="10" dependencies="8"/>
-      <Unknown index="11" dependencies="7 8"/>
-      <Unknown index="12" dependencies="8 9 13"/>
+      <Unknown index="9" dependencies="9" dependenciesKind="constant"/>
+      <Unknown index="10" dependencies="8" dependenciesKind="dependent"/>
+      <Unknown index="11" dependencies="7 8" dependenciesKind="constant constant"/>
+      <Unknown index="12" dependencies="8 9" dependenciesKind="dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="14" dependencies="7 8 9 13"/>
-      <Unknown index="15" dependencies="7 8 9 13"/>
+      <Unknown index="14" dependencies="7 8" dependenciesKind="discrete discrete"/>
+      <Unknown index="15" dependencies="7 8 9 13" dependenciesKind="dependent dependent fixed dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="9" dependencies="1 2 3 4 5 6"/>

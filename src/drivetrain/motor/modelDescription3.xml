@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="DriveMotor" instantiationToken="{5d7a0ed0-73f0-020d-ce0e-182547f18ffa}" description="Electric drive motor: PI speed controller with anti-windup, torque-speed limit min(T_rated, P_rated/|omega|), first-order torque response" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured">
-  <ModelExchange modelIdentifier="drive_motor" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
-  <CoSimulation modelIdentifier="drive_motor" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
+<fmiModelDescription fmiVersion="3.0" modelName="DriveMotor" instantiationToken="{0e57cabd-5ade-b220-21a5-0a9677221c29}" description="Electric drive motor: PI speed controller with anti-windup, torque-speed limit min(T_rated, P_rated/|omega|), first-order torque response" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured">
+  <ModelExchange modelIdentifier="drive_motor" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
+  <CoSimulation modelIdentifier="drive_motor" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="rad">
       <BaseUnit rad="1"/>
@@ -73,12 +73,12 @@
     <Float64 name="motor.lower_limit_margin" valueReference="16" description="Event indicator T_limit + u: the command reaches the lower torque limit where it changes sign" causality="local" variability="continuous" declaredType="N.m" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="8" dependencies="8 12"/>
-    <Output valueReference="9" dependencies="7"/>
-    <Output valueReference="10" dependencies="6 7"/>
-    <Output valueReference="11" dependencies="7 8 12"/>
-    <ContinuousStateDerivative valueReference="13" dependencies="6 7 8 12"/>
-    <ContinuousStateDerivative valueReference="14" dependencies="6 7 8 12"/>
+    <Output valueReference="8" dependencies="8" dependenciesKind="constant"/>
+    <Output valueReference="9" dependencies="7" dependenciesKind="dependent"/>
+    <Output valueReference="10" dependencies="6 7" dependenciesKind="constant constant"/>
+    <Output valueReference="11" dependencies="7 8" dependenciesKind="dependent dependent"/>
+    <ContinuousStateDerivative valueReference="13" dependencies="6 7" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="14" dependencies="6 7 8 12" dependenciesKind="dependent dependent fixed dependent"/>
     <InitialUnknown valueReference="8" dependencies="0 1 2 3 4 5"/>
     <InitialUnknown valueReference="9" dependencies="0 1 2 3 4 5 7"/>
     <InitialUnknown valueReference="10" dependencies="0 1 2 3 4 5 6 7"/>

@@ -59,6 +59,18 @@ impl MotorParams {
     }
 }
 
+impl MotorParams {
+    /// dT_limit/dω, the slope of [`MotorParams::torque_limit`] at shaft speed ω (N·m·s/rad):
+    /// −P_rated/(ω|ω|) above the base speed, 0 below it.
+    pub fn torque_limit_slope(&self, omega: f64) -> f64 {
+        if omega.abs() * self.rated_torque > self.rated_power {
+            -self.rated_power / (omega * omega.abs())
+        } else {
+            0.0
+        }
+    }
+}
+
 impl MotorState {
     /// The state that delivers `torque` (N·m) at zero speed error: the integral at T/K_i, so
     /// that the controller starts without a bump.
@@ -110,6 +122,39 @@ impl MotorState {
         [
             if integrating { e } else { 0.0 },
             (u.clamp(-limit, limit) - self.torque) / p.time_constant,
+        ]
+    }
+
+    /// The directional derivative of [`MotorState::rates`] along `d_state` = (d∫e (rad),
+    /// dT (N·m)) and the input derivatives `d_setpoint`, `d_omega` (rad/s), on the branch of the
+    /// point: the frozen relation `integrating`, the side of the torque limit the command is
+    /// on. Returns [d(d∫e/dt) (rad/s), d(dT/dt) (N·m/s)].
+    #[allow(clippy::too_many_arguments)]
+    pub fn rates_tangent(
+        &self,
+        p: &MotorParams,
+        setpoint: f64,
+        omega: f64,
+        integrating: bool,
+        d_state: [f64; 2],
+        d_setpoint: f64,
+        d_omega: f64,
+    ) -> [f64; 2] {
+        let de = d_setpoint - d_omega;
+        let limit = p.torque_limit(omega);
+        let d_limit = p.torque_limit_slope(omega) * d_omega;
+        let u = self.command(p, setpoint, omega);
+        let du = p.kp * de + p.ki * d_state[0];
+        let d_command = if u > limit {
+            d_limit
+        } else if u < -limit {
+            -d_limit
+        } else {
+            du
+        };
+        [
+            if integrating { de } else { 0.0 },
+            (d_command - d_state[1]) / p.time_constant,
         ]
     }
 

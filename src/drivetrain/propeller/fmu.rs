@@ -9,6 +9,7 @@
 
 use super::physics::PropellerParams;
 use super::variables;
+use crate::variables::DependencyKind::{self, Dependent};
 use crate::variables::{check_all, Variable};
 use beveloid_fmi::fmi::{DefaultExperiment, FmuModel, ModelInfo, StepError};
 use serde::{Deserialize, Serialize};
@@ -152,6 +153,40 @@ impl FmuModel for PropellerFmu {
     }
 
     fn derivatives(&self, _dx: &mut [f64]) {}
+
+    const PROVIDES_DERIVATIVES: bool = true;
+
+    /// The exact derivatives of the outputs along the inputs (shaft.speed, ship.speed):
+    /// [`PropellerParams::torque_gradient`], [`PropellerParams::kq_gradient`].
+    fn directional_derivative(
+        &self,
+        _dx: &[f64],
+        du: &[f64],
+        _d_derivatives: &mut [f64],
+    ) -> Option<PropellerOutputs> {
+        let &[d_omega, d_ship] = du else {
+            return None;
+        };
+        let (omega, vs) = (self.params.shaft_speed, self.params.propeller.ship_speed);
+        let propeller = &self.params.propeller;
+        let along = |[a, b]: [f64; 2]| a * d_omega + b * d_ship;
+        let d_torque = along(propeller.torque_gradient(omega, vs));
+        Some(PropellerOutputs {
+            torque: d_torque,
+            kq: along(propeller.kq_gradient(omega, vs)),
+            power: d_torque * omega + propeller.torque(omega, vs) * d_omega,
+        })
+    }
+
+    /// Every output is a function of both inputs.
+    fn dependencies(unknown: &str) -> Option<Vec<(&'static str, DependencyKind)>> {
+        match unknown {
+            "shaft.torque" | "propeller.kq" | "shaft.power" => {
+                Some(vec![("shaft.speed", Dependent), ("ship.speed", Dependent)])
+            }
+            _ => None,
+        }
+    }
 }
 
 #[cfg(test)]

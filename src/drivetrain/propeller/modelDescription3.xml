@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="MarinePropeller" instantiationToken="{04ccea53-0913-f15b-cea8-70c026d4ce1f}" description="Marine propeller load in open water: Q = K_Q(J) rho n^2 D^5, J = V_s(1 - w)/(n D), quadratic K_Q(J)" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured">
-  <ModelExchange modelIdentifier="marine_propeller" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
-  <CoSimulation modelIdentifier="marine_propeller" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
+<fmiModelDescription fmiVersion="3.0" modelName="MarinePropeller" instantiationToken="{f40aa0e0-e56e-a5c9-4a75-ff7b7dd51161}" description="Marine propeller load in open water: Q = K_Q(J) rho n^2 D^5, J = V_s(1 - w)/(n D), quadratic K_Q(J)" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured">
+  <ModelExchange modelIdentifier="marine_propeller" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
+  <CoSimulation modelIdentifier="marine_propeller" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -62,9 +62,9 @@
     <Float64 name="shaft.power" valueReference="10" description="Power absorbed Q omega" causality="output" variability="continuous" declaredType="W_kW"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="8" dependencies="6 7"/>
-    <Output valueReference="9" dependencies="6 7"/>
-    <Output valueReference="10" dependencies="6 7"/>
+    <Output valueReference="8" dependencies="6 7" dependenciesKind="dependent dependent"/>
+    <Output valueReference="9" dependencies="6 7" dependenciesKind="dependent dependent"/>
+    <Output valueReference="10" dependencies="6 7" dependenciesKind="dependent dependent"/>
     <InitialUnknown valueReference="8" dependencies="0 1 2 3 4 5 6 7"/>
     <InitialUnknown valueReference="9" dependencies="0 1 2 3 4 5 6 7"/>
     <InitialUnknown valueReference="10" dependencies="0 1 2 3 4 5 6 7"/>

@@ -63,6 +63,39 @@ impl PropellerParams {
     }
 }
 
+impl PropellerParams {
+    /// The gradient (∂/∂ω (per rad/s), ∂/∂V_s (per m/s)) of the torque coefficient K_Q in use
+    /// at shaft speed ω and ship speed V_s: (dK_Q/dJ)(∂J/∂ω, ∂J/∂V_s) with ∂J/∂ω = −J/ω and
+    /// ∂J/∂V_s = (1 − w)/(|n| D); 0 where K_Q is floored at 0 and at standstill.
+    pub fn kq_gradient(&self, omega: f64, ship_speed: f64) -> [f64; 2] {
+        let j = self.advance_ratio(omega, ship_speed);
+        let k = &self.kq;
+        if !j.is_finite() || k[0] + j * (k[1] + j * k[2]) <= 0.0 {
+            return [0.0, 0.0];
+        }
+        let slope = k[1] + 2.0 * k[2] * j;
+        let n = omega.abs() / TAU;
+        [
+            slope * (-j / omega),
+            slope * (1.0 - self.wake_fraction) / (n * self.diameter),
+        ]
+    }
+
+    /// The gradient (∂Q/∂ω (N·m·s/rad), ∂Q/∂V_s (N·s)) of [`PropellerParams::torque`]:
+    /// Q = K_Q ρ n|n| D⁵ with n = ω/2π, so ∂Q/∂ω = ρ D⁵ (∂K_Q/∂ω n|n| + K_Q 2|n|/2π).
+    pub fn torque_gradient(&self, omega: f64, ship_speed: f64) -> [f64; 2] {
+        let n = omega / TAU;
+        let j = self.advance_ratio(omega, ship_speed);
+        let kq = if j.is_finite() { self.kq(j) } else { 0.0 };
+        let [dw, dv] = self.kq_gradient(omega, ship_speed);
+        let scale = self.water_density * self.diameter.powi(5);
+        [
+            scale * (dw * n * n.abs() + kq * 2.0 * n.abs() / TAU),
+            scale * dv * n * n.abs(),
+        ]
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

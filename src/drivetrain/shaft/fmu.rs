@@ -3,6 +3,7 @@
 
 use super::physics::propagator;
 use super::variables;
+use crate::variables::DependencyKind::{self, Constant, Fixed};
 use crate::variables::{check_all, Variable};
 use beveloid_fmi::fmi::{DefaultExperiment, FmuModel, ModelInfo, StepError};
 use serde::{Deserialize, Serialize};
@@ -200,6 +201,54 @@ impl FmuModel for ShaftFmu {
         let slip = p.speed_a - self.speed_b;
         dx[0] = slip;
         dx[1] = (p.stiffness * self.twist + p.damping * slip - p.torque_b) / p.inertia;
+    }
+
+    const PROVIDES_DERIVATIVES: bool = true;
+
+    /// The exact derivatives of the linear equations along the states (φ, ω_b) and the inputs
+    /// (flange_a.speed, flange_b.torque).
+    fn directional_derivative(
+        &self,
+        dx: &[f64],
+        du: &[f64],
+        d_derivatives: &mut [f64],
+    ) -> Option<ShaftOutputs> {
+        let (&[d_twist, d_speed_b], &[d_speed_a, d_torque_b]) = (dx, du) else {
+            return None;
+        };
+        let p = &self.params;
+        let d_slip = d_speed_a - d_speed_b;
+        let d_spring = p.stiffness * d_twist;
+        d_derivatives[0] = d_slip;
+        d_derivatives[1] = (d_spring + p.damping * d_slip - d_torque_b) / p.inertia;
+        Some(ShaftOutputs {
+            torque_a: d_spring + p.damping * d_slip,
+            speed_b: d_speed_b,
+            twist: d_twist,
+            spring_torque: d_spring,
+        })
+    }
+
+    /// Linear equations: every factor is a parameter (`fixed`) or 1 (`constant`).
+    fn dependencies(unknown: &str) -> Option<Vec<(&'static str, DependencyKind)>> {
+        Some(match unknown {
+            "der(shaft.twist)" => vec![("flange_a.speed", Constant), ("flange_b.speed", Constant)],
+            "der(flange_b.speed)" => vec![
+                ("shaft.twist", Fixed),
+                ("flange_b.speed", Fixed),
+                ("flange_a.speed", Fixed),
+                ("flange_b.torque", Fixed),
+            ],
+            "flange_a.torque" => vec![
+                ("shaft.twist", Fixed),
+                ("flange_b.speed", Fixed),
+                ("flange_a.speed", Fixed),
+            ],
+            "flange_b.speed" => vec![("flange_b.speed", Constant)],
+            "shaft.twist" => vec![("shaft.twist", Constant)],
+            "shaft.spring_torque" => vec![("shaft.twist", Fixed)],
+            _ => return None,
+        })
     }
 }
 

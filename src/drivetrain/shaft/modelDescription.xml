@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexibleShaft" guid="{0648c7b2-f251-6483-55d3-927bb122875e}" description="Torsionally flexible shaft: spring-damper from the driving flange (speed in, torque out) to a lumped inertia at the driven end (torque in, speed out)" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <ModelExchange modelIdentifier="flexible_shaft" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
-  <CoSimulation modelIdentifier="flexible_shaft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="FlexibleShaft" guid="{b9ccdb74-117c-f192-e30c-bd75dc675ddd}" description="Torsionally flexible shaft: spring-damper from the driving flange (speed in, torque out) to a lumped inertia at the driven end (torque in, speed out)" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="flexible_shaft" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="flexible_shaft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="rad">
       <BaseUnit rad="1"/>
@@ -79,14 +79,14 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="8" dependencies="6 9 10"/>
-      <Unknown index="9" dependencies="9 10"/>
-      <Unknown index="10" dependencies="9 10"/>
-      <Unknown index="11" dependencies="9 10"/>
+      <Unknown index="8" dependencies="6 9 10" dependenciesKind="fixed fixed fixed"/>
+      <Unknown index="9" dependencies="9" dependenciesKind="constant"/>
+      <Unknown index="10" dependencies="10" dependenciesKind="constant"/>
+      <Unknown index="11" dependencies="10" dependenciesKind="fixed"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="12" dependencies="6 9"/>
-      <Unknown index="13" dependencies="6 7 9 10"/>
+      <Unknown index="12" dependencies="6 9" dependenciesKind="constant constant"/>
+      <Unknown index="13" dependencies="6 7 9 10" dependenciesKind="fixed fixed fixed fixed"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="8" dependencies="1 2 3 4 5 6"/>

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FlexibleShaft" instantiationToken="{0648c7b2-f251-6483-55d3-927bb122875e}" description="Torsionally flexible shaft: spring-damper from the driving flange (speed in, torque out) to a lumped inertia at the driven end (torque in, speed out)" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured">
-  <ModelExchange modelIdentifier="flexible_shaft" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
-  <CoSimulation modelIdentifier="flexible_shaft" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
+<fmiModelDescription fmiVersion="3.0" modelName="FlexibleShaft" instantiationToken="{b9ccdb74-117c-f192-e30c-bd75dc675ddd}" description="Torsionally flexible shaft: spring-damper from the driving flange (speed in, torque out) to a lumped inertia at the driven end (torque in, speed out)" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured">
+  <ModelExchange modelIdentifier="flexible_shaft" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
+  <CoSimulation modelIdentifier="flexible_shaft" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="rad">
       <BaseUnit rad="1"/>
@@ -68,12 +68,12 @@
     <Float64 name="der(flange_b.speed)" valueReference="12" description="d omega_b/dt = (k phi + c (omega_a - omega_b) - T_b)/J (continuous state 1: flange_b.speed)" causality="local" variability="continuous" declaredType="rad/s2" initial="calculated" derivative="8"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="7" dependencies="5 8 9"/>
-    <Output valueReference="8" dependencies="8 9"/>
-    <Output valueReference="9" dependencies="8 9"/>
-    <Output valueReference="10" dependencies="8 9"/>
-    <ContinuousStateDerivative valueReference="11" dependencies="5 8"/>
-    <ContinuousStateDerivative valueReference="12" dependencies="5 6 8 9"/>
+    <Output valueReference="7" dependencies="5 8 9" dependenciesKind="fixed fixed fixed"/>
+    <Output valueReference="8" dependencies="8" dependenciesKind="constant"/>
+    <Output valueReference="9" dependencies="9" dependenciesKind="constant"/>
+    <Output valueReference="10" dependencies="9" dependenciesKind="fixed"/>
+    <ContinuousStateDerivative valueReference="11" dependencies="5 8" dependenciesKind="constant constant"/>
+    <ContinuousStateDerivative valueReference="12" dependencies="5 6 8 9" dependenciesKind="fixed fixed fixed fixed"/>
     <InitialUnknown valueReference="7" dependencies="0 1 2 3 4 5"/>
     <InitialUnknown valueReference="8" dependencies="0 1 2 3 4"/>
     <InitialUnknown valueReference="9" dependencies="0 1 2 3 4"/>
