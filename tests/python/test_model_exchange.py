@@ -189,3 +189,89 @@ def test_drivetrain_fmus_in_model_exchange_agree_with_co_simulation():
     assert np.max(np.abs(rows["motor.torque"] - cs["motor.torque"])) <= 1.01 * bound
     assert rows["motor.torque"][-1] == pytest.approx(1200.0, abs=1e-6)
     assert len(me) > len(cs), "CVode located the saturation as a state event"
+
+
+@pytest.mark.parametrize("stem", sorted(STATES))
+def test_directional_derivatives_through_fmpy_match_central_differences(stem):
+    """An independent importer's view of the partial derivatives: fmpy's FMU2Model loads the
+    packed binary, and fmi2GetDirectionalDerivative of every Real output and state derivative
+    with respect to every state and Real input, at the initial point, equals central differences
+    of fmi2GetDerivatives and fmi2GetReal (scaled by the knowns' magnitudes, within 1e-6 of the
+    row's largest entry)."""
+    from ctypes import POINTER, c_double
+
+    from fmpy import extract
+    from fmpy.fmi2 import FMU2Model
+
+    md = read_model_description(path(stem))
+    real = lambda v: v.type == "Real"
+    outputs = [v.valueReference for v in md.modelVariables if v.causality == "output" and real(v)]
+    inputs = [v.valueReference for v in md.modelVariables if v.causality == "input" and real(v)]
+    states = [d.variable.derivative.valueReference for d in md.derivatives]
+    derivatives = [d.variable.valueReference for d in md.derivatives]
+    unzipdir = extract(path(stem))
+    fmu = FMU2Model(
+        guid=md.guid,
+        unzipDirectory=unzipdir,
+        modelIdentifier=md.modelExchange.modelIdentifier,
+        instanceName="jacobian",
+    )
+    fmu.instantiate()
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    fmu.newDiscreteStates()
+    fmu.enterContinuousTimeMode()
+    n = len(states)
+    x0 = np.zeros(n)
+    buffer = np.zeros(n)
+    pointer = lambda a: a.ctypes.data_as(POINTER(c_double))
+    if n:
+        fmu.getContinuousStates(pointer(x0), n)
+    u0 = np.array(fmu.getReal(inputs))
+    nominals = [float(d.variable.derivative.nominal or 1.0) for d in md.derivatives]
+    scale = nominals + [max(abs(u), 1.0) for u in u0]
+    unknowns = outputs + derivatives
+
+    def values():
+        v = list(fmu.getReal(outputs))
+        if n:
+            fmu.getDerivatives(pointer(buffer), n)
+            v += list(buffer)
+        return np.array(v)
+
+    def move(j, h):
+        if j < n:
+            x = x0.copy()
+            x[j] += h
+            fmu.setContinuousStates(pointer(x), n)
+        else:
+            fmu.setReal([inputs[j - n]], [u0[j - n] + h])
+
+    knowns = states + inputs
+    exact = np.array(
+        [fmu.getDirectionalDerivative(unknowns, [k], [1.0]) for k in knowns]
+    ).T  # rows: unknowns, columns: knowns
+    numeric = np.zeros_like(exact)
+    rounding = np.zeros_like(exact)
+    for j in range(len(knowns)):
+        h = 1e-4 * scale[j]
+        move(j, h)
+        plus = values()
+        move(j, -h)
+        minus = values()
+        move(j, 0.0)
+        numeric[:, j] = (plus - minus) / (2 * h)
+        rounding[:, j] = 8 * np.finfo(float).eps * np.maximum(abs(plus), abs(minus)) / (2 * h)
+    fmu.terminate()
+    fmu.freeInstance()
+    scaled = np.array(scale)
+    row = np.max(np.abs(exact) * scaled, axis=1, keepdims=True)
+    excess = np.maximum(np.abs(exact - numeric) - rounding, 0.0) * scaled
+    err = np.where(row > 0, excess / np.where(row > 0, row, 1.0), excess)
+    worst = np.unravel_index(np.argmax(err), err.shape)
+    assert err[worst] < 1e-6, (
+        f"{stem}: d {md.modelVariables[unknowns[worst[0]]].name} / "
+        f"d {md.modelVariables[knowns[worst[1]]].name}: exact {exact[worst]}, "
+        f"central {numeric[worst]}"
+    )
