@@ -3,7 +3,11 @@
 //! exactly the declared `<Outputs>` dependencies, and the outputs whose initial values change
 //! with it in initialization mode are exactly the declared `<InitialUnknowns>` inputs. The
 //! generated XML lists them (1-based indices), every parameter being a known of
-//! `<InitialUnknowns>` too.
+//! `<InitialUnknowns>` too. In Model Exchange the declared `<Outputs>` and `<Derivatives>`
+//! dependencies on the states and inputs are the models' true ones: every output or derivative
+//! that a perturbed state or input changes declares it, and, against the exact Jacobians, every
+//! non-zero partial derivative is declared and every declared one is non-zero for one of the
+//! parameter sets.
 
 use beveloid::drivetrain::motor::MotorFmu;
 use beveloid::drivetrain::propeller::PropellerFmu;
@@ -228,8 +232,8 @@ fn check_xml<M: FmuModel>() {
 
 /// Model Exchange: every output and state derivative that changes when one continuous state
 /// or one input is moved (at a point after a few steps) lists that state or input among its
-/// `dependencies` in the XML — no undeclared dependency (the declarations may be wider: the
-/// outputs that depend on the state are declared to depend on every state).
+/// `dependencies` in the XML — no undeclared dependency (that the declarations are no wider
+/// than the model is [`check_jacobian_sparsity`]'s part).
 fn check_exchange_dependencies<M: FmuModel>(configure: fn(&mut M::Params), warm_up: f64) {
     let vars = M::variables();
     let xml = model_description::<M>();

@@ -6,6 +6,7 @@ mod common;
 
 use beveloid::variables::{Access, Bounds, Causality, Unit, VarType, Variable};
 use beveloid_fmi::fmi::abi::{StateCall, Transition};
+use beveloid_fmi::fmi::instance::Derivative;
 use beveloid_fmi::fmi::types::*;
 use beveloid_fmi::fmi::{
     abi, abi2, model_description, DefaultExperiment, FmuModel, ModelInfo, Standard,
@@ -230,12 +231,35 @@ fn another_model_runs_through_the_same_layer() {
             OK
         );
         assert_eq!(y, 3.0 * 2.0 * 0.5);
+        // A model without derivatives (FmuModel's defaults): refused with the reason.
+        let arrays = abi::DerivativeArrays {
+            unknowns: (&2, 1),
+            knowns: (&1, 1),
+            seed: (&1.0, None),
+            sensitivity: (&mut y, None),
+        };
+        assert_eq!(
+            abi::partial_derivatives::<Mock>(
+                F2,
+                c,
+                "fmi2GetDirectionalDerivative",
+                Derivative::Directional,
+                arrays
+            ),
+            ERROR
+        );
+        assert!(log.messages().iter().any(|m| m.text
+            == "fmi2GetDirectionalDerivative: directional derivatives are not provided \
+                (providesDirectionalDerivative=\"false\")"));
         abi::free_instance::<Mock>(F2, c, "fmi2FreeInstance");
     }
     let xml = model_description::model_description::<Mock>();
     assert!(
         xml.contains("modelIdentifier=\"mock\"")
             && xml.contains("<Unknown index=\"3\" dependencies=\"\"/>")
+            && xml.contains("providesDirectionalDerivative=\"false\"")
+            && !xml.contains("providesDirectionalDerivative=\"true\"")
+            && !xml.contains("dependenciesKind")
     );
 }
 
