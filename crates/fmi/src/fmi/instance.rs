@@ -168,6 +168,8 @@ pub struct Instance<M: FmuModel> {
     states: Vec<(usize, Box<FmuState<M>>)>,
     /// The standard's words in messages.
     words: &'static Words,
+    /// The value references classified for the partial derivatives (built on first use).
+    partials: Option<Box<PartialIndex<M::Outputs>>>,
 }
 
 type Var<M> = Variable<<M as FmuModel>::Params, <M as FmuModel>::Outputs>;
@@ -186,6 +188,7 @@ impl<M: FmuModel> Instance<M> {
             outputs: None,
             states: Vec::new(),
             words: Standard::Fmi2.words(),
+            partials: None,
         }
     }
 
@@ -890,10 +893,28 @@ pub enum Derivative {
 }
 
 /// One unknown of a partial derivative: a state derivative (by state index) or a Real output.
-#[derive(Clone, Copy)]
 enum Unknown<O> {
     Derivative(usize),
     Output(fn(&O) -> f64),
+}
+
+impl<O> Clone for Unknown<O> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<O> Copy for Unknown<O> {}
+
+/// Every value reference of a model classified for the partial derivatives of one interface,
+/// with the numbers of states and Real inputs: the per-call lookups are then indexing.
+struct PartialIndex<O> {
+    /// By value reference: the unknown it is, if any.
+    unknowns: Vec<Option<Unknown<O>>>,
+    /// By value reference: the known it is, if any.
+    knowns: Vec<Option<Known>>,
+    n_states: usize,
+    n_inputs: usize,
 }
 
 /// One known of a partial derivative: a continuous state or a Real input (by state or input
@@ -997,14 +1018,40 @@ impl<M: FmuModel> Instance<M> {
                 }
             }));
         }
-        let rows: Vec<Unknown<M::Outputs>> = unknowns
-            .iter()
-            .map(|&vr| self.unknown(vr))
-            .collect::<FmiResult<_>>()?;
-        let columns: Vec<Known> = knowns
-            .iter()
-            .map(|&vr| self.known(vr))
-            .collect::<FmiResult<_>>()?;
+        if self.partials.is_none() {
+            let vars = M::variables();
+            let n = vars.len() as u32;
+            self.partials = Some(Box::new(PartialIndex {
+                unknowns: (0..n).map(|vr| self.unknown(vr).ok()).collect(),
+                knowns: (0..n).map(|vr| self.known(vr).ok()).collect(),
+                n_states: variables::state_count(vars),
+                n_inputs: vars
+                    .iter()
+                    .filter(|v| v.causality == Causality::Input && v.ty == VarType::Real)
+                    .count(),
+            }));
+        }
+        let index = self
+            .partials
+            .as_deref()
+            .ok_or_else(|| Failure::error("no index of the variables"))?;
+        let unclassified = || Failure::error("a value reference the index does not classify");
+        let mut rows = Vec::with_capacity(unknowns.len());
+        for &vr in unknowns {
+            match index.unknowns.get(vr as usize).copied().flatten() {
+                Some(u) => rows.push(u),
+                // The classification again, for its message.
+                None => return Err(self.unknown(vr).err().unwrap_or_else(unclassified)),
+            }
+        }
+        let mut columns = Vec::with_capacity(knowns.len());
+        for &vr in knowns {
+            match index.knowns.get(vr as usize).copied().flatten() {
+                Some(k) => columns.push(k),
+                None => return Err(self.known(vr).err().unwrap_or_else(unclassified)),
+            }
+        }
+        let (n_states, n_inputs) = (index.n_states, index.n_inputs);
         if let Some(i) = seed.iter().position(|v| !v.is_finite()) {
             return Err(Failure::error(format!(
                 "seed[{i}] = {} is not finite",
@@ -1025,12 +1072,6 @@ impl<M: FmuModel> Instance<M> {
             .model
             .as_ref()
             .ok_or_else(|| Failure::error("no model to differentiate"))?;
-        let vars = M::variables();
-        let n_states = variables::state_count(vars);
-        let n_inputs = vars
-            .iter()
-            .filter(|v| v.causality == Causality::Input && v.ty == VarType::Real)
-            .count();
         // J·v for one direction v over the knowns: the unknowns' derivatives.
         let along = |weights: &mut dyn Iterator<Item = (Known, f64)>| -> FmiResult<Vec<f64>> {
             let (mut dx, mut du) = (vec![0.0; n_states], vec![0.0; n_inputs]);
