@@ -125,3 +125,96 @@ impl XuKahraman {
         (mu, mu * d_ln_mu)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::XuKahramanSpec;
+    use super::*;
+
+    fn law() -> XuKahraman {
+        XuKahraman::new(&XuKahramanSpec::steel(10e-3, 0.3e-6)).unwrap()
+    }
+
+    /// A contact's kinematics moved along the direction `d` by `h`.
+    fn moved(c: &ContactKinematics, d: &ContactKinematics, h: f64) -> ContactKinematics {
+        ContactKinematics {
+            rolling_speed_pinion: c.rolling_speed_pinion + h * d.rolling_speed_pinion,
+            rolling_speed_gear: c.rolling_speed_gear + h * d.rolling_speed_gear,
+            curvature_radius_pinion: c.curvature_radius_pinion + h * d.curvature_radius_pinion,
+            curvature_radius_gear: c.curvature_radius_gear + h * d.curvature_radius_gear,
+            load_per_length: c.load_per_length + h * d.load_per_length,
+        }
+    }
+
+    /// dμ of the full law against central differences along a direction that moves every
+    /// input: inside the validity box, with the slide-to-roll ratio, the effective radius and
+    /// the entrainment speed clamped by the box (the clamped input's derivative 0), at a light
+    /// load, and near the pitch point.
+    #[test]
+    fn the_full_law_derivative_matches_central_differences() {
+        let k = law();
+        let d = ContactKinematics {
+            rolling_speed_pinion: 0.7,
+            rolling_speed_gear: -0.4,
+            curvature_radius_pinion: 1e-4,
+            curvature_radius_gear: -2e-4,
+            load_per_length: 3e3,
+        };
+        for c in [
+            ContactKinematics::from_rotation(250.0, 0.025, 160.0, 0.02625, 2e5),
+            ContactKinematics::from_rotation(-40.0, 0.025, 160.0, 0.05, 2e5),
+            ContactKinematics::from_rotation(250.0, 0.0012, 160.0, 0.002, 2e5),
+            ContactKinematics::from_rotation(10.0, 0.025, 6.0, 0.02625, 2e5),
+            ContactKinematics::from_rotation(250.0, 0.025, 160.0, 0.02625, 1e2),
+            ContactKinematics::from_rotation(250.0, 0.0203, 160.0, 0.03112, 2e5),
+        ] {
+            let (mu, dmu) = k.mu_tangent(&c, &d);
+            assert!(mu > 0.0 && mu < k.mu_max() && dmu != 0.0, "{c:?}");
+            assert_eq!(mu, k.mu(&c));
+            let h = 1e-7;
+            let fd = (k.mu(&moved(&c, &d, h)) - k.mu(&moved(&c, &d, -h))) / (2.0 * h);
+            assert!(
+                (dmu - fd).abs() <= 1e-6 * dmu.abs().max(fd.abs()) + 1e-12,
+                "{c:?}: {dmu:e} vs {fd:e}"
+            );
+        }
+    }
+
+    /// dμ of the split form (tabulated terms, mesh force) against central differences, and its
+    /// value equals `mu_split`'s.
+    #[test]
+    fn the_split_form_derivative_matches_central_differences() {
+        let k = law();
+        let (rho_p, rho_g, a) = (0.025, 0.02625, 1.0 / 0.02);
+        let c = k.contact_terms(a, rho_p, rho_g);
+        let dc = ContactTerms {
+            pressure_factor: 0.01 * c.pressure_factor,
+            ln_geometry: 0.3,
+        };
+        let at = |h: f64, f: f64, vp: f64, vg: f64| {
+            let terms = ContactTerms {
+                pressure_factor: c.pressure_factor + h * dc.pressure_factor,
+                ln_geometry: c.ln_geometry + h * dc.ln_geometry,
+            };
+            k.mu_split(
+                terms,
+                &k.force_terms(f + h * 40.0),
+                vp + h * 0.3,
+                vg - h * 0.2,
+            )
+            .unwrap()
+        };
+        for (f, vp, vg) in [(4e3, 6.25, 4.2), (-4e3, 6.25, 4.2), (4e3, 4.0, 4.1)] {
+            let (mu, dmu) = k
+                .mu_split_tangent(c, dc, f, 40.0, vp, 0.3, vg, -0.2)
+                .unwrap();
+            assert_eq!(mu, at(0.0, f, vp, vg));
+            let h = 1e-6;
+            let fd = (at(h, f, vp, vg) - at(-h, f, vp, vg)) / (2.0 * h);
+            assert!(
+                (dmu - fd).abs() <= 1e-6 * dmu.abs().max(fd.abs()),
+                "{f} {vp} {vg}: {dmu:e} vs {fd:e}"
+            );
+        }
+    }
+}
