@@ -915,6 +915,14 @@ struct PartialIndex<O> {
     knowns: Vec<Option<Known>>,
     n_states: usize,
     n_inputs: usize,
+    /// Work buffers of one call, kept for the next: its unknowns and knowns, the seeds of the
+    /// states and inputs, the state derivatives' derivatives, the unknowns' derivatives.
+    rows: Vec<Unknown<O>>,
+    columns: Vec<Known>,
+    dx: Vec<f64>,
+    du: Vec<f64>,
+    d_derivatives: Vec<f64>,
+    column: Vec<f64>,
 }
 
 /// One known of a partial derivative: a continuous state or a Real input (by state or input
@@ -1018,47 +1026,72 @@ impl<M: FmuModel> Instance<M> {
                 }
             }));
         }
-        if self.partials.is_none() {
-            let vars = M::variables();
-            let n = vars.len() as u32;
-            self.partials = Some(Box::new(PartialIndex {
-                unknowns: (0..n).map(|vr| self.unknown(vr).ok()).collect(),
-                knowns: (0..n).map(|vr| self.known(vr).ok()).collect(),
-                n_states: variables::state_count(vars),
-                n_inputs: vars
-                    .iter()
-                    .filter(|v| v.causality == Causality::Input && v.ty == VarType::Real)
-                    .count(),
-            }));
+        let mut index = match self.partials.take() {
+            Some(index) => index,
+            None => Box::new(self.partial_index()),
+        };
+        let result =
+            self.partial_derivatives_with(&mut index, which, unknowns, knowns, seed, sensitivity);
+        self.partials = Some(index);
+        result
+    }
+
+    /// The classification of every value reference ([`Instance::unknown`],
+    /// [`Instance::known`]) with empty work buffers.
+    fn partial_index(&self) -> PartialIndex<M::Outputs> {
+        let vars = M::variables();
+        let n = vars.len() as u32;
+        let n_states = variables::state_count(vars);
+        PartialIndex {
+            unknowns: (0..n).map(|vr| self.unknown(vr).ok()).collect(),
+            knowns: (0..n).map(|vr| self.known(vr).ok()).collect(),
+            n_states,
+            n_inputs: vars
+                .iter()
+                .filter(|v| v.causality == Causality::Input && v.ty == VarType::Real)
+                .count(),
+            rows: Vec::new(),
+            columns: Vec::new(),
+            dx: Vec::new(),
+            du: Vec::new(),
+            d_derivatives: Vec::new(),
+            column: Vec::new(),
         }
-        let index = self
-            .partials
-            .as_deref()
-            .ok_or_else(|| Failure::error("no index of the variables"))?;
+    }
+
+    /// [`Instance::partial_derivatives`] with the classification and buffers of `index`.
+    fn partial_derivatives_with(
+        &self,
+        index: &mut PartialIndex<M::Outputs>,
+        which: Derivative,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        sensitivity: &mut [f64],
+    ) -> FmiResult {
         let unclassified = || Failure::error("a value reference the index does not classify");
-        let mut rows = Vec::with_capacity(unknowns.len());
+        index.rows.clear();
         for &vr in unknowns {
             match index.unknowns.get(vr as usize).copied().flatten() {
-                Some(u) => rows.push(u),
+                Some(u) => index.rows.push(u),
                 // The classification again, for its message.
                 None => return Err(self.unknown(vr).err().unwrap_or_else(unclassified)),
             }
         }
-        let mut columns = Vec::with_capacity(knowns.len());
+        index.columns.clear();
         for &vr in knowns {
             match index.knowns.get(vr as usize).copied().flatten() {
-                Some(k) => columns.push(k),
+                Some(k) => index.columns.push(k),
                 None => return Err(self.known(vr).err().unwrap_or_else(unclassified)),
             }
         }
-        let (n_states, n_inputs) = (index.n_states, index.n_inputs);
         if let Some(i) = seed.iter().position(|v| !v.is_finite()) {
             return Err(Failure::error(format!(
                 "seed[{i}] = {} is not finite",
                 seed[i]
             )));
         }
-        if rows.is_empty() || columns.is_empty() {
+        if unknowns.is_empty() || knowns.is_empty() {
             sensitivity.fill(0.0);
             return Ok(Status::Ok);
         }
@@ -1072,36 +1105,15 @@ impl<M: FmuModel> Instance<M> {
             .model
             .as_ref()
             .ok_or_else(|| Failure::error("no model to differentiate"))?;
-        // J·v for one direction v over the knowns: the unknowns' derivatives.
-        let along = |weights: &mut dyn Iterator<Item = (Known, f64)>| -> FmiResult<Vec<f64>> {
-            let (mut dx, mut du) = (vec![0.0; n_states], vec![0.0; n_inputs]);
-            for (known, w) in weights {
-                match known {
-                    Known::State(i) => dx[i] += w,
-                    Known::Input(i) => du[i] += w,
-                }
-            }
-            let mut d_derivatives = vec![0.0; n_states];
-            let d_outputs = model
-                .directional_derivative(&dx, &du, &mut d_derivatives)
-                .ok_or_else(|| Failure::error("partial derivatives are not provided"))?;
-            Ok(rows
-                .iter()
-                .map(|row| match *row {
-                    Unknown::Derivative(i) => d_derivatives[i],
-                    Unknown::Output(get) => get(&d_outputs),
-                })
-                .collect())
-        };
         match which {
             Derivative::Directional => {
-                let d = along(&mut columns.iter().copied().zip(seed.iter().copied()))?;
-                sensitivity.copy_from_slice(&d);
+                index.along(model, None, seed)?;
+                sensitivity.copy_from_slice(&index.column);
             }
             Derivative::Adjoint => {
-                for (j, &known) in columns.iter().enumerate() {
-                    let column = along(&mut std::iter::once((known, 1.0)))?;
-                    sensitivity[j] = column.iter().zip(seed).map(|(c, s)| c * s).sum();
+                for (j, out) in sensitivity.iter_mut().enumerate() {
+                    index.along(model, Some(j), &[])?;
+                    *out = index.column.iter().zip(seed).map(|(c, s)| c * s).sum();
                 }
             }
         }
@@ -1114,6 +1126,47 @@ impl<M: FmuModel> Instance<M> {
             )));
         }
         Ok(Status::Ok)
+    }
+}
+
+impl<O: 'static> PartialIndex<O> {
+    /// J·v into `column` (one value per row): v is `seed` over the columns, or (with `unit`)
+    /// the unit vector of column `unit`.
+    fn along<M: FmuModel<Outputs = O>>(
+        &mut self,
+        model: &M,
+        unit: Option<usize>,
+        seed: &[f64],
+    ) -> FmiResult<()> {
+        self.dx.clear();
+        self.dx.resize(self.n_states, 0.0);
+        self.du.clear();
+        self.du.resize(self.n_inputs, 0.0);
+        let mut add = |known: Known, w: f64| match known {
+            Known::State(i) => self.dx[i] += w,
+            Known::Input(i) => self.du[i] += w,
+        };
+        match unit {
+            Some(j) => add(self.columns[j], 1.0),
+            None => {
+                for (&known, &w) in self.columns.iter().zip(seed) {
+                    add(known, w);
+                }
+            }
+        }
+        self.d_derivatives.clear();
+        self.d_derivatives.resize(self.n_states, 0.0);
+        let d_outputs = model
+            .directional_derivative(&self.dx, &self.du, &mut self.d_derivatives)
+            .ok_or_else(|| Failure::error("partial derivatives are not provided"))?;
+        self.column.clear();
+        for row in &self.rows {
+            self.column.push(match *row {
+                Unknown::Derivative(i) => self.d_derivatives[i],
+                Unknown::Output(get) => get(&d_outputs),
+            });
+        }
+        Ok(())
     }
 }
 
