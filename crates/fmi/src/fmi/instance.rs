@@ -1004,9 +1004,9 @@ impl<M: FmuModel> Instance<M> {
     /// `fmi3GetAdjointDerivative` at the current point, from the model's exact directional
     /// derivatives ([`FmuModel::directional_derivative`]): the unknowns are the Real outputs
     /// (and in Model Exchange the state derivatives), the knowns the Real inputs (and in Model
-    /// Exchange the continuous states). `seed` and `sensitivity` have the lengths of the knowns
-    /// and unknowns ([`Derivative::Directional`]) or the reverse ([`Derivative::Adjoint`]),
-    /// checked by the caller. The adjoint takes one directional derivative per known.
+    /// Exchange the continuous states). `seed` and `sensitivity` must have the lengths of the
+    /// knowns and unknowns ([`Derivative::Directional`]) or the reverse
+    /// ([`Derivative::Adjoint`]). The adjoint takes one directional derivative per known.
     pub fn partial_derivatives(
         &mut self,
         which: Derivative,
@@ -1069,6 +1069,18 @@ impl<M: FmuModel> Instance<M> {
         seed: &[f64],
         sensitivity: &mut [f64],
     ) -> FmiResult {
+        let (n_seed, n_sensitivity) = match which {
+            Derivative::Directional => (knowns.len(), unknowns.len()),
+            Derivative::Adjoint => (unknowns.len(), knowns.len()),
+        };
+        if seed.len() != n_seed || sensitivity.len() != n_sensitivity {
+            return Err(Failure::error(format!(
+                "seed[] has {} and sensitivity[] {} elements, {n_seed} and {n_sensitivity} \
+                 expected",
+                seed.len(),
+                sensitivity.len()
+            )));
+        }
         let unclassified = || Failure::error("a value reference the index does not classify");
         index.rows.clear();
         for &vr in unknowns {
