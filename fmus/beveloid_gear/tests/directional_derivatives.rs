@@ -8,7 +8,7 @@
 //! `fmi3GetAdjointDerivative` the transposed products; Co-Simulation gives the outputs'
 //! derivatives with respect to the inputs; bad arguments (unknown value references, a vr that is
 //! neither an unknown nor a known, NULL arrays, wrong sizes, the wrong interface or state) are
-//! errors with a logged message.
+//! errors with a logged message, and thousands of random argument sets never crash.
 
 mod common;
 
@@ -639,4 +639,108 @@ fn bad_arguments_are_errors_with_a_message() {
         common::fmi3::ERROR
     );
     assert!(i5.logged(&["illegal call sequence"]));
+}
+
+/// Random arguments (value references in and out of the table, any lengths up to the buffers',
+/// seeds with NaN and infinities) on Model Exchange and Co-Simulation instances, FMI 2.0 and
+/// 3.0: every call returns OK (with finite sensitivities) or Error with a logged message, and
+/// the instance still computes a valid derivative afterwards.
+#[test]
+fn random_arguments_never_crash() {
+    let (fmu, fmu3) = (Fmu::load(), Fmu3::load());
+    let me = exchange(&fmu, &|i| cheap(i));
+    let cs = fmu.instance("cs", false);
+    cheap(&cs);
+    cs.initialize(None);
+    let me3 = fmu3.me_instance("me3");
+    me3.cheap();
+    me3.initialize(None);
+    let n_vars = variables().len() as u64;
+    let mut seed = 0xfade_u64;
+    let pick = |seed: &mut u64, n: u64| ((noise(seed) + 1.0) * 0.5 * n as f64) as u64;
+    let (u, k) = (vr("mesh.force"), vr("state.pinion.theta"));
+    for round in 0..3000 {
+        let n_u = pick(&mut seed, 6) as usize;
+        let n_k = pick(&mut seed, 6) as usize;
+        let refs = |seed: &mut u64, n: usize| -> Vec<u32> {
+            (0..n)
+                .map(|_| pick(seed, n_vars + 3) as u32)
+                .collect::<Vec<u32>>()
+        };
+        let (unknowns, knowns) = (refs(&mut seed, n_u), refs(&mut seed, n_k));
+        let seeds: Vec<f64> = (0..8)
+            .map(|_| match pick(&mut seed, 10) {
+                0 => f64::NAN,
+                1 => f64::INFINITY,
+                _ => noise(&mut seed) * 1e3,
+            })
+            .collect();
+        let mut out = vec![f64::NAN; 8];
+        let (status, logged, sensitivity) = match round % 3 {
+            0 | 1 => {
+                let inst = if round % 3 == 0 { &me } else { &cs };
+                inst.log.clear();
+                // SAFETY: arrays of at least the lengths passed (seed and out have 8 elements).
+                let s = unsafe {
+                    (inst.fmu.f.fmi2GetDirectionalDerivative)(
+                        inst.c,
+                        unknowns.as_ptr(),
+                        n_u,
+                        knowns.as_ptr(),
+                        n_k,
+                        seeds.as_ptr(),
+                        out.as_mut_ptr(),
+                    )
+                };
+                (
+                    s,
+                    inst.logged(&["fmi2GetDirectionalDerivative: "]),
+                    &out[..n_u],
+                )
+            }
+            _ => {
+                let adjoint = noise(&mut seed) > 0.0;
+                let n_seed = pick(&mut seed, 7) as usize;
+                let n_sens = pick(&mut seed, 7) as usize;
+                let f = if adjoint {
+                    me3.fmu.f.fmi3GetAdjointDerivative
+                } else {
+                    me3.fmu.f.fmi3GetDirectionalDerivative
+                };
+                me3.log.clear();
+                // SAFETY: arrays of at least the lengths passed.
+                let s = unsafe {
+                    f(
+                        me3.c,
+                        unknowns.as_ptr(),
+                        n_u,
+                        knowns.as_ptr(),
+                        n_k,
+                        seeds.as_ptr(),
+                        n_seed,
+                        out.as_mut_ptr(),
+                        n_sens,
+                    )
+                };
+                let function = if adjoint {
+                    "fmi3GetAdjointDerivative: "
+                } else {
+                    "fmi3GetDirectionalDerivative: "
+                };
+                (s, me3.logged(&[function]), &out[..n_sens])
+            }
+        };
+        if status == OK {
+            assert!(sensitivity.iter().all(|v| v.is_finite()), "round {round}");
+        } else {
+            assert_eq!(status, ERROR, "round {round}");
+            assert!(logged, "round {round}: an error without a message");
+        }
+    }
+    let (s, d) = directional(&me, &[u], &[k], &[1.0]);
+    assert!(s == OK && d[0].is_finite() && d[0] != 0.0);
+    assert_eq!(
+        partial3(&me3, false, &[u], &[k], &[1.0]).0,
+        common::fmi3::OK
+    );
 }
