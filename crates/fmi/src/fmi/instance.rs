@@ -168,6 +168,8 @@ pub struct Instance<M: FmuModel> {
     states: Vec<(usize, Box<FmuState<M>>)>,
     /// The standard's words in messages.
     words: &'static Words,
+    /// The value references classified for the partial derivatives (built on first use).
+    partials: Option<Box<PartialIndex<M::Outputs>>>,
 }
 
 type Var<M> = Variable<<M as FmuModel>::Params, <M as FmuModel>::Outputs>;
@@ -186,6 +188,7 @@ impl<M: FmuModel> Instance<M> {
             outputs: None,
             states: Vec::new(),
             words: Standard::Fmi2.words(),
+            partials: None,
         }
     }
 
@@ -875,6 +878,307 @@ impl<M: FmuModel> Instance<M> {
         Self::check_length("x_nominal[]", nominals.len(), table.len())?;
         nominals.copy_from_slice(&table);
         Ok(Status::Ok)
+    }
+}
+
+/// Which partial derivatives `fmi2GetDirectionalDerivative`, `fmi3GetDirectionalDerivative`
+/// and `fmi3GetAdjointDerivative` compute: J·seed over the knowns, or seedᵀ·J over the
+/// unknowns.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Derivative {
+    /// Forward: sensitivity[i] = Σ_j ∂unknown_i/∂known_j seed[j].
+    Directional,
+    /// Reverse: sensitivity[j] = Σ_i seed[i] ∂unknown_i/∂known_j.
+    Adjoint,
+}
+
+/// One unknown of a partial derivative: a state derivative (by state index) or a Real output.
+enum Unknown<O> {
+    Derivative(usize),
+    Output(fn(&O) -> f64),
+}
+
+impl<O> Clone for Unknown<O> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<O> Copy for Unknown<O> {}
+
+/// Every value reference of a model classified for the partial derivatives of one interface,
+/// with the numbers of states and Real inputs: the per-call lookups are then indexing.
+struct PartialIndex<O> {
+    /// By value reference: the unknown it is, if any.
+    unknowns: Vec<Option<Unknown<O>>>,
+    /// By value reference: the known it is, if any.
+    knowns: Vec<Option<Known>>,
+    n_states: usize,
+    n_inputs: usize,
+    /// Work buffers of one call, kept for the next: its unknowns and knowns, the seeds of the
+    /// states and inputs, the state derivatives' derivatives, the unknowns' derivatives.
+    rows: Vec<Unknown<O>>,
+    columns: Vec<Known>,
+    dx: Vec<f64>,
+    du: Vec<f64>,
+    d_derivatives: Vec<f64>,
+    column: Vec<f64>,
+}
+
+/// One known of a partial derivative: a continuous state or a Real input (by state or input
+/// index).
+#[derive(Debug, Clone, Copy)]
+enum Known {
+    State(usize),
+    Input(usize),
+}
+
+impl<M: FmuModel> Instance<M> {
+    /// The unknown behind value reference `vr`: a state derivative (Model Exchange) or a Real
+    /// output.
+    fn unknown(&self, vr: u32) -> FmiResult<Unknown<M::Outputs>> {
+        let vars = M::variables();
+        let var = vars.get(vr as usize).ok_or_else(|| {
+            Failure::error(format!(
+                "unknown value reference {vr} among the unknowns (this FMU has 0 to {})",
+                vars.len().saturating_sub(1)
+            ))
+        })?;
+        let exchange = self.interface == Interface::ModelExchange;
+        match var.access {
+            Access::Output { get, .. } if var.ty == VarType::Real => Ok(Unknown::Output(get)),
+            Access::Derivative { index, .. } if exchange => Ok(Unknown::Derivative(index)),
+            _ => Err(Failure::error(format!(
+                "value reference {vr} ({}) is not an unknown of the partial derivatives: \
+                 those are the {} outputs{}",
+                var.name,
+                self.words.standard.type_name(VarType::Real),
+                if exchange {
+                    " and the state derivatives"
+                } else {
+                    " (in Co-Simulation)"
+                }
+            ))),
+        }
+    }
+
+    /// The known behind value reference `vr`: a continuous state (Model Exchange) or a Real
+    /// input.
+    fn known(&self, vr: u32) -> FmiResult<Known> {
+        let vars = M::variables();
+        let var = vars.get(vr as usize).ok_or_else(|| {
+            Failure::error(format!(
+                "unknown value reference {vr} among the knowns (this FMU has 0 to {})",
+                vars.len().saturating_sub(1)
+            ))
+        })?;
+        let exchange = self.interface == Interface::ModelExchange;
+        let state = vars.iter().find_map(|v| match v.access {
+            Access::Derivative { index, of, .. } if of == var.name => Some(index),
+            _ => None,
+        });
+        if let (Some(index), true) = (state, exchange) {
+            return Ok(Known::State(index));
+        }
+        if var.causality == Causality::Input && var.ty == VarType::Real {
+            let index = vars[..vr as usize]
+                .iter()
+                .filter(|v| v.causality == Causality::Input && v.ty == VarType::Real)
+                .count();
+            return Ok(Known::Input(index));
+        }
+        Err(Failure::error(format!(
+            "value reference {vr} ({}) is not a known of the partial derivatives: those are \
+             the {} inputs{}",
+            var.name,
+            self.words.standard.type_name(VarType::Real),
+            if exchange {
+                " and the continuous states"
+            } else {
+                " (in Co-Simulation)"
+            }
+        )))
+    }
+
+    /// `fmi2GetDirectionalDerivative`, `fmi3GetDirectionalDerivative` and
+    /// `fmi3GetAdjointDerivative` at the current point, from the model's exact directional
+    /// derivatives ([`FmuModel::directional_derivative`]): the unknowns are the Real outputs
+    /// (and in Model Exchange the state derivatives), the knowns the Real inputs (and in Model
+    /// Exchange the continuous states). `seed` and `sensitivity` must have the lengths of the
+    /// knowns and unknowns ([`Derivative::Directional`]) or the reverse
+    /// ([`Derivative::Adjoint`]). The adjoint takes one directional derivative per known.
+    pub fn partial_derivatives(
+        &mut self,
+        which: Derivative,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        sensitivity: &mut [f64],
+    ) -> FmiResult {
+        if !M::PROVIDES_DERIVATIVES {
+            return Err(Failure::error(match self.words.standard {
+                Standard::Fmi2 => {
+                    "directional derivatives are not provided (providesDirectionalDerivative=\"false\")"
+                }
+                Standard::Fmi3 => {
+                    "partial derivatives are not provided (providesDirectionalDerivatives=\"false\", \
+                     providesAdjointDerivatives=\"false\")"
+                }
+            }));
+        }
+        let mut index = match self.partials.take() {
+            Some(index) => index,
+            None => Box::new(self.partial_index()),
+        };
+        let result =
+            self.partial_derivatives_with(&mut index, which, unknowns, knowns, seed, sensitivity);
+        self.partials = Some(index);
+        result
+    }
+
+    /// The classification of every value reference ([`Instance::unknown`],
+    /// [`Instance::known`]) with empty work buffers.
+    fn partial_index(&self) -> PartialIndex<M::Outputs> {
+        let vars = M::variables();
+        let n = vars.len() as u32;
+        let n_states = variables::state_count(vars);
+        PartialIndex {
+            unknowns: (0..n).map(|vr| self.unknown(vr).ok()).collect(),
+            knowns: (0..n).map(|vr| self.known(vr).ok()).collect(),
+            n_states,
+            n_inputs: vars
+                .iter()
+                .filter(|v| v.causality == Causality::Input && v.ty == VarType::Real)
+                .count(),
+            rows: Vec::new(),
+            columns: Vec::new(),
+            dx: Vec::new(),
+            du: Vec::new(),
+            d_derivatives: Vec::new(),
+            column: Vec::new(),
+        }
+    }
+
+    /// [`Instance::partial_derivatives`] with the classification and buffers of `index`.
+    fn partial_derivatives_with(
+        &self,
+        index: &mut PartialIndex<M::Outputs>,
+        which: Derivative,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        sensitivity: &mut [f64],
+    ) -> FmiResult {
+        let (n_seed, n_sensitivity) = match which {
+            Derivative::Directional => (knowns.len(), unknowns.len()),
+            Derivative::Adjoint => (unknowns.len(), knowns.len()),
+        };
+        if seed.len() != n_seed || sensitivity.len() != n_sensitivity {
+            return Err(Failure::error(format!(
+                "seed[] has {} and sensitivity[] {} elements, {n_seed} and {n_sensitivity} \
+                 expected",
+                seed.len(),
+                sensitivity.len()
+            )));
+        }
+        let unclassified = || Failure::error("a value reference the index does not classify");
+        index.rows.clear();
+        for &vr in unknowns {
+            match index.unknowns.get(vr as usize).copied().flatten() {
+                Some(u) => index.rows.push(u),
+                // The classification again, for its message.
+                None => return Err(self.unknown(vr).err().unwrap_or_else(unclassified)),
+            }
+        }
+        index.columns.clear();
+        for &vr in knowns {
+            match index.knowns.get(vr as usize).copied().flatten() {
+                Some(k) => index.columns.push(k),
+                None => return Err(self.known(vr).err().unwrap_or_else(unclassified)),
+            }
+        }
+        if let Some(i) = seed.iter().position(|v| !v.is_finite()) {
+            return Err(Failure::error(format!(
+                "seed[{i}] = {} is not finite",
+                seed[i]
+            )));
+        }
+        if unknowns.is_empty() || knowns.is_empty() {
+            sensitivity.fill(0.0);
+            return Ok(Status::Ok);
+        }
+        if self.session.mode == Mode::InitializationMode {
+            return Err(Failure::error(
+                "partial derivatives are provided after initialization (in initialization mode \
+                 the unknowns depend on the parameters, whose derivatives are not provided)",
+            ));
+        }
+        let model = self
+            .model
+            .as_ref()
+            .ok_or_else(|| Failure::error("no model to differentiate"))?;
+        match which {
+            Derivative::Directional => {
+                index.along(model, None, seed)?;
+                sensitivity.copy_from_slice(&index.column);
+            }
+            Derivative::Adjoint => {
+                for (j, out) in sensitivity.iter_mut().enumerate() {
+                    index.along(model, Some(j), &[])?;
+                    *out = index.column.iter().zip(seed).map(|(c, s)| c * s).sum();
+                }
+            }
+        }
+        if let Some(i) = sensitivity.iter().position(|v| !v.is_finite()) {
+            return Err(Failure::error(format!(
+                "the partial derivative sensitivity[{i}] is {} at t = {} s: the point is \
+                 outside the model's range",
+                sensitivity[i],
+                Number(self.session.time)
+            )));
+        }
+        Ok(Status::Ok)
+    }
+}
+
+impl<O: 'static> PartialIndex<O> {
+    /// J·v into `column` (one value per row): v is `seed` over the columns, or (with `unit`)
+    /// the unit vector of column `unit`.
+    fn along<M: FmuModel<Outputs = O>>(
+        &mut self,
+        model: &M,
+        unit: Option<usize>,
+        seed: &[f64],
+    ) -> FmiResult<()> {
+        self.dx.clear();
+        self.dx.resize(self.n_states, 0.0);
+        self.du.clear();
+        self.du.resize(self.n_inputs, 0.0);
+        let mut add = |known: Known, w: f64| match known {
+            Known::State(i) => self.dx[i] += w,
+            Known::Input(i) => self.du[i] += w,
+        };
+        match unit {
+            Some(j) => add(self.columns[j], 1.0),
+            None => {
+                for (&known, &w) in self.columns.iter().zip(seed) {
+                    add(known, w);
+                }
+            }
+        }
+        self.d_derivatives.clear();
+        self.d_derivatives.resize(self.n_states, 0.0);
+        let d_outputs = model
+            .directional_derivative(&self.dx, &self.du, &mut self.d_derivatives)
+            .ok_or_else(|| Failure::error("partial derivatives are not provided"))?;
+        self.column.clear();
+        for row in &self.rows {
+            self.column.push(match *row {
+                Unknown::Derivative(i) => self.d_derivatives[i],
+                Unknown::Output(get) => get(&d_outputs),
+            });
+        }
+        Ok(())
     }
 }
 
