@@ -886,9 +886,9 @@ impl<M: FmuModel> Instance<M> {
 /// unknowns.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Derivative {
-    /// Forward: sensitivity[i] = Σ_j ∂unknown_i/∂known_j seed[j].
+    /// Forward: `sensitivity[i] = Σ_j ∂unknown_i/∂known_j · seed[j]`.
     Directional,
-    /// Reverse: sensitivity[j] = Σ_i seed[i] ∂unknown_i/∂known_j.
+    /// Reverse: `sensitivity[j] = Σ_i seed[i] · ∂unknown_i/∂known_j`.
     Adjoint,
 }
 
