@@ -25,6 +25,22 @@ pub struct ShaftFmuParams {
     /// Load torque T_b on the driven end, opposing its rotation (N·m), the `flange_b.torque`
     /// input.
     pub torque_b: f64,
+    /// What is at the driven end (`shaft.driven_end`): 1 the lumped inertia J, 2 nothing (a
+    /// massless coupling whose driven-end speed is the input `flange_b.speed_input`).
+    pub driven_end: i32,
+    /// Speed of the driven component (rad/s), the `flange_b.speed_input` input (used with
+    /// `driven_end = 2`).
+    pub speed_b_input: f64,
+}
+
+/// `shaft.driven_end` of a massless coupling between two inertia-type components.
+pub const DRIVEN_END_COUPLING: i32 = 2;
+
+impl ShaftFmuParams {
+    /// The driven end is a massless coupling to an inertia-type component (`driven_end = 2`).
+    pub fn is_coupling(&self) -> bool {
+        self.driven_end == DRIVEN_END_COUPLING
+    }
 }
 
 impl Default for ShaftFmuParams {
@@ -42,6 +58,8 @@ impl Default for ShaftFmuParams {
             initial_torque: 0.0,
             speed_a: speed,
             torque_b: 0.0,
+            driven_end: 1,
+            speed_b_input: speed,
         }
     }
 }
@@ -58,6 +76,10 @@ pub struct ShaftOutputs {
     pub twist: f64,
     /// Spring torque k φ (N·m).
     pub spring_torque: f64,
+    /// Torque the shaft applies to its driven end in the direction of rotation,
+    /// k φ + c (ω_a − ω_b) (N·m): the same as `torque_a` (no inertia between the spring and
+    /// flange `b` in either mode).
+    pub drive_torque_b: f64,
 }
 
 /// The flexible-shaft FMU.
@@ -75,7 +97,9 @@ static INFO: ModelInfo = ModelInfo {
     model_name: "FlexibleShaft",
     model_identifier: "flexible_shaft",
     description: "Torsionally flexible shaft: spring-damper from the driving flange (speed in, \
-                  torque out) to a lumped inertia at the driven end (torque in, speed out)",
+                  torque out) to a lumped inertia at the driven end (torque in, speed out), or \
+                  (shaft.driven_end = 2) to a driven inertia-type component (speed in, torque \
+                  out)",
     generation_tool: "beveloid-gear-fmu (Rust)",
     default_experiment: DefaultExperiment {
         start_time: 0.0,
@@ -90,13 +114,18 @@ static INFO: ModelInfo = ModelInfo {
              propeller's shaft.torque; flange_a.torque to the gear's load.torque (it follows \
              flange_a.speed at once through the damper), flange_b.speed to the propeller's \
              shaft.speed (a state).",
+            "Between two gear pairs (shaft.driven_end = 2): flange_a.speed from the first \
+             pair's gear.speed, flange_a.torque to its load.torque; flange_b.speed_input from \
+             the second pair's pinion.speed, flange_b.drive_torque to its drive.torque. The \
+             shaft is then massless (its inertia belongs to the gears): only the twist is a \
+             state.",
         ],
     )],
 };
 
 const MAGIC: &[u8; 8] = b"BVSHAFT\0";
-/// Version 2: the CRC-64 frame checksum.
-const FORMAT_VERSION: u32 = 2;
+/// Version 2: the CRC-64 frame checksum; 3: `driven_end` and `speed_b_input`.
+const FORMAT_VERSION: u32 = 3;
 
 impl ShaftFmu {
     /// Twist φ (rad) and driven-end speed ω_b (rad/s).
@@ -128,7 +157,11 @@ impl FmuModel for ShaftFmu {
         check_all(Self::variables(), &params).map_err(|e| e.to_string())?;
         Ok(Self {
             twist: params.initial_torque / params.stiffness,
-            speed_b: params.initial_speed,
+            speed_b: if params.is_coupling() {
+                params.speed_b_input
+            } else {
+                params.initial_speed
+            },
             params,
             time: start_time,
         })
@@ -141,17 +174,23 @@ impl FmuModel for ShaftFmu {
     fn set_inputs(&mut self, params: &ShaftFmuParams) -> Result<(), String> {
         self.params.speed_a = params.speed_a;
         self.params.torque_b = params.torque_b;
+        self.params.speed_b_input = params.speed_b_input;
+        if self.params.is_coupling() {
+            self.speed_b = params.speed_b_input;
+        }
         Ok(())
     }
 
     fn outputs(&self) -> ShaftOutputs {
         let p = &self.params;
         let spring = p.stiffness * self.twist;
+        let torque = spring + p.damping * (p.speed_a - self.speed_b);
         ShaftOutputs {
-            torque_a: spring + p.damping * (p.speed_a - self.speed_b),
+            torque_a: torque,
             speed_b: self.speed_b,
             twist: self.twist,
             spring_torque: spring,
+            drive_torque_b: torque,
         }
     }
 
@@ -161,7 +200,13 @@ impl FmuModel for ShaftFmu {
 
     fn do_step(&mut self, t_end: f64) -> Result<(), StepError> {
         let h = t_end - self.time;
-        if h > 0.0 {
+        if h > 0.0 && self.params.is_coupling() {
+            // Both flange speeds are inputs, held over the step: the twist grows linearly.
+            self.twist += (self.params.speed_a - self.speed_b) * h;
+            if !self.twist.is_finite() {
+                return Err(StepError::fatal("the shaft twist is not finite"));
+            }
+        } else if h > 0.0 {
             let p = &self.params;
             let (phi_eq, w_eq) = (p.torque_b / p.stiffness, p.speed_a);
             let e = propagator(p.stiffness, p.damping, p.inertia, h);
@@ -189,7 +234,12 @@ impl FmuModel for ShaftFmu {
 
     fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
         self.twist = x[0];
-        self.speed_b = x[1];
+        // As a coupling the second state is the input flange_b.speed_input, not integrated.
+        self.speed_b = if self.params.is_coupling() {
+            self.params.speed_b_input
+        } else {
+            x[1]
+        };
         Ok(())
     }
 
@@ -199,7 +249,11 @@ impl FmuModel for ShaftFmu {
         let p = &self.params;
         let slip = p.speed_a - self.speed_b;
         dx[0] = slip;
-        dx[1] = (p.stiffness * self.twist + p.damping * slip - p.torque_b) / p.inertia;
+        dx[1] = if p.is_coupling() {
+            0.0
+        } else {
+            (p.stiffness * self.twist + p.damping * slip - p.torque_b) / p.inertia
+        };
     }
 }
 
@@ -216,8 +270,42 @@ mod tests {
             initial_torque: 0.0,
             speed_a: 0.0,
             torque_b: 0.0,
+            driven_end: 1,
+            speed_b_input: 0.0,
         };
         ShaftFmu::exit_initialization(p, 0.0, None).unwrap()
+    }
+
+    /// As a coupling (`driven_end = 2`) between two speeds held over each step, the twist
+    /// grows by (ω_a − ω_b) h per step, whatever the inertia; both flange torques are
+    /// k φ + c (ω_a − ω_b), and the driven-end speed is the input.
+    #[test]
+    fn coupling_twists_by_the_speed_difference() {
+        let mut s = shaft(2e4, 20.0, 0.5);
+        let mut p = s.params().clone();
+        p.driven_end = DRIVEN_END_COUPLING;
+        s = ShaftFmu::exit_initialization(p.clone(), 0.0, None).unwrap();
+        p.speed_a = 100.0;
+        p.speed_b_input = 99.0;
+        s.set_inputs(&p).unwrap();
+        for i in 1..=100 {
+            s.do_step(f64::from(i) * 1e-3).unwrap();
+        }
+        let o = s.outputs();
+        assert!((o.twist - 0.1).abs() < 1e-12, "{o:?}");
+        assert_eq!(o.speed_b, 99.0);
+        let torque = 2e4 * o.twist + 20.0 * 1.0;
+        assert!((o.torque_a - torque).abs() < 1e-9, "{o:?}");
+        assert_eq!(o.drive_torque_b, o.torque_a);
+        let mut dx = [f64::NAN; 2];
+        s.derivatives(&mut dx);
+        assert_eq!(dx, [1.0, 0.0]);
+        let bytes = ShaftFmu::snapshot_to_bytes(&s.snapshot());
+        assert_eq!(ShaftFmu::snapshot_from_bytes(&bytes).unwrap(), s);
+        // A driven end that is neither 1 nor 2 is refused.
+        let mut bad = p.clone();
+        bad.driven_end = 3;
+        assert!(ShaftFmu::exit_initialization(bad, 0.0, None).is_err());
     }
 
     /// Flange a held still, the far end released from a twist: a damped oscillator

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexibleShaft" guid="{0648c7b2-f251-6483-55d3-927bb122875e}" description="Torsionally flexible shaft: spring-damper from the driving flange (speed in, torque out) to a lumped inertia at the driven end (torque in, speed out)" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexibleShaft" guid="{dce37b67-a504-1ea3-4f25-1181d67483c5}" description="Torsionally flexible shaft: spring-damper from the driving flange (speed in, torque out) to a lumped inertia at the driven end (torque in, speed out), or (shaft.driven_end = 2) to a driven inertia-type component (speed in, torque out)" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="flexible_shaft" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="flexible_shaft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -61,7 +61,7 @@
     <ScalarVariable name="flange_a.torque" valueReference="7" description="Torque k phi + c (omega_a - omega_b) at flange a, opposing the driving side&apos;s rotation (connect to the gear&apos;s load.torque)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="flange_b.speed" valueReference="8" description="Driven-end speed omega_b (connect to the propeller&apos;s shaft.speed)" causality="output" variability="continuous">
+    <ScalarVariable name="flange_b.speed" valueReference="8" description="Driven-end speed omega_b (connect to the propeller&apos;s shaft.speed); with shaft.driven_end = 2 the input flange_b.speed_input" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm" nominal="100"/>
     </ScalarVariable>
     <ScalarVariable name="shaft.twist" valueReference="9" description="Twist phi = theta_a - theta_b" causality="output" variability="continuous">
@@ -73,28 +73,39 @@
     <ScalarVariable name="der(shaft.twist)" valueReference="11" description="d phi/dt = omega_a - omega_b (continuous state 0: shaft.twist)" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="10"/>
     </ScalarVariable>
-    <ScalarVariable name="der(flange_b.speed)" valueReference="12" description="d omega_b/dt = (k phi + c (omega_a - omega_b) - T_b)/J (continuous state 1: flange_b.speed)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(flange_b.speed)" valueReference="12" description="d omega_b/dt = (k phi + c (omega_a - omega_b) - T_b)/J (continuous state 1: flange_b.speed; 0 with shaft.driven_end = 2, where the state is the input flange_b.speed_input)" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="9"/>
+    </ScalarVariable>
+    <ScalarVariable name="shaft.driven_end" valueReference="13" description="Driven end: 1 the lumped inertia J (flange_b.torque in, flange_b.speed out: before a load such as the propeller), 2 none: a massless coupling to an inertia-type component such as a second gear pair (flange_b.speed_input in, flange_b.drive_torque out to its drive.torque; shaft.inertia, shaft.initial_speed and flange_b.torque unused)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="1" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="flange_b.speed_input" valueReference="14" description="Speed omega_b of the driven component with shaft.driven_end = 2 (connect the driven gear pair&apos;s pinion.speed); unused with shaft.driven_end = 1" causality="input" variability="continuous">
+      <Real start="167.55160819145564" min="-1e4" max="1e4" unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <ScalarVariable name="flange_b.drive_torque" valueReference="15" description="Torque k phi + c (omega_a - omega_b) the shaft applies to its driven end, in the direction of rotation (shaft.driven_end = 2: connect to the driven gear pair&apos;s drive.torque)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="8" dependencies="6 9 10"/>
-      <Unknown index="9" dependencies="9 10"/>
+      <Unknown index="8" dependencies="6 9 10 15"/>
+      <Unknown index="9" dependencies="9 10 15"/>
       <Unknown index="10" dependencies="9 10"/>
       <Unknown index="11" dependencies="9 10"/>
+      <Unknown index="16" dependencies="6 9 10 15"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="12" dependencies="6 9"/>
+      <Unknown index="12" dependencies="6 9 15"/>
       <Unknown index="13" dependencies="6 7 9 10"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="8" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="9" dependencies="1 2 3 4 5"/>
-      <Unknown index="10" dependencies="1 2 3 4 5"/>
-      <Unknown index="11" dependencies="1 2 3 4 5"/>
-      <Unknown index="12" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="13" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="8" dependencies="1 2 3 4 5 6 14 15"/>
+      <Unknown index="9" dependencies="1 2 3 4 5 14 15"/>
+      <Unknown index="10" dependencies="1 2 3 4 5 14"/>
+      <Unknown index="11" dependencies="1 2 3 4 5 14"/>
+      <Unknown index="12" dependencies="1 2 3 4 5 6 7 14 15"/>
+      <Unknown index="13" dependencies="1 2 3 4 5 6 7 14 15"/>
+      <Unknown index="16" dependencies="1 2 3 4 5 6 14 15"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FlexibleShaft" instantiationToken="{0648c7b2-f251-6483-55d3-927bb122875e}" description="Torsionally flexible shaft: spring-damper from the driving flange (speed in, torque out) to a lumped inertia at the driven end (torque in, speed out)" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="FlexibleShaft" instantiationToken="{dce37b67-a504-1ea3-4f25-1181d67483c5}" description="Torsionally flexible shaft: spring-damper from the driving flange (speed in, torque out) to a lumped inertia at the driven end (torque in, speed out), or (shaft.driven_end = 2) to a driven inertia-type component (speed in, torque out)" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="flexible_shaft" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="flexible_shaft" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -52,7 +52,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="1" tolerance="1e-7" stepSize="1e-4"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="13" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
+    <Float64 name="time" valueReference="16" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
     <Float64 name="shaft.stiffness" valueReference="0" description="Torsional stiffness k between flange a and the driven-end inertia" causality="parameter" variability="fixed" declaredType="N.m/rad" initial="exact" min="5e-324" max="1e10" start="2e4"/>
     <Float64 name="shaft.damping" valueReference="1" description="Torsional damping c in parallel with k" causality="parameter" variability="fixed" declaredType="N.m.s/rad" initial="exact" min="0" max="1e7" start="20"/>
     <Float64 name="shaft.inertia" valueReference="2" description="Inertia J lumped at the driven end b (propeller, entrained water, shaft)" causality="parameter" variability="fixed" declaredType="kg.m2" initial="exact" min="5e-324" max="1e5" start="0.5"/>
@@ -61,24 +61,29 @@
     <Float64 name="flange_a.speed" valueReference="5" description="Speed omega_a of the driving flange (connect the gear&apos;s gear.speed)" causality="input" variability="continuous" declaredType="rad/s_rpm" min="-1e4" max="1e4" start="167.55160819145564"/>
     <Float64 name="flange_b.torque" valueReference="6" description="Load torque T_b on the driven end, opposing its rotation (connect the propeller&apos;s shaft.torque)" causality="input" variability="continuous" declaredType="N.m" min="-1e7" max="1e7" start="0"/>
     <Float64 name="flange_a.torque" valueReference="7" description="Torque k phi + c (omega_a - omega_b) at flange a, opposing the driving side&apos;s rotation (connect to the gear&apos;s load.torque)" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="flange_b.speed" valueReference="8" description="Driven-end speed omega_b (connect to the propeller&apos;s shaft.speed)" causality="output" variability="continuous" declaredType="rad/s_rpm_nominal100"/>
+    <Float64 name="flange_b.speed" valueReference="8" description="Driven-end speed omega_b (connect to the propeller&apos;s shaft.speed); with shaft.driven_end = 2 the input flange_b.speed_input" causality="output" variability="continuous" declaredType="rad/s_rpm_nominal100"/>
     <Float64 name="shaft.twist" valueReference="9" description="Twist phi = theta_a - theta_b" causality="output" variability="continuous" declaredType="rad_deg_nominal0.01"/>
     <Float64 name="shaft.spring_torque" valueReference="10" description="Spring torque k phi" causality="output" variability="continuous" declaredType="N.m"/>
     <Float64 name="der(shaft.twist)" valueReference="11" description="d phi/dt = omega_a - omega_b (continuous state 0: shaft.twist)" causality="local" variability="continuous" declaredType="rad/s" initial="calculated" derivative="9"/>
-    <Float64 name="der(flange_b.speed)" valueReference="12" description="d omega_b/dt = (k phi + c (omega_a - omega_b) - T_b)/J (continuous state 1: flange_b.speed)" causality="local" variability="continuous" declaredType="rad/s2" initial="calculated" derivative="8"/>
+    <Float64 name="der(flange_b.speed)" valueReference="12" description="d omega_b/dt = (k phi + c (omega_a - omega_b) - T_b)/J (continuous state 1: flange_b.speed; 0 with shaft.driven_end = 2, where the state is the input flange_b.speed_input)" causality="local" variability="continuous" declaredType="rad/s2" initial="calculated" derivative="8"/>
+    <Int32 name="shaft.driven_end" valueReference="13" description="Driven end: 1 the lumped inertia J (flange_b.torque in, flange_b.speed out: before a load such as the propeller), 2 none: a massless coupling to an inertia-type component such as a second gear pair (flange_b.speed_input in, flange_b.drive_torque out to its drive.torque; shaft.inertia, shaft.initial_speed and flange_b.torque unused)" causality="parameter" variability="fixed" initial="exact" min="1" max="2" start="1"/>
+    <Float64 name="flange_b.speed_input" valueReference="14" description="Speed omega_b of the driven component with shaft.driven_end = 2 (connect the driven gear pair&apos;s pinion.speed); unused with shaft.driven_end = 1" causality="input" variability="continuous" declaredType="rad/s_rpm" min="-1e4" max="1e4" start="167.55160819145564"/>
+    <Float64 name="flange_b.drive_torque" valueReference="15" description="Torque k phi + c (omega_a - omega_b) the shaft applies to its driven end, in the direction of rotation (shaft.driven_end = 2: connect to the driven gear pair&apos;s drive.torque)" causality="output" variability="continuous" declaredType="N.m"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="7" dependencies="5 8 9"/>
-    <Output valueReference="8" dependencies="8 9"/>
+    <Output valueReference="7" dependencies="5 8 9 14"/>
+    <Output valueReference="8" dependencies="8 9 14"/>
     <Output valueReference="9" dependencies="8 9"/>
     <Output valueReference="10" dependencies="8 9"/>
-    <ContinuousStateDerivative valueReference="11" dependencies="5 8"/>
+    <Output valueReference="15" dependencies="5 8 9 14"/>
+    <ContinuousStateDerivative valueReference="11" dependencies="5 8 14"/>
     <ContinuousStateDerivative valueReference="12" dependencies="5 6 8 9"/>
-    <InitialUnknown valueReference="7" dependencies="0 1 2 3 4 5"/>
-    <InitialUnknown valueReference="8" dependencies="0 1 2 3 4"/>
-    <InitialUnknown valueReference="9" dependencies="0 1 2 3 4"/>
-    <InitialUnknown valueReference="10" dependencies="0 1 2 3 4"/>
-    <InitialUnknown valueReference="11" dependencies="0 1 2 3 4 5 6"/>
-    <InitialUnknown valueReference="12" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="7" dependencies="0 1 2 3 4 5 13 14"/>
+    <InitialUnknown valueReference="8" dependencies="0 1 2 3 4 13 14"/>
+    <InitialUnknown valueReference="9" dependencies="0 1 2 3 4 13"/>
+    <InitialUnknown valueReference="10" dependencies="0 1 2 3 4 13"/>
+    <InitialUnknown valueReference="11" dependencies="0 1 2 3 4 5 6 13 14"/>
+    <InitialUnknown valueReference="12" dependencies="0 1 2 3 4 5 6 13 14"/>
+    <InitialUnknown valueReference="15" dependencies="0 1 2 3 4 5 13 14"/>
   </ModelStructure>
 </fmiModelDescription>
