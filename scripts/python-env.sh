@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Creates (or brings up to date) the project's Python test environment in
 # .venv at the repository root, with the exact versions pinned in
-# scripts/requirements-test.txt (fmpy, numpy, scipy, pytest, lxml, libcosimpy,
+# scripts/requirements-test.txt (fmpy, numpy, scipy, pytest, lxml, libcosimpy, ecospy,
 # matplotlib, ...), with python/ (the beveloid_chain package of the co-simulation chain)
 # on its path through a .pth file.
 #
@@ -55,6 +55,7 @@ PY
 check_imports() { # $1 = python; quiet unless it fails
     "$1" -c 'import fmpy, fmpy.validation, numpy, scipy, pytest, lxml.etree, matplotlib, pyssp_standard, pandas, dask, distributed
 from libcosimpy._internal import libcosimc; libcosimc()
+import ecospy
 import beveloid_chain' 2>/dev/null
 }
 
@@ -213,8 +214,26 @@ if ! load_libcosimc; then
     fi
     load_libcosimc || die "libcosimpy's libcosimc.so does not load (needs libstdc++6 and libatomic1)"
 fi
+# ecospy's bundled libecosc.so links the system's libtbb (Debian: libtbb12): install it the same
+# way when ecospy does not import.
+load_ecos() { "$vpy" -c 'import ecospy' 2>"$tmp/ecos.log"; }
+if ! load_ecos; then
+    sed 's/^/  ecospy: /' "$tmp/ecos.log" >&2
+    if command -v apt-get >/dev/null 2>&1; then
+        sudo=()
+        if [ "$(id -u)" -ne 0 ] && command -v sudo >/dev/null 2>&1 && sudo -n true 2>/dev/null; then
+            sudo=(sudo -n)
+        fi
+        log "ecospy's libecosc.so does not load: installing libtbb12 with apt-get"
+        export DEBIAN_FRONTEND=noninteractive
+        "${sudo[@]}" apt-get update -qq >"$tmp/apt.log" 2>&1 || true
+        "${sudo[@]}" apt-get install -y -qq --no-install-recommends libtbb12 >>"$tmp/apt.log" 2>&1 \
+            || tail -n 20 "$tmp/apt.log" | sed 's/^/  apt-get: /' >&2
+    fi
+    load_ecos || die "ecospy's libecosc.so does not load (needs libtbb.so.12: Debian libtbb12)"
+fi
 check_imports "$vpy" || { "$vpy" -c 'import fmpy, fmpy.validation, numpy, scipy, pytest, lxml.etree, matplotlib, pyssp_standard, libcosimpy, beveloid_chain' >&2 || true; die "the venv cannot import the test packages"; }
-log "$("$vpy" -c 'import fmpy, numpy, scipy, pytest, lxml.etree as e, matplotlib, importlib.metadata as m; print("fmpy", fmpy.__version__, "numpy", numpy.__version__, "scipy", scipy.__version__, "pytest", pytest.__version__, "lxml", ".".join(map(str, e.LXML_VERSION[:3])), "libcosimpy", m.version("libcosimpy"), "matplotlib", matplotlib.__version__)')"
+log "$("$vpy" -c 'import fmpy, numpy, scipy, pytest, lxml.etree as e, matplotlib, importlib.metadata as m; print("fmpy", fmpy.__version__, "numpy", numpy.__version__, "scipy", scipy.__version__, "pytest", pytest.__version__, "lxml", ".".join(map(str, e.LXML_VERSION[:3])), "libcosimpy", m.version("libcosimpy"), "ecospy", m.version("ecospy"), "matplotlib", matplotlib.__version__)')"
 stamp_of "$vpy" >"$stamp"
 install_beveloid
 printf '%s\n' "$vpy"

@@ -2,8 +2,10 @@
 # The FMUs' end-to-end tests: builds out/*.fmu (scripts/build-fmu.sh) and the Rust reference
 # run, creates the pinned Python venv (scripts/python-env.sh) and runs pytest on tests/python:
 # the gear pair with fmpy (test_fmu.py, test_robustness.py), the drivetrain FMUs and the
-# motor -> gear -> propeller chain on libcosim and fmpy (test_chain.py) and the command line
-# of scripts/chain.py (test_chain_cli.py), Model Exchange under fmpy's CVode against
+# motor -> gear -> propeller chain on libcosim and fmpy (test_chain.py), the two-stage gearbox
+# chain on libcosim, fmpy and Ecos with its hand calculation and run-up figure
+# (test_chain_stages.py), the archive checks and atomic outputs (test_archives.py) and the
+# command line of scripts/chain.py (test_chain_cli.py), Model Exchange under fmpy's CVode against
 # Co-Simulation, with and without impacts (test_model_exchange.py), the platforms
 # (test_platforms.py: glibc 2.17 and DLL import checks, every FMU's win64 DLL under wine against
 # its linux64 library, every advertised bound accepted), the Python package `beveloid` against

@@ -11,8 +11,9 @@ from pathlib import Path
 
 import numpy as np
 
+from .archives import atomic_output, check_ssp
 from .chain import GEAR_CHEAP, Chain
-from .fmus import model_variables
+from .fmus import model_variables, stem
 from .results import load_result
 
 # The folder holding this package.
@@ -41,6 +42,9 @@ def run_libcosim(ssp: Path, chain: Chain, record=None, runup=None, initial=None,
     from libcosimpy.CosimObserver import CosimObserver
 
     record = chain.record() if record is None else record
+    # Before libcosim sees it: libcosim does not check the archive (a truncated one killed its
+    # process with SIGBUS).
+    check_ssp(ssp, {c: stem(c) for c in chain.components()})
     log_output_level(CosimLogLevel.WARNING)
     t0 = time.perf_counter()
     execution = CosimExecution.from_ssp_file(str(ssp), step_size=chain.step_ns)
@@ -164,22 +168,36 @@ def initial_values(chain: Chain, setpoint: bool, full_gear: bool) -> dict:
     {(component, variable): value}."""
     values = {}
     if setpoint:
-        keys = {"gear": ["operating.speed"], "motor": ["speed.setpoint", "shaft.speed"],
-                "shaft": ["shaft.initial_speed", "flange_a.speed"]}
         for comp in chain.components():
-            for name in keys.get(comp, []):
-                values[(comp, name)] = chain.values(comp)[name]
+            keys = SPEED_KEYS.get(stem(comp), [])
+            for name, value in chain.values(comp).items():
+                if name in keys:
+                    values[(comp, name)] = value
     if full_gear:
-        for name in GEAR_CHEAP:
-            var = model_variables("gear")[name]
-            start = var.start
-            if var.type == "Boolean":
-                start = str(start).lower() in ("true", "1")
-            values[("gear", name)] = start
+        for gear in chain.gears():
+            for name in GEAR_CHEAP:
+                var = model_variables(gear)[name]
+                start = var.start
+                if var.type == "Boolean":
+                    start = str(start).lower() in ("true", "1")
+                values[(gear, name)] = start
     return values
 
 
-class LibcosimError(RuntimeError):
+# The start values that follow the set-point, by FMU: initial speeds of the gears and shafts,
+# the motor's set-point and measured speed.
+SPEED_KEYS = {
+    "beveloid_gear": ["operating.speed"],
+    "drive_motor": ["speed.setpoint", "shaft.speed"],
+    "flexible_shaft": ["shaft.initial_speed", "flange_a.speed", "flange_b.speed_input"],
+}
+
+
+class EngineError(RuntimeError):
+    """An SSP engine failed or crashed in its child process (``run_child``)."""
+
+
+class LibcosimError(EngineError):
     """libcosim failed or crashed (in its child process)."""
 
 
@@ -189,8 +207,35 @@ def run_libcosim_subprocess(ssp: Path, chain: Chain, out: Path, timeout=600, set
     SSP, cannot take the caller down: it is raised as ``LibcosimError``); returns its result.
     The SSP's values are used as written, except that with ``setpoint`` the child sets
     ``chain.setpoint_rpm`` over them and with ``full_gear`` the gear's full model."""
-    cmd = [sys.executable, "-m", __package__, "libcosim-child", str(ssp),
+    return run_child("libcosim", ssp, chain, out, timeout=timeout, setpoint=setpoint,
+                     full_gear=full_gear)
+
+
+def run_child(engine: str, ssp: Path, chain: Chain, out: Path, timeout=600, setpoint=False,
+              full_gear=False) -> dict:
+    """``engine`` ("libcosim" or "ecos") on ``ssp`` in a child process (``python -m
+    beveloid_chain ENGINE-child``); the archive is checked first (``archives.check_ssp``), the
+    result goes to a temporary file beside ``out`` and is renamed to ``out`` only when the child
+    succeeded (a crash leaves nothing at ``out``)."""
+    ssp, out = Path(ssp), Path(out)
+    check_ssp(ssp, {c: stem(c) for c in chain.components()})
+    with atomic_output(out) as tmp:
+        try:
+            _child(engine, ssp, chain, tmp, timeout, setpoint, full_gear)
+        finally:
+            # What a crashed child left of its own temporary file (save_result writes beside
+            # its --out, then renames).
+            for stray in tmp.parent.glob(f".{tmp.name}.*.part"):
+                stray.unlink(missing_ok=True)
+    return load_result(out)
+
+
+def _child(engine, ssp, chain, out, timeout, setpoint, full_gear):
+    name = {"libcosim": "libcosim", "ecos": "Ecos"}[engine]
+    cmd = [sys.executable, "-m", __package__, f"{engine}-child", str(ssp),
            "--step", repr(chain.step), "--stop", repr(chain.stop), "--out", str(out)]
+    if chain.stages != 1:
+        cmd += ["--stages", str(chain.stages)]
     if setpoint:
         cmd += ["--setpoint-rpm", repr(chain.setpoint_rpm)]
     if full_gear:
@@ -207,5 +252,5 @@ def run_libcosim_subprocess(ssp: Path, chain: Chain, out: Path, timeout=600, set
         lines = [line.removeprefix("error: ") for line in proc.stderr.strip().splitlines()
                  if line.strip()]
         detail = "\n".join(lines[-5:])
-        raise LibcosimError(f"libcosim on {ssp} {how}" + (f":\n{detail}" if detail else ""))
-    return load_result(out)
+        error = LibcosimError if engine == "libcosim" else EngineError
+        raise error(f"{name} on {ssp} {how}" + (f":\n{detail}" if detail else ""))

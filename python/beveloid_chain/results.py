@@ -7,10 +7,15 @@ from pathlib import Path
 
 import numpy as np
 
+from .archives import atomic_output
+
 
 def save_result(result: dict, path: Path) -> None:
+    """Writes ``result`` to the .npz file ``path`` (the name as given: no suffix is added),
+    through a temporary file beside it (``archives.atomic_output``)."""
     arrays = {k: v for k, v in result.items() if k != "timing"}
-    np.savez(path, timing=json.dumps(result.get("timing", {})), **arrays)
+    with atomic_output(path) as tmp, open(tmp, "wb") as f:
+        np.savez(f, timing=json.dumps(result.get("timing", {})), **arrays)
 
 
 def load_result(path: Path) -> dict:

@@ -3,8 +3,8 @@
 - bad numbers (--step 0, --stop nan, ...) are argparse errors (exit status 2, no traceback);
 - ``libcosim`` takes --setpoint-rpm and --full-gear over the SSP's values: the run equals that of
   an SSP written with them;
-- ``libcosim`` runs in a child process: an SSP that libcosim cannot read (or crashes on) ends in
-  an error message and exit status 1, not a traceback or a crash;
+- ``libcosim`` checks the archive first and runs in a child process: an SSP that is not one
+  ends in an error message and exit status 1, not a traceback or a crash;
 - ``compare --out DIR`` writes into DIR, ``compare`` alone into a temporary directory; both
   leave out/ alone.
 """
@@ -107,9 +107,11 @@ def test_a_bad_ssp_is_an_error_message(tmp_path, content):
     proc = cli("libcosim", ssp, "--stop", STOP)
     assert proc.returncode == 1, proc.stdout + proc.stderr
     assert "Traceback" not in proc.stderr and 'File "' not in proc.stderr, proc.stderr
-    assert proc.stderr.startswith(f"error: libcosim on {ssp}"), proc.stderr
-    # The reason comes along from the child.
-    assert len(proc.stderr.strip().splitlines()) >= 2, proc.stderr
+    # Refused by the archive check before libcosim sees it (tests/python/test_archives.py has
+    # every kind of damage, and libcosim's own errors on an archive that passes the check).
+    reason = "not a ZIP archive" if isinstance(content, bytes) else "not well-formed XML"
+    assert proc.stderr.startswith(f"error: {ssp}: "), proc.stderr
+    assert reason in proc.stderr, proc.stderr
 
 
 def test_a_missing_ssp_is_an_error_message(tmp_path):
