@@ -6,7 +6,10 @@
 - ``libcosim`` checks the archive first and runs in a child process: an SSP that is not one
   ends in an error message and exit status 1, not a traceback or a crash;
 - ``compare --out DIR`` writes into DIR, ``compare`` alone into a temporary directory; both
-  leave out/ alone.
+  leave out/ alone;
+- ``--stages 2``: ``ssp`` writes the two-stage archive, ``libcosim`` and ``ecos`` run it with the
+  same states, ``compare`` reports it against the hand calculation; an archive of the other
+  chain is refused.
 """
 
 import os
@@ -44,6 +47,11 @@ def cli(*args, timeout=600):
     ["fmpy", "--step", "0.1", "--stop", "0.01"],
     ["fmpy", "--step", "1e-9", "--stop", "1"],
     ["speed", "--step", "abc"],
+    ["fmpy", "--stages", "3"],
+    ["fmpy", "--stages", "2", "--shaft"],
+    ["speed", "--stages", "2"],
+    ["ecos", "x.ssp", "--setpoint-rpm", "900"],
+    ["ecos", "x.ssp", "--full-gear"],
 ])
 def test_bad_numbers_are_argparse_errors(args):
     proc = cli(*args)
@@ -136,3 +144,32 @@ def test_compare_writes_into_out_and_leaves_out_alone(tmp_path):
     proc = cli("compare", "--stop", STOP)
     assert proc.returncode == 0, proc.stdout + proc.stderr
     assert state() == before
+
+
+def test_two_stages_on_the_command_line(tmp_path):
+    ssp = tmp_path / "gearbox.ssp"
+    proc = cli("ssp", ssp, "--stages", 2)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert ch.check_ssp(ssp)["gear2"] == "resources/gear2/beveloid_gear.fmu"
+    runs = {}
+    for engine in ("libcosim", "ecos"):
+        out = tmp_path / f"{engine}.npz"
+        proc = cli(engine, ssp, "--stages", 2, "--stop", STOP, "--out", out)
+        assert proc.returncode == 0, proc.stdout + proc.stderr
+        runs[engine] = ch.load_result(out)
+    a, b = runs["libcosim"], runs["ecos"]
+    assert len(a["time"]) == len(b["time"]) == 100
+    for key in ("gear1.pinion.speed", "gear2.pinion.speed", "shaft1.shaft.twist"):
+        np.testing.assert_allclose(b[key], a[key], rtol=1e-9, err_msg=key)
+    # An archive of the other chain is refused by the check, with what it lacks.
+    one = ch.write_ssp(ch.Chain(stop=STOP), tmp_path / "one.ssp")
+    proc = cli("libcosim", one, "--stages", 2, "--stop", STOP)
+    assert proc.returncode == 1 and "no component 'gear1'" in proc.stderr, proc.stderr
+    # compare: the hand calculation's quantities of the two-stage chain.
+    proc = cli("compare", "--stages", 2, "--stop", STOP, "--out", tmp_path / "cmp")
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    import json
+
+    report = json.loads((tmp_path / "cmp" / "compare.json").read_text())
+    assert report["hand"]["motor.torque"] == pytest.approx(595.2446, rel=1e-6)
+    assert set(report["libcosim"]) == {k for _, k in ch.checked_quantities(ch.Chain(stages=2))}

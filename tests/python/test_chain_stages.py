@@ -43,10 +43,11 @@ NS = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
 # The steady state by hand through both ratios (operating_point) neglects, for the lossless
 # cheap gear model (harmonic stiffness, no friction, no roughness: the mesh transmits the torque
 # exactly through its ratio, and no bearing or windage loss is modelled):
-# - the mean of the mesh and shaft vibration over the averaging window: a vibration of
-#   amplitude A at angular frequency w averages to at most 2 A/(w T) over T = 0.2 s; the
-#   largest is the stage-2 pinion's speed ripple, A ~ 0.3 rad/s = 4e-3 of its speed, and the
-#   lowest mode of the chain is the propeller shaft's, ~ 83 Hz (w ~ 520 1/s): <= 8e-5;
+# - the mean of the vibration over the averaging window: in the steady state it is forced by
+#   the two meshes, the slower at the stage-2 mesh frequency 23 x 764 rpm / 60 = 293 Hz; a
+#   ripple of amplitude A at angular frequency w averages to at most 2 A/(w T) over T = 0.2 s.
+#   The largest is the stage-2 pinion's speed ripple, A = 0.29 rad/s = 3.6e-3 of its speed
+#   (measured): <= 2e-5;
 # - what is left of the start-up transient after 0.8 s (the PI speed loop's, measured < 1e-5).
 # Hence 2e-4 on every speed, torque and twist; measured: <= 7e-6 (libcosim, fmpy, Ecos).
 RTOL_LOSSLESS = 2e-4
@@ -329,9 +330,9 @@ def test_tooth_loss_factor_by_hand():
 
 
 def test_two_stage_step_size_study(two, two_fmpy):
-    """100 us -> 50 us: the steady state changes by < 2e-5 (the integral action removes the
-    speed error whatever the step; the coupling between the stages, near 200 Hz with
-    omega h ~ 0.13 at 100 us, is well damped)."""
+    """100 us -> 50 us: the steady state changes by < 2e-5 (seen: <= 1.3e-6; the integral
+    action removes the speed error whatever the step, and the coupling between the stages, a
+    mode near 90 Hz with omega h ~ 0.06 at 100 us, is damped, zeta ~ 0.36)."""
     half = ch.Chain(stages=2, stop=STOP, step=two.step / 2)
     r2 = ch.run_fmpy(half)
     m1, m2 = ch.steady_means(two_fmpy, WINDOW), ch.steady_means(r2, WINDOW)
