@@ -10,19 +10,23 @@ import time
 import numpy as np
 
 from .chain import Chain
-from .fmus import fmu_path, model_description, model_variables
+from .fmus import fmu_path, model_description, model_variables, stem
 
 
 class Slave:
     """One FMU instance through fmpy's FMU2Slave, with name-based access."""
 
-    def __init__(self, comp: str, tmp: str, logger=None):
+    def __init__(self, comp: str, tmp: str, logger=None, unzipdir: str | None = None):
         from fmpy import extract
         from fmpy.fmi2 import FMU2Slave
 
         md = model_description(comp)
         self.vars = model_variables(comp)
-        self.unzip = extract(str(fmu_path(comp)), unzipdir=os.path.join(tmp, comp))
+        unzipdir = unzipdir or os.path.join(tmp, comp)
+        if os.path.isdir(unzipdir):
+            self.unzip = unzipdir
+        else:
+            self.unzip = extract(str(fmu_path(comp)), unzipdir=unzipdir)
         self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=self.unzip,
                              modelIdentifier=md.coSimulation.modelIdentifier, instanceName=comp)
         self.fmu.instantiate(loggingOn=False)
@@ -42,7 +46,7 @@ class Slave:
 
 
 def run_fmpy(chain: Chain, order: str = "jacobi", record=None, runup=None,
-             time_gear=False) -> dict:
+             time_gear=False, share_libraries=False) -> dict:
     """The chain with fmpy and a fixed-step master loop.
 
     ``order="jacobi"``: libcosim's scheme: every FMU steps from t_k to t_k+1 with the inputs
@@ -52,13 +56,18 @@ def run_fmpy(chain: Chain, order: str = "jacobi", record=None, runup=None,
     at t_k+1; the propeller torque, a direct function of its input, is then consistent with
     that speed). Communication points are k*step computed as in libcosim (integer
     nanoseconds / 1e9). Initialization: as libcosim, as many exchange iterations in
-    initialization mode as there are FMUs."""
+    initialization mode as there are FMUs.
+
+    Every component gets its own extracted copy of its FMU, so its own copy of the library;
+    ``share_libraries=True`` extracts each FMU once, so that the components of one FMU (the two
+    gear pairs of the two-stage chain) are instances of one loaded library."""
     if order not in ("jacobi", "gauss-seidel"):
         raise ValueError(order)
     record = chain.record() if record is None else record
     names = chain.components()
     with tempfile.TemporaryDirectory() as tmp:
-        slaves = {c: Slave(c, tmp) for c in names}
+        slaves = {c: Slave(c, tmp, unzipdir=os.path.join(tmp, stem(c)) if share_libraries
+                            else None) for c in names}
         for c, s in slaves.items():
             s.fmu.setupExperiment(startTime=0.0)
             s.fmu.enterInitializationMode()

@@ -173,3 +173,20 @@ def test_two_stages_on_the_command_line(tmp_path):
     report = json.loads((tmp_path / "cmp" / "compare.json").read_text())
     assert report["hand"]["motor.torque"] == pytest.approx(595.2446, rel=1e-6)
     assert set(report["libcosim"]) == {k for _, k in ch.checked_quantities(ch.Chain(stages=2))}
+
+
+def test_libcosim_takes_the_setpoint_over_a_two_stage_ssp(tmp_path):
+    """--setpoint-rpm over a two-stage archive: the motor's set-point and every initial speed
+    down both ratios, as in an archive written with that set-point."""
+    ssp = ch.write_ssp(ch.Chain(stages=2, stop=STOP), tmp_path / "default.ssp")
+    out = tmp_path / "asked.npz"
+    proc = cli("libcosim", ssp, "--stages", 2, "--stop", STOP, "--setpoint-rpm", 1500,
+               "--out", out)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    asked = ch.Chain(stages=2, stop=STOP, setpoint_rpm=1500.0)
+    written = ch.run_libcosim_subprocess(ch.write_ssp(asked, tmp_path / "1500.ssp"), asked,
+                                         tmp_path / "1500.npz")
+    got = ch.load_result(out)
+    _equal_runs(got, written)
+    hand = ch.operating_point(asked)
+    assert abs(got["gear2.gear.speed"][0] / hand["gear2.gear.speed"] - 1) < 0.01

@@ -178,8 +178,7 @@ def test_two_stage_steady_state_by_hand(engine, two, two_libcosim, two_fmpy, two
 
 def test_two_stage_libcosim_equals_fmpy_jacobi(two_libcosim, two_fmpy):
     """Six FMUs, two instances each of the gear pair and of the shaft in one process: the fmpy
-    Jacobi loop (every instance from its own extracted copy) and libcosim (the same library
-    instantiated twice) give the same numbers, so the instances are independent."""
+    Jacobi loop and libcosim give the same numbers."""
     worst = 0.0
     for key in two_libcosim:
         if key in ("time", "timing"):
@@ -191,6 +190,36 @@ def test_two_stage_libcosim_equals_fmpy_jacobi(two_libcosim, two_fmpy):
     print(f"\nlibcosim vs fmpy Jacobi, two stages: largest difference {worst:.3g}")
     # The two pairs are different pairs: their meshes vibrate differently.
     assert not np.allclose(two_libcosim["gear1.mesh.dte"], two_libcosim["gear2.mesh.dte"])
+
+
+def test_two_instances_of_one_library_are_independent(two, two_libcosim, two_fmpy, tmp_path):
+    """The archive packs a copy of the FMU per component and fmpy extracts one per component,
+    so each gear pair and each shaft has its own copy of its library. Here the two gear pairs
+    (and the two shafts) are instances of one loaded library: fmpy with one extraction per FMU,
+    and libcosim on an archive whose two gear components name one resources/beveloid_gear.fmu
+    (and the shafts one resources/flexible_shaft.fmu). The numbers are the same bits: the
+    instances share nothing."""
+    shared = ch.run_fmpy(two, share_libraries=True)
+    for key in two_fmpy:
+        if key != "timing":
+            assert np.array_equal(shared[key], two_fmpy[key]), key
+    ssd = ch.system_structure(two)
+    for comp, stem in (("gear1", "beveloid_gear"), ("gear2", "beveloid_gear"),
+                       ("shaft1", "flexible_shaft"), ("shaft2", "flexible_shaft")):
+        ssd = ssd.replace(f'source="resources/{comp}/{stem}.fmu"',
+                          f'source="resources/{stem}.fmu"')
+    one_file = tmp_path / "one_file.ssp"
+    with zipfile.ZipFile(one_file, "w", zipfile.ZIP_DEFLATED) as z:
+        z.writestr("SystemStructure.ssd", ssd)
+        for stem in ("drive_motor", "beveloid_gear", "flexible_shaft", "marine_propeller"):
+            z.write(fmu(stem), f"resources/{stem}.fmu")
+    assert set(ch.check_ssp(one_file).values()) == {
+        f"resources/{s}.fmu" for s in ("drive_motor", "beveloid_gear", "flexible_shaft",
+                                        "marine_propeller")}
+    r = ch.run_libcosim_subprocess(one_file, two, tmp_path / "one_file.npz")
+    for key in two_libcosim:
+        if key not in ("time", "timing"):
+            assert np.array_equal(r[key], two_libcosim[key]), key
 
 
 # Outputs that follow an input at once (direct feedthrough): Ecos samples them after it has
