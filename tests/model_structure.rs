@@ -343,7 +343,17 @@ fn motor_outputs_depend_on_what_the_model_description_says() {
 
 #[test]
 fn shaft_outputs_depend_on_what_the_model_description_says() {
-    check_dependencies::<ShaftFmu>(&[|_| {}], 1e-3);
+    // The driven-end inertia (default) and the massless coupling between two gear pairs
+    // (shaft.driven_end = 2), where flange_b.speed_input drives the torques and the speed.
+    let configs: [fn(&mut beveloid::drivetrain::shaft::ShaftFmuParams); 2] = [
+        |_| {},
+        |p| {
+            p.driven_end = beveloid::drivetrain::shaft::fmu::DRIVEN_END_COUPLING;
+            p.speed_a = 150.0;
+            p.speed_b_input = 149.0;
+        },
+    ];
+    check_dependencies::<ShaftFmu>(&configs, 1e-3);
     check_xml::<ShaftFmu>();
     check_exchange_dependencies::<ShaftFmu>(
         |p| {
@@ -353,4 +363,5 @@ fn shaft_outputs_depend_on_what_the_model_description_says() {
         },
         1e-3,
     );
+    check_exchange_dependencies::<ShaftFmu>(configs[1], 1e-3);
 }
