@@ -13,7 +13,7 @@ scripts/build-fmu.sh):
     python scripts/chain.py compare --stop 0.5 [--out DIR]   # both engines, the hand calculation
     python scripts/chain.py speed --stop 1 [--full-gear]   # simulated s per wall s, gear share
 
---stages 2 (every subcommand): the two-stage gearbox, motor -> gear1 -> shaft1 -> gear2 ->
+--stages 2 (every subcommand but speed): the two-stage gearbox, motor -> gear1 -> shaft1 -> gear2 ->
 shaft2 -> propeller. Every .ssp and .fmu is checked before an engine sees it (a truncated,
 corrupt or foreign archive is an error naming the file, exit status 1), and every file written
 to --out goes through a temporary file beside it: an error leaves nothing half-written.
@@ -80,8 +80,8 @@ def main(argv=None, prog=None) -> int:
                        help="communication step (s; at least 1 ns)")
         p.add_argument("--stop", type=_positive, default=0.5, help="stop time (s)")
         p.add_argument("--setpoint-rpm", type=_non_negative, default=None,
-                       help="motor set-point and initial pinion speed (rpm; default 2500, or "
-                            "for libcosim the SSP's own)")
+                       help="motor set-point and initial pinion speed (rpm; default 2500, "
+                            "1800 with --stages 2, or for libcosim the SSP's own)")
         p.add_argument("--full-gear", action="store_true",
                        help="the gear's default mesh model (potential-energy stiffness, "
                             "roughness, friction) instead of the cheap harmonic one")

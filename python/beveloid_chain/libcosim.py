@@ -244,13 +244,16 @@ def _child(engine, ssp, chain, out, timeout, setpoint, full_gear):
         cmd.append("--shaft")
     # The child imports this very package, wherever the parent found it.
     path = os.pathsep.join(p for p in (str(PACKAGE_PARENT), os.environ.get("PYTHONPATH")) if p)
-    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout,
-                          env={**os.environ, "PYTHONPATH": path})
+    error = LibcosimError if engine == "libcosim" else EngineError
+    try:
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout,
+                              env={**os.environ, "PYTHONPATH": path})
+    except subprocess.TimeoutExpired:
+        raise error(f"{name} on {ssp} did not finish within {timeout} s (stopped)") from None
     if proc.returncode != 0:
         how = (f"was killed by signal {-proc.returncode}" if proc.returncode < 0
                else f"exited with status {proc.returncode}")
         lines = [line.removeprefix("error: ") for line in proc.stderr.strip().splitlines()
                  if line.strip()]
         detail = "\n".join(lines[-5:])
-        error = LibcosimError if engine == "libcosim" else EngineError
         raise error(f"{name} on {ssp} {how}" + (f":\n{detail}" if detail else ""))

@@ -338,3 +338,20 @@ def test_a_crashed_engine_leaves_nothing_at_out(good_ssp, tmp_path, monkeypatch)
     with pytest.raises(ch.LibcosimError, match="killed by signal 9"):
         ch.run_libcosim_subprocess(good_ssp, ch.Chain(stop=STOP), out_dir / "r.npz")
     assert list(out_dir.iterdir()) == []
+
+
+def test_an_engine_that_does_not_finish_is_stopped_and_leaves_nothing(good_ssp, tmp_path,
+                                                                       monkeypatch):
+    """The child process past its timeout: a LibcosimError saying so, nothing at --out."""
+    import beveloid_chain.libcosim as lc
+
+    real_run = subprocess.run
+
+    def slow(cmd, **kw):
+        return real_run([sys.executable, "-c", "import time; time.sleep(30)"], **kw)
+
+    monkeypatch.setattr(lc.subprocess, "run", slow)
+    out = tmp_path / "r.npz"
+    with pytest.raises(ch.LibcosimError, match="did not finish within 1 s"):
+        ch.run_libcosim_subprocess(good_ssp, ch.Chain(stop=STOP), out, timeout=1)
+    assert list(tmp_path.iterdir()) == []
