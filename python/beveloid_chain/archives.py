@@ -84,7 +84,8 @@ def _open_zip(path: Path, label: str, data: bytes | None = None) -> zipfile.ZipF
                         pass
             except zipfile.BadZipFile as e:
                 raise ArchiveError(f"{label}: corrupt member {info.filename}: {e}") from None
-            except (zlib.error, EOFError, OSError, NotImplementedError) as e:
+            except (zlib.error, EOFError, OSError, NotImplementedError, RuntimeError) as e:
+                # RuntimeError: an encrypted member; NotImplementedError: an unknown compression.
                 raise ArchiveError(
                     f"{label}: member {info.filename} cannot be read (truncated or corrupt: "
                     f"{type(e).__name__}: {e})") from None
