@@ -79,7 +79,8 @@ GEAR_STAGE2 = {
 # two pairs'), k = 2e4 N.m/rad, c = 25 N.m.s/rad. The meshes being far stiffer, its mode is
 # that of the stage-1 pair reflected to its gear (0.183 + 0.0059/r1^2 = 0.216 kg.m2) against
 # the stage-2 pair reflected to its pinion (0.0126 + 0.365 r2^2 = 0.081 kg.m2): about 90 Hz,
-# damping ratio ~0.36, omega h ~ 0.06 at the 100 us step.
+# damping ratio ~0.36 from its own damper (more in the chain), omega h ~ 0.06 at the 100 us
+# step.
 SHAFT_COUPLING = {"shaft.driven_end": 2, "shaft.stiffness": 2e4, "shaft.damping": 25.0}
 # The propeller shaft: k = 1e5 N.m/rad, c = 100 N.m.s/rad, 25 kg.m2 of propeller and entrained
 # water at its end.

@@ -361,7 +361,7 @@ def test_tooth_loss_factor_by_hand():
 def test_two_stage_step_size_study(two, two_fmpy):
     """100 us -> 50 us: the steady state changes by < 2e-5 (seen: <= 1.3e-6; the integral
     action removes the speed error whatever the step, and the coupling between the stages, a
-    mode near 90 Hz with omega h ~ 0.06 at 100 us, is damped, zeta ~ 0.36)."""
+    mode near 90 Hz with omega h ~ 0.06 at 100 us, is well damped)."""
     half = ch.Chain(stages=2, stop=STOP, step=two.step / 2)
     r2 = ch.run_fmpy(half)
     m1, m2 = ch.steady_means(two_fmpy, WINDOW), ch.steady_means(r2, WINDOW)
