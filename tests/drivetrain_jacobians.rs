@@ -159,16 +159,23 @@ fn the_motor_jacobian_matches_central_differences() {
 
 #[test]
 fn the_shaft_jacobian_matches_central_differences() {
-    for (k, (speed_a, torque_b, initial_speed, initial_torque)) in
-        [(167.0, 0.0, 167.0, 0.0), (150.0, 1200.0, 100.0, 800.0)]
-            .into_iter()
-            .enumerate()
+    // (speed_a, torque_b, initial_speed, initial_torque, driven_end): the driven-end inertia
+    // at rest and twisted, and the massless coupling of two gear pairs.
+    for (k, (speed_a, torque_b, initial_speed, initial_torque, driven_end)) in [
+        (167.0, 0.0, 167.0, 0.0, 1),
+        (150.0, 1200.0, 100.0, 800.0, 1),
+        (150.0, 0.0, 100.0, 800.0, 2),
+    ]
+    .into_iter()
+    .enumerate()
     {
         let p = ShaftFmuParams {
             speed_a,
             torque_b,
             initial_speed,
             initial_torque,
+            driven_end,
+            speed_b_input: 149.0,
             ..ShaftFmuParams::default()
         };
         let mut m = ShaftFmu::exit_initialization(p, 0.0, None).unwrap();

@@ -478,13 +478,26 @@ fn motor_outputs_depend_on_what_the_model_description_says() {
 
 #[test]
 fn shaft_outputs_depend_on_what_the_model_description_says() {
-    check_dependencies::<ShaftFmu>(&[|_| {}], 1e-3);
+    // The driven-end inertia (default) and the massless coupling between two gear pairs
+    // (shaft.driven_end = 2), where flange_b.speed_input drives the torques and the speed.
+    let configs: [fn(&mut beveloid::drivetrain::shaft::ShaftFmuParams); 2] = [
+        |_| {},
+        |p| {
+            p.driven_end = beveloid::drivetrain::shaft::fmu::DRIVEN_END_COUPLING;
+            p.speed_a = 150.0;
+            p.speed_b_input = 149.0;
+        },
+    ];
+    check_dependencies::<ShaftFmu>(&configs, 1e-3);
     check_xml::<ShaftFmu>();
     check_jacobian_sparsity::<ShaftFmu>(
-        &[|p| {
-            p.speed_a = 150.0;
-            p.torque_b = 1200.0;
-        }],
+        &[
+            |p| {
+                p.speed_a = 150.0;
+                p.torque_b = 1200.0;
+            },
+            configs[1],
+        ],
         1e-3,
     );
     check_exchange_dependencies::<ShaftFmu>(
@@ -495,4 +508,5 @@ fn shaft_outputs_depend_on_what_the_model_description_says() {
         },
         1e-3,
     );
+    check_exchange_dependencies::<ShaftFmu>(configs[1], 1e-3);
 }

@@ -26,6 +26,22 @@ pub struct ShaftFmuParams {
     /// Load torque T_b on the driven end, opposing its rotation (N·m), the `flange_b.torque`
     /// input.
     pub torque_b: f64,
+    /// What is at the driven end (`shaft.driven_end`): 1 the lumped inertia J, 2 nothing (a
+    /// massless coupling whose driven-end speed is the input `flange_b.speed_input`).
+    pub driven_end: i32,
+    /// Speed of the driven component (rad/s), the `flange_b.speed_input` input (used with
+    /// `driven_end = 2`).
+    pub speed_b_input: f64,
+}
+
+/// `shaft.driven_end` of a massless coupling between two inertia-type components.
+pub const DRIVEN_END_COUPLING: i32 = 2;
+
+impl ShaftFmuParams {
+    /// The driven end is a massless coupling to an inertia-type component (`driven_end = 2`).
+    pub fn is_coupling(&self) -> bool {
+        self.driven_end == DRIVEN_END_COUPLING
+    }
 }
 
 impl Default for ShaftFmuParams {
@@ -43,6 +59,8 @@ impl Default for ShaftFmuParams {
             initial_torque: 0.0,
             speed_a: speed,
             torque_b: 0.0,
+            driven_end: 1,
+            speed_b_input: speed,
         }
     }
 }
@@ -59,6 +77,10 @@ pub struct ShaftOutputs {
     pub twist: f64,
     /// Spring torque k φ (N·m).
     pub spring_torque: f64,
+    /// Torque the shaft applies to its driven end in the direction of rotation,
+    /// k φ + c (ω_a − ω_b) (N·m): the same as `torque_a` (no inertia between the spring and
+    /// flange `b` in either mode).
+    pub drive_torque_b: f64,
 }
 
 /// The flexible-shaft FMU.
@@ -76,7 +98,9 @@ static INFO: ModelInfo = ModelInfo {
     model_name: "FlexibleShaft",
     model_identifier: "flexible_shaft",
     description: "Torsionally flexible shaft: spring-damper from the driving flange (speed in, \
-                  torque out) to a lumped inertia at the driven end (torque in, speed out)",
+                  torque out) to a lumped inertia at the driven end (torque in, speed out), or \
+                  (shaft.driven_end = 2) to a driven inertia-type component (speed in, torque \
+                  out)",
     generation_tool: "beveloid-gear-fmu (Rust)",
     default_experiment: DefaultExperiment {
         start_time: 0.0,
@@ -91,13 +115,18 @@ static INFO: ModelInfo = ModelInfo {
              propeller's shaft.torque; flange_a.torque to the gear's load.torque (it follows \
              flange_a.speed at once through the damper), flange_b.speed to the propeller's \
              shaft.speed (a state).",
+            "Between two gear pairs (shaft.driven_end = 2): flange_a.speed from the first \
+             pair's gear.speed, flange_a.torque to its load.torque; flange_b.speed_input from \
+             the second pair's pinion.speed, flange_b.drive_torque to its drive.torque. The \
+             shaft is then massless (its inertia belongs to the gears): only the twist is a \
+             state.",
         ],
     )],
 };
 
 const MAGIC: &[u8; 8] = b"BVSHAFT\0";
-/// Version 2: the CRC-64 frame checksum.
-const FORMAT_VERSION: u32 = 2;
+/// Version 2: the CRC-64 frame checksum; 3: `driven_end` and `speed_b_input`.
+const FORMAT_VERSION: u32 = 3;
 
 impl ShaftFmu {
     /// Twist φ (rad) and driven-end speed ω_b (rad/s).
@@ -129,7 +158,11 @@ impl FmuModel for ShaftFmu {
         check_all(Self::variables(), &params).map_err(|e| e.to_string())?;
         Ok(Self {
             twist: params.initial_torque / params.stiffness,
-            speed_b: params.initial_speed,
+            speed_b: if params.is_coupling() {
+                params.speed_b_input
+            } else {
+                params.initial_speed
+            },
             params,
             time: start_time,
         })
@@ -142,17 +175,23 @@ impl FmuModel for ShaftFmu {
     fn set_inputs(&mut self, params: &ShaftFmuParams) -> Result<(), String> {
         self.params.speed_a = params.speed_a;
         self.params.torque_b = params.torque_b;
+        self.params.speed_b_input = params.speed_b_input;
+        if self.params.is_coupling() {
+            self.speed_b = params.speed_b_input;
+        }
         Ok(())
     }
 
     fn outputs(&self) -> ShaftOutputs {
         let p = &self.params;
         let spring = p.stiffness * self.twist;
+        let torque = spring + p.damping * (p.speed_a - self.speed_b);
         ShaftOutputs {
-            torque_a: spring + p.damping * (p.speed_a - self.speed_b),
+            torque_a: torque,
             speed_b: self.speed_b,
             twist: self.twist,
             spring_torque: spring,
+            drive_torque_b: torque,
         }
     }
 
@@ -162,7 +201,13 @@ impl FmuModel for ShaftFmu {
 
     fn do_step(&mut self, t_end: f64) -> Result<(), StepError> {
         let h = t_end - self.time;
-        if h > 0.0 {
+        if h > 0.0 && self.params.is_coupling() {
+            // Both flange speeds are inputs, held over the step: the twist grows linearly.
+            self.twist += (self.params.speed_a - self.speed_b) * h;
+            if !self.twist.is_finite() {
+                return Err(StepError::fatal("the shaft twist is not finite"));
+            }
+        } else if h > 0.0 {
             let p = &self.params;
             let (phi_eq, w_eq) = (p.torque_b / p.stiffness, p.speed_a);
             let e = propagator(p.stiffness, p.damping, p.inertia, h);
@@ -190,7 +235,12 @@ impl FmuModel for ShaftFmu {
 
     fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
         self.twist = x[0];
-        self.speed_b = x[1];
+        // As a coupling the second state is the input flange_b.speed_input, not integrated.
+        self.speed_b = if self.params.is_coupling() {
+            self.params.speed_b_input
+        } else {
+            x[1]
+        };
         Ok(())
     }
 
@@ -200,51 +250,78 @@ impl FmuModel for ShaftFmu {
         let p = &self.params;
         let slip = p.speed_a - self.speed_b;
         dx[0] = slip;
-        dx[1] = (p.stiffness * self.twist + p.damping * slip - p.torque_b) / p.inertia;
+        dx[1] = if p.is_coupling() {
+            0.0
+        } else {
+            (p.stiffness * self.twist + p.damping * slip - p.torque_b) / p.inertia
+        };
     }
 
     const PROVIDES_DERIVATIVES: bool = true;
 
     /// The exact derivatives of the linear equations along the states (φ, ω_b) and the inputs
-    /// (flange_a.speed, flange_b.torque).
+    /// (flange_a.speed, flange_b.torque, flange_b.speed_input). As a coupling
+    /// (`shaft.driven_end = 2`) ω_b is the input flange_b.speed_input, and the second state
+    /// neither moves nor matters.
     fn directional_derivative(
         &self,
         dx: &[f64],
         du: &[f64],
         d_derivatives: &mut [f64],
     ) -> Option<ShaftOutputs> {
-        let (&[d_twist, d_speed_b], &[d_speed_a, d_torque_b]) = (dx, du) else {
+        let (&[d_twist, d_state_b], &[d_speed_a, d_torque_b, d_speed_b_input]) = (dx, du) else {
             return None;
         };
         let p = &self.params;
+        let d_speed_b = if p.is_coupling() {
+            d_speed_b_input
+        } else {
+            d_state_b
+        };
         let d_slip = d_speed_a - d_speed_b;
         let d_spring = p.stiffness * d_twist;
+        let d_torque = d_spring + p.damping * d_slip;
         d_derivatives[0] = d_slip;
-        d_derivatives[1] = (d_spring + p.damping * d_slip - d_torque_b) / p.inertia;
+        d_derivatives[1] = if p.is_coupling() {
+            0.0
+        } else {
+            (d_torque - d_torque_b) / p.inertia
+        };
         Some(ShaftOutputs {
-            torque_a: d_spring + p.damping * d_slip,
+            torque_a: d_torque,
             speed_b: d_speed_b,
             twist: d_twist,
             spring_torque: d_spring,
+            drive_torque_b: d_torque,
         })
     }
 
-    /// Linear equations: every factor is a parameter (`fixed`) or 1 (`constant`).
+    /// Linear equations: every factor is a parameter (`fixed`) or 1 (`constant`); a factor
+    /// that is 1 in one mode of `shaft.driven_end` and 0 in the other (the driven-end speed is
+    /// the state flange_b.speed or the input flange_b.speed_input) is `fixed`.
     fn dependencies(unknown: &str) -> Option<Vec<(&'static str, DependencyKind)>> {
+        let torque = || {
+            vec![
+                ("shaft.twist", Fixed),
+                ("flange_b.speed", Fixed),
+                ("flange_a.speed", Fixed),
+                ("flange_b.speed_input", Fixed),
+            ]
+        };
         Some(match unknown {
-            "der(shaft.twist)" => vec![("flange_a.speed", Constant), ("flange_b.speed", Constant)],
+            "der(shaft.twist)" => vec![
+                ("flange_a.speed", Constant),
+                ("flange_b.speed", Fixed),
+                ("flange_b.speed_input", Fixed),
+            ],
             "der(flange_b.speed)" => vec![
                 ("shaft.twist", Fixed),
                 ("flange_b.speed", Fixed),
                 ("flange_a.speed", Fixed),
                 ("flange_b.torque", Fixed),
             ],
-            "flange_a.torque" => vec![
-                ("shaft.twist", Fixed),
-                ("flange_b.speed", Fixed),
-                ("flange_a.speed", Fixed),
-            ],
-            "flange_b.speed" => vec![("flange_b.speed", Constant)],
+            "flange_a.torque" | "flange_b.drive_torque" => torque(),
+            "flange_b.speed" => vec![("flange_b.speed", Fixed), ("flange_b.speed_input", Fixed)],
             "shaft.twist" => vec![("shaft.twist", Constant)],
             "shaft.spring_torque" => vec![("shaft.twist", Fixed)],
             _ => return None,
@@ -265,8 +342,42 @@ mod tests {
             initial_torque: 0.0,
             speed_a: 0.0,
             torque_b: 0.0,
+            driven_end: 1,
+            speed_b_input: 0.0,
         };
         ShaftFmu::exit_initialization(p, 0.0, None).unwrap()
+    }
+
+    /// As a coupling (`driven_end = 2`) between two speeds held over each step, the twist
+    /// grows by (ω_a − ω_b) h per step, whatever the inertia; both flange torques are
+    /// k φ + c (ω_a − ω_b), and the driven-end speed is the input.
+    #[test]
+    fn coupling_twists_by_the_speed_difference() {
+        let mut s = shaft(2e4, 20.0, 0.5);
+        let mut p = s.params().clone();
+        p.driven_end = DRIVEN_END_COUPLING;
+        s = ShaftFmu::exit_initialization(p.clone(), 0.0, None).unwrap();
+        p.speed_a = 100.0;
+        p.speed_b_input = 99.0;
+        s.set_inputs(&p).unwrap();
+        for i in 1..=100 {
+            s.do_step(f64::from(i) * 1e-3).unwrap();
+        }
+        let o = s.outputs();
+        assert!((o.twist - 0.1).abs() < 1e-12, "{o:?}");
+        assert_eq!(o.speed_b, 99.0);
+        let torque = 2e4 * o.twist + 20.0 * 1.0;
+        assert!((o.torque_a - torque).abs() < 1e-9, "{o:?}");
+        assert_eq!(o.drive_torque_b, o.torque_a);
+        let mut dx = [f64::NAN; 2];
+        s.derivatives(&mut dx);
+        assert_eq!(dx, [1.0, 0.0]);
+        let bytes = ShaftFmu::snapshot_to_bytes(&s.snapshot());
+        assert_eq!(ShaftFmu::snapshot_from_bytes(&bytes).unwrap(), s);
+        // A driven end that is neither 1 nor 2 is refused.
+        let mut bad = p.clone();
+        bad.driven_end = 3;
+        assert!(ShaftFmu::exit_initialization(bad, 0.0, None).is_err());
     }
 
     /// Flange a held still, the far end released from a twist: a damped oscillator
