@@ -135,12 +135,26 @@ impl FmuModel for GearFmu {
 
     /// The tolerance of `fmi2SetupExperiment` becomes `solver.rel_tol` and, times
     /// [`TOLERANCE_LENGTH`], `solver.abs_tol` (the angles and rates are held to the absolute
-    /// tolerance only, so a relative tolerance alone would not tighten them); a later
-    /// `fmi2SetReal` of either overrides it.
-    fn apply_tolerance(params: &mut Params, tolerance: f64) -> Result<(), String> {
-        variables::set_by_name(params, "solver.rel_tol", tolerance).map_err(|e| e.to_string())?;
-        variables::set_by_name(params, "solver.abs_tol", tolerance * TOLERANCE_LENGTH)
-            .map_err(|e| e.to_string())
+    /// tolerance only, so a relative tolerance alone would not tighten them); either one the
+    /// importer sets itself, before or after, is kept.
+    fn apply_tolerance(
+        params: &mut Params,
+        tolerance: f64,
+        explicit: &dyn Fn(&str) -> bool,
+    ) -> Result<(), String> {
+        // Both values are checked, also where an explicit one is kept.
+        let mut applied = params.clone();
+        variables::set_by_name(&mut applied, "solver.rel_tol", tolerance)
+            .map_err(|e| e.to_string())?;
+        variables::set_by_name(&mut applied, "solver.abs_tol", tolerance * TOLERANCE_LENGTH)
+            .map_err(|e| e.to_string())?;
+        if !explicit("solver.rel_tol") {
+            params.solver.rel_tol = applied.solver.rel_tol;
+        }
+        if !explicit("solver.abs_tol") {
+            params.solver.abs_tol = applied.solver.abs_tol;
+        }
+        Ok(())
     }
 
     fn exit_initialization(

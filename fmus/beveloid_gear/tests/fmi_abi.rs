@@ -433,6 +433,44 @@ fn a_relative_tolerance_without_its_absolute_one_is_a_warning() {
     assert!(!c.logged(&["solver.abs_tol"]));
 }
 
+/// The tolerance of fmi2SetupExperiment leaves the tolerances the importer set itself, before
+/// it as after it (FMI 3.0's fmi3EnterInitializationMode always comes after the start values).
+#[test]
+fn explicitly_set_tolerances_win_over_the_experiments() {
+    let fmu = Fmu::load();
+    let setup = |i: &Inst, tol: f64| {
+        // SAFETY: symbols of the library loaded for this test, with the FMI 2.0 signatures
+        // (checked against fmi_headers/ at build time); the instance is live.
+        unsafe { (fmu.f.fmi2SetupExperiment)(i.c, fmi2True, tol, 0.0, 0, 0.0) }
+    };
+    let a = fmu.instance("a", true);
+    assert_eq!(a.set_real("solver.rel_tol", 1e-10), OK);
+    assert_eq!(a.set_real("solver.abs_tol", 1e-15), OK);
+    assert_eq!(setup(&a, 1e-6), OK);
+    assert_eq!(a.enter(), OK);
+    assert_eq!(a.get_real("solver.rel_tol"), 1e-10);
+    assert_eq!(a.get_real("solver.abs_tol"), 1e-15);
+    // Only rel_tol set: abs_tol follows the experiment's tolerance, and the mismatch is logged.
+    let b = fmu.instance("b", true);
+    assert_eq!(b.set_real("solver.rel_tol", 1e-10), OK);
+    assert_eq!(setup(&b, 1e-6), OK);
+    assert_eq!(b.enter(), OK);
+    assert_eq!(b.get_real("solver.rel_tol"), 1e-10);
+    assert_eq!(b.get_real("solver.abs_tol"), 1e-6 * TOLERANCE_LENGTH);
+    assert_eq!(b.exit(), OK);
+    assert!(b.logged(&["solver.abs_tol = 1e-10 m is looser than solver.rel_tol = 1e-10"]));
+    // A tolerance out of range is refused although the explicit values are kept.
+    let c = fmu.instance("c", false);
+    assert_eq!(c.set_real("solver.rel_tol", 1e-10), OK);
+    assert_eq!(setup(&c, 2.0), ERROR);
+    // After fmi2Reset nothing is explicit any more.
+    // SAFETY: as above; the instance is live.
+    assert_eq!(unsafe { (fmu.f.fmi2Reset)(a.c) }, OK);
+    assert_eq!(setup(&a, 1e-6), OK);
+    assert_eq!(a.enter(), OK);
+    assert_eq!(a.get_real("solver.rel_tol"), 1e-6);
+}
+
 #[test]
 fn start_time_and_tolerance_of_setup_experiment_are_used() {
     let fmu = Fmu::load();

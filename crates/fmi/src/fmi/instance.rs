@@ -170,6 +170,9 @@ pub struct Instance<M: FmuModel> {
     words: &'static Words,
     /// The value references classified for the partial derivatives (built on first use).
     partials: Option<Box<PartialIndex<M::Outputs>>>,
+    /// The value references the importer set before initialization (since instantiation or
+    /// reset): the experiment's tolerance does not override them ([`FmuModel::apply_tolerance`]).
+    explicitly_set: Vec<u32>,
 }
 
 type Var<M> = Variable<<M as FmuModel>::Params, <M as FmuModel>::Outputs>;
@@ -189,6 +192,7 @@ impl<M: FmuModel> Instance<M> {
             states: Vec::new(),
             words: Standard::Fmi2.words(),
             partials: None,
+            explicitly_set: Vec::new(),
         }
     }
 
@@ -280,7 +284,15 @@ impl<M: FmuModel> Instance<M> {
                     Number(tol)
                 )));
             }
-            M::apply_tolerance(&mut self.params, tol)
+            let set = &self.explicitly_set;
+            let explicit = |name: &str| {
+                set.iter().any(|&vr| {
+                    M::variables()
+                        .get(vr as usize)
+                        .is_some_and(|v| v.name == name)
+                })
+            };
+            M::apply_tolerance(&mut self.params, tol, &explicit)
                 .map_err(|e| Failure::error(format!("tolerance = {tol} rejected: {e}")))?;
             self.keep_previous_model();
         }
@@ -338,6 +350,7 @@ impl<M: FmuModel> Instance<M> {
     pub fn reset(&mut self) -> FmiResult {
         self.session.mode = Mode::Instantiated;
         self.params = M::Params::default();
+        self.explicitly_set.clear();
         self.model = None;
         self.previous = None;
         self.outputs = None;
@@ -520,6 +533,11 @@ impl<M: FmuModel> Instance<M> {
         if before_init {
             for (set, value) in writes {
                 set(&mut self.params, value);
+            }
+            for &vr in vrs {
+                if !self.explicitly_set.contains(&vr) {
+                    self.explicitly_set.push(vr);
+                }
             }
             self.keep_previous_model();
             return Ok(());

@@ -204,8 +204,15 @@ pub trait FmuModel: Sized + 'static {
     fn tag() -> u64 {
         model_description::tag_of::<Self>()
     }
-    /// Applies the tolerance of `fmi2SetupExperiment` to the parameters (default: ignored).
-    fn apply_tolerance(_params: &mut Self::Params, _tolerance: f64) -> Result<(), String> {
+    /// Applies the tolerance of `fmi2SetupExperiment` (FMI 3.0: `fmi3EnterInitializationMode`)
+    /// to the parameters, leaving those the importer has set (`explicit(name)` is true for a
+    /// variable set before initialization; in FMI 3.0 start values are set before the
+    /// tolerance arrives, and they win in either order). Default: ignored.
+    fn apply_tolerance(
+        _params: &mut Self::Params,
+        _tolerance: f64,
+        _explicit: &dyn Fn(&str) -> bool,
+    ) -> Result<(), String> {
         Ok(())
     }
     /// Validates the parameters and builds the model at `start_time`; it must not integrate
