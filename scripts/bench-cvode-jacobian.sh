@@ -1,0 +1,102 @@
+#!/usr/bin/env bash
+# The exact Jacobian's worth under SUNDIALS CVODE (issue 26 item 4): the gear FMU's Model
+# Exchange integrated by CVODE (BDF, Newton, dense linear solver) from a C master,
+# tests/c_master/cvode_master.c, with CVODE's own difference-quotient Jacobian ("fd") and with a
+# Jacobian function filled from fmi2GetDirectionalDerivative ("fmu"), at rtol 1e-6 and 1e-8
+# (absolute tolerance rtol x each state's nominal, as fmpy's CVode), state events on the event
+# indicators, output every 10 us over STOP (default 0.05 s); against the same FMU's
+# Co-Simulation at rtol 1e-10, abs_tol 1e-14 m (the accuracy reference) and at its defaults
+# (the cost baseline: every CPU time is also given as a ratio to it). For each model of MODELS:
+#
+#   full         the defaults: potential-energy stiffness, fractal roughness, friction
+#   pe           the PE stiffness on smooth flanks, no friction
+#   pe+friction  the PE stiffness on smooth flanks with friction
+#   cheap        harmonic stiffness (mesh.stiffness_model = 2), roughness and friction off
+#
+#   scripts/bench-cvode-jacobian.sh [fmu]   # default out/beveloid_gear.fmu (built when missing)
+#   MODELS="full cheap" REPEAT=3 STOP=0.05 PROFILE=1 scripts/bench-cvode-jacobian.sh
+#
+# Prints the master's lines and a Markdown table. CPU time: the process's CPU clock from
+# fmi2Instantiate to fmi2FreeInstance (set-up, initialization and the mesh table included),
+# the best of REPEAT runs (default 3). PROFILE=1 adds the wall-time share spent in the FMU's
+# calls of the right-hand side, the Jacobian function and the root function.
+# Needs Debian's libsundials-dev (CVODE 6.4.1 in Debian 12), installed with apt-get when
+# missing (as root or with password-less sudo), and gcc.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+log() { printf 'bench-cvode-jacobian: %s\n' "$*" >&2; }
+die() { log "error: $*"; exit 1; }
+MODELS="${MODELS:-full pe pe+friction cheap}"
+REPEAT="${REPEAT:-3}"
+STOP="${STOP:-0.05}"
+
+if [ ! -f /usr/include/cvode/cvode.h ] || [ ! -f /usr/include/sunlinsol/sunlinsol_dense.h ]; then
+    sudo=()
+    if [ "$(id -u)" -ne 0 ]; then
+        command -v sudo >/dev/null 2>&1 && sudo -n true 2>/dev/null \
+            || die "libsundials-dev is missing; apt-get install it (needs root)"
+        sudo=(sudo -n)
+    fi
+    log "installing libsundials-dev with apt-get"
+    export DEBIAN_FRONTEND=noninteractive
+    "${sudo[@]}" apt-get update -qq >&2 || log "apt-get update failed; trying the install anyway"
+    "${sudo[@]}" apt-get install -y -qq --no-install-recommends libsundials-dev >&2 \
+        || die "apt-get install libsundials-dev failed"
+fi
+sundials="$(dpkg-query -W -f='${Version}' libsundials-dev 2>/dev/null || echo unknown)"
+
+fmu="${1:-out/beveloid_gear.fmu}"
+if [ ! -f "$fmu" ]; then
+    [ -z "${1:-}" ] || die "no FMU $fmu"
+    scripts/build-fmu.sh >/dev/null
+fi
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+python3 -m zipfile -e "$fmu" "$tmp/fmu"
+"${CC:-gcc}" -std=c99 -O2 -Wall -Wextra -Werror -I fmi_headers -o "$tmp/cvode_master" \
+    tests/c_master/cvode_master.c -lsundials_cvode -lsundials_nvecserial \
+    -lsundials_sunmatrixdense -lsundials_sunlinsoldense -ldl -lm
+
+cpu="$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1)"
+echo "CVODE (libsundials-dev $sundials) on the gear FMU's Model Exchange, $STOP s simulated," \
+     "output every 10 us, best CPU time of $REPEAT; $(nproc) cores, $cpu," \
+     "load $(cut -d' ' -f1 /proc/loadavg) at the start"
+results="$tmp/results"
+: >"$results"
+for model in $MODELS; do
+    case "$model" in
+        full) sets=() ;;
+        pe) sets=(model.roughness=false model.friction=false) ;;
+        pe+friction) sets=(model.roughness=false) ;;
+        cheap) sets=(mesh.stiffness_model=2 model.roughness=false model.friction=false) ;;
+        *) die "unknown model $model (full, pe, pe+friction, cheap)" ;;
+    esac
+    extra=()
+    [ -z "${PROFILE:-}" ] || extra=(--profile)
+    "$tmp/cvode_master" "$tmp/fmu" --stop "$STOP" --repeat "$REPEAT" "${extra[@]}" \
+        ${sets[@]+"${sets[@]}"} | sed "s/^/model=$model /" | tee -a "$results"
+done
+echo "load $(cut -d' ' -f1 /proc/loadavg) at the end"
+echo
+# The table: one row per model and run.
+awk '
+function get(k,   i, kv) {
+    for (i = 1; i <= NF; i++) { split($i, kv, "="); if (kv[1] == k) return substr($i, length(k) + 2) }
+    return ""
+}
+BEGIN {
+    print "| model | run | CPU time (x CS) | steps | RHS evals (+ for the Jacobian) | Jacobians | Newton iterations (conv. fails) | error-test fails | mesh.dte error |"
+    print "|---|---|---|---|---|---|---|---|---|"
+}
+get("run") == "cs" {
+    printf "| %s | Co-Simulation, defaults | %s s (1) | | | | | | %s |\n", get("model"), get("cpu"), get("err")
+}
+get("run") == "me" {
+    jac = get("jac") == "fd" ? "CVODE differences" : "FMU Jacobian"
+    extra = get("jac") == "fd" ? get("lin_rhs") : get("dirder") " dir. der."
+    share = get("in_rhs") == "" ? "" : sprintf(" [FMU %.0f%% + %.0f%%]", 100 * get("in_rhs") / get("wall"), 100 * get("in_jac") / get("wall"))
+    printf "| %s | ME rtol %s, %s | %s s (%s)%s | %s | %s + %s | %s | %s (%s) | %s | %s |\n", get("model"), get("rtol"), jac, get("cpu"), get("ratio"), share, get("steps"), get("rhs"), extra, get("jac_evals"), get("newton"), get("conv_fails"), get("err_fails"), get("err")
+}' "$results"
+echo
+echo "(mesh.dte error: the largest difference from Co-Simulation at rtol 1e-10, abs_tol 1e-14 m," \
+     "over the range of its mesh.dte)"
