@@ -11,7 +11,8 @@
 #   PATH="$(scripts/build-tools.sh):$PATH" cargo zigbuild --target x86_64-unknown-linux-gnu.2.17 ...
 #
 #   scripts/build-tools.sh --test     # also wine (Debian's wine, wine64), for the win64 tests,
-#                                     # qemu-user for aarch64 and llvm (llvm-objdump) for macOS
+#                                     # qemu-user for aarch64, llvm (llvm-objdump) for macOS and
+#                                     # SUNDIALS CVODE (Debian's libsundials-dev) for the CVODE master
 #
 # apt-get needs root (or password-less sudo); progress goes to stderr. Idempotent and quick
 # when everything is there.
@@ -50,6 +51,12 @@ fi
 # llvm-objdump reads the macOS libraries a second way in tests/python/test_macos.py.
 if [ "${1:-}" = --test ] && ! command -v llvm-objdump >/dev/null 2>&1; then
     apt_install llvm
+fi
+
+# SUNDIALS CVODE (Debian's libsundials-dev, 6.4.1 in Debian 12) for the C master of
+# tests/python/test_cvode_jacobian.py (tests/c_master/cvode_master.c).
+if [ "${1:-}" = --test ] && [ ! -f /usr/include/cvode/cvode.h ]; then
+    apt_install libsundials-dev
 fi
 
 # aarch64 Linux, for the FMI 3.0 FMUs (binaries/aarch64-linux; FMI 2.0 names no folder for

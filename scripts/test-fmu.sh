@@ -10,7 +10,8 @@
 # the `beveloid` command line, locally and on Dask (test_beveloid.py), and the fmpy parameter
 # variation on Dask (test_fmpy_dask.py), the code blocks of README.md and docs/*.md run as
 # written (test_doc_examples.py), the FMI 3.0 FMUs out/fmi3/*.fmu (test_fmi3.py: fmpy
-# CS and ME against FMI 2.0, aarch64-linux under qemu-user); then the valgrind leak
+# CS and ME against FMI 2.0, aarch64-linux under qemu-user), SUNDIALS CVODE from a C master
+# with the FMU's Jacobian and with its own differences (test_cvode_jacobian.py); then the valgrind leak
 # check of the gear library (scripts/leak-check.sh). Extra arguments go to pytest. Exit status:
 # pytest's (where "no tests collected", 5, is a failure too), else the leak check's.
 set -euo pipefail
@@ -18,7 +19,8 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 target="${CARGO_TARGET_DIR:-target}"
 fmus="$(scripts/build-fmu.sh)"
 # objdump for the import tables, mingw-w64 for the Windows test master, wine to run it,
-# qemu-user and the aarch64 glibc for the FMI 3.0 aarch64-linux binaries.
+# qemu-user and the aarch64 glibc for the FMI 3.0 aarch64-linux binaries, libsundials-dev for
+# the CVODE master.
 PATH="$(scripts/build-tools.sh --test):$PATH"
 fmu="$(printf '%s\n' "$fmus" | grep -v '/fmi3/' | grep '/beveloid_gear\.fmu$')"
 cargo build --release --example reference_run --bin beveloid >&2
