@@ -14,12 +14,14 @@
 #   cheap        harmonic stiffness (mesh.stiffness_model = 2), roughness and friction off
 #
 #   scripts/bench-cvode-jacobian.sh [fmu]   # default out/beveloid_gear.fmu (built when missing)
-#   MODELS="full cheap" REPEAT=3 STOP=0.05 PROFILE=1 scripts/bench-cvode-jacobian.sh
+#   MODELS="full cheap" REPEAT=3 STOP=0.05 PROFILE=1 JAC_EVERY=1 scripts/bench-cvode-jacobian.sh
 #
 # Prints the master's lines and a Markdown table. CPU time: the process's CPU clock from
 # fmi2Instantiate to fmi2FreeInstance (set-up, initialization and the mesh table included),
 # the best of REPEAT runs (default 3). PROFILE=1 adds the wall-time share spent in the FMU's
-# calls of the right-hand side, the Jacobian function and the root function.
+# calls of the right-hand side, the Jacobian function and the root function (the shares of the
+# last run's wall time). JAC_EVERY=n has CVODE set up its linear solver and evaluate the
+# Jacobian every n steps (1: a fresh Jacobian at every step; default: CVODE's own reuse).
 # Needs Debian's libsundials-dev (CVODE 6.4.1 in Debian 12), installed with apt-get when
 # missing (as root or with password-less sudo), and gcc.
 set -euo pipefail
@@ -59,7 +61,8 @@ python3 -m zipfile -e "$fmu" "$tmp/fmu"
 
 cpu="$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1)"
 echo "CVODE (libsundials-dev $sundials) on the gear FMU's Model Exchange, $STOP s simulated," \
-     "output every 10 us, best CPU time of $REPEAT; $(nproc) cores, $cpu," \
+     "output every 10 us, best CPU time of $REPEAT${JAC_EVERY:+, a Jacobian at most every $JAC_EVERY steps};" \
+     "$(nproc) cores, $cpu," \
      "load $(cut -d' ' -f1 /proc/loadavg) at the start"
 results="$tmp/results"
 : >"$results"
@@ -72,7 +75,8 @@ for model in $MODELS; do
         *) die "unknown model $model (full, pe, pe+friction, cheap)" ;;
     esac
     extra=()
-    [ -z "${PROFILE:-}" ] || extra=(--profile)
+    [ -z "${PROFILE:-}" ] || extra+=(--profile)
+    [ -z "${JAC_EVERY:-}" ] || extra+=(--jac-every "$JAC_EVERY")
     "$tmp/cvode_master" "$tmp/fmu" --stop "$STOP" --repeat "$REPEAT" "${extra[@]}" \
         ${sets[@]+"${sets[@]}"} | sed "s/^/model=$model /" | tee -a "$results"
 done
@@ -94,7 +98,7 @@ get("run") == "cs" {
 get("run") == "me" {
     jac = get("jac") == "fd" ? "CVODE differences" : "FMU Jacobian"
     extra = get("jac") == "fd" ? get("lin_rhs") : get("dirder") " dir. der."
-    share = get("in_rhs") == "" ? "" : sprintf(" [FMU %.0f%% + %.0f%%]", 100 * get("in_rhs") / get("wall"), 100 * get("in_jac") / get("wall"))
+    share = get("in_rhs") == "" ? "" : sprintf(" [in the FMU: RHS %.0f%%, Jacobian %.0f%%, indicators %.0f%%]", 100 * get("in_rhs") / get("wall"), 100 * get("in_jac") / get("wall"), 100 * get("in_roots") / get("wall"))
     printf "| %s | ME rtol %s, %s | %s s (%s)%s | %s | %s + %s | %s | %s (%s) | %s | %s |\n", get("model"), get("rtol"), jac, get("cpu"), get("ratio"), share, get("steps"), get("rhs"), extra, get("jac_evals"), get("newton"), get("conv_fails"), get("err_fails"), get("err")
 }' "$results"
 echo

@@ -15,7 +15,8 @@
  * <dir>/binaries/linux64/<modelIdentifier>.so.
  *
  *   cvode_master <unpacked FMU dir> [--stop 0.05] [--interval 1e-5] [--rtol 1e-6,1e-8]
- *                [--ref-rtol 1e-10] [--repeat 1] [--jac fd,fmu] [--profile] [name=value]...
+ *                [--ref-rtol 1e-10] [--repeat 1] [--jac fd,fmu] [--jac-every n] [--profile]
+ *                [name=value]...
  *
  * name=value sets a parameter (Real, Integer or Boolean, by name) in every run. The runs:
  *   cs-ref   Co-Simulation at solver.rel_tol = ref-rtol, solver.abs_tol = ref-rtol x 1e-4 m
@@ -36,7 +37,10 @@
  * (CVodeGetNumLinSolvSetups), newton (nonlinear iterations), conv_fails, err_fails
  * (CVodeGetNumErrTestFails), events, and vs_fd (the fmu run's largest |mesh.dte| difference
  * from the fd run at the same rtol, over the reference's range). The counters are summed over
- * the restarts at events (CVodeReInit zeroes them). --profile adds, for the last of the me
+ * the restarts at events (CVodeReInit zeroes them). --jac-every n sets CVODE's linear-solver
+ * set-up and Jacobian frequencies (CVodeSetLSetupFrequency, CVodeSetJacEvalFrequency) to n
+ * steps: 1 gives a fresh Jacobian at every step, the cost of an importer that reuses none
+ * (default: CVODE's own). --profile adds, for the last of the me
  * runs, its wall time and the wall time spent in the FMU's calls of the right-hand side
  * (in_rhs, the difference quotients' included), the Jacobian function (in_jac) and the root
  * function (in_roots); the rest is CVODE's and the master's. Exits non-zero on any failure.
@@ -252,6 +256,7 @@ typedef struct { const variable_t *var; double value; } setting_t;
 static setting_t sets[MAX_SETS];
 static int nsets = 0;
 static double stop = 0.05, interval = 1e-5;
+static long jac_every = 0; /* --jac-every: CVodeSetLSetupFrequency and CVodeSetJacEvalFrequency */
 static long nout = 0; /* output times t_k = k interval, k = 0 .. nout */
 static fmi2ValueReference vr_dte;
 
@@ -425,6 +430,8 @@ static int run_me(double rtol, int exact, double *dte, counters_t *n, long *dird
         || CVodeSetLinearSolver(mem, LS, A) != CV_SUCCESS
         || (exact && CVodeSetJacFn(mem, jacobian) != CV_SUCCESS)
         || CVodeSetMaxNumSteps(mem, 1000000) != CV_SUCCESS
+        || (jac_every > 0 && (CVodeSetLSetupFrequency(mem, jac_every) != CV_SUCCESS
+                              || CVodeSetJacEvalFrequency(mem, jac_every) != CV_SUCCESS))
         || CVodeSetNoInactiveRootWarn(mem) != CV_SUCCESS) {
         fprintf(stderr, "CVODE set-up failed\n");
         goto out;
@@ -491,7 +498,7 @@ int main(int argc, char **argv) {
     int nrtols = 2, repeat = 1, want_fd = 1, want_fmu = 1;
     if (argc < 2) {
         fprintf(stderr, "usage: cvode_master <unpacked FMU dir> [--stop s] [--interval s] [--rtol a,b]"
-                        " [--ref-rtol r] [--repeat n] [--jac fd,fmu] [--profile] [name=value]...\n");
+                        " [--ref-rtol r] [--repeat n] [--jac fd,fmu] [--jac-every n] [--profile] [name=value]...\n");
         return 1;
     }
     char path[4096];
@@ -506,6 +513,7 @@ int main(int argc, char **argv) {
         else if (strcmp(a, "--ref-rtol") == 0) { ref_rtol = strtod(v, NULL); i++; }
         else if (strcmp(a, "--repeat") == 0) { repeat = atoi(v); i++; }
         else if (strcmp(a, "--profile") == 0) profile = 1;
+        else if (strcmp(a, "--jac-every") == 0) { jac_every = atol(v); i++; }
         else if (strcmp(a, "--jac") == 0) {
             want_fd = strstr(v, "fd") != NULL;
             want_fmu = strstr(v, "fmu") != NULL;
