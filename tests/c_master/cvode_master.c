@@ -1,12 +1,14 @@
 /*
  * A C Model Exchange master on SUNDIALS CVODE (issue 26 item 4): integrates an unpacked FMI 2.0
  * FMU's Model Exchange interface with CVODE's BDF method and Newton iteration on a dense linear
- * solver (SUNDenseMatrix + SUNLinSol_Dense), with two Jacobians:
+ * solver (SUNDenseMatrix + SUNLinSol_Dense), with these Jacobians (--jac, default fd,fmu):
  *
  *   fd   CVODE's own difference quotients (no Jacobian function; one right-hand side per state);
  *   fmu  a Jacobian function (CVodeSetJacFn) filling the dense matrix column by column from
  *        fmi2GetDirectionalDerivative: unknowns the derivatives' value references, the known
  *        the column's state, seed 1;
+ *   zero the control: a Jacobian function giving J = 0, so that Newton's iteration becomes a
+ *        fixed-point one; where it does as well, the Jacobian does not matter;
  *
  * and the same FMU's Co-Simulation (its own adaptive solver) as the reference and the cost
  * baseline. Everything it needs it reads from <dir>/modelDescription.xml (the GUID, the
@@ -15,14 +17,14 @@
  * <dir>/binaries/linux64/<modelIdentifier>.so.
  *
  *   cvode_master <unpacked FMU dir> [--stop 0.05] [--interval 1e-5] [--rtol 1e-6,1e-8]
- *                [--ref-rtol 1e-10] [--repeat 1] [--jac fd,fmu] [--jac-every n] [--profile]
+ *                [--ref-rtol 1e-10] [--repeat 1] [--jac fd,fmu,zero] [--jac-every n] [--profile]
  *                [name=value]...
  *
  * name=value sets a parameter (Real, Integer or Boolean, by name) in every run. The runs:
  *   cs-ref   Co-Simulation at solver.rel_tol = ref-rtol, solver.abs_tol = ref-rtol x 1e-4 m
  *            (the angles and rates are held to the absolute tolerance only): the reference;
  *   cs       Co-Simulation at the FMU's default tolerances: the baseline of every CPU time;
- *   me       for each rtol and each Jacobian (fd before fmu): CVODE with rtol and the absolute
+ *   me       for each rtol and each Jacobian (fd, fmu, zero): CVODE with rtol and the absolute
  *            tolerance rtol x the state's nominal (fmi2GetNominalsOfContinuousStates, as fmpy
  *            does), state events by CVodeRootInit on fmi2GetEventIndicators (then
  *            fmi2EnterEventMode, fmi2NewDiscreteStates until converged,
@@ -33,15 +35,14 @@
  * "run=... key=value ...": cpu (s), ratio (cpu / that of cs), err (the largest |mesh.dte -
  * reference| at the output times over the range of the reference's mesh.dte), and for me:
  * steps, rhs (CVodeGetNumRhsEvals), lin_rhs (CVodeGetNumLinRhsEvals, the difference
- * quotients'), jac (CVodeGetNumJacEvals), dirder (fmi2GetDirectionalDerivative calls), setups
+ * quotients'), jac_evals (CVodeGetNumJacEvals), dirder (fmi2GetDirectionalDerivative calls), setups
  * (CVodeGetNumLinSolvSetups), newton (nonlinear iterations), conv_fails, err_fails
- * (CVodeGetNumErrTestFails), events, and vs_fd (the fmu run's largest |mesh.dte| difference
+ * (CVodeGetNumErrTestFails), events, and vs_fd (an fmu or zero run's largest |mesh.dte| difference
  * from the fd run at the same rtol, over the reference's range). The counters are summed over
  * the restarts at events (CVodeReInit zeroes them). --jac-every n sets CVODE's linear-solver
  * set-up and Jacobian frequencies (CVodeSetLSetupFrequency, CVodeSetJacEvalFrequency) to n
  * steps: 1 gives a fresh Jacobian at every step, the cost of an importer that reuses none
- * (default: CVODE's own). --profile adds, for the last of the me
- * runs, its wall time and the wall time spent in the FMU's calls of the right-hand side
+ * (default: CVODE's own). --profile adds, for the last repeat of each me run, its wall time and the wall time spent in the FMU's calls of the right-hand side
  * (in_rhs, the difference quotients' included), the Jacobian function (in_jac) and the root
  * function (in_roots); the rest is CVODE's and the master's. Exits non-zero on any failure.
  */
@@ -373,6 +374,16 @@ static int jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *d
     return 0;
 }
 
+/* The control: J = 0, which reduces Newton's iteration to a fixed-point one (the iteration
+ * matrix I - gamma J becomes I). Where it does as well as the true Jacobian, the Jacobian does
+ * not matter. */
+static int zero_jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *data,
+                         N_Vector tmp1, N_Vector tmp2, N_Vector tmp3) {
+    (void)t; (void)y; (void)fy; (void)data; (void)tmp1; (void)tmp2; (void)tmp3;
+    SUNMatZero(J);
+    return 0;
+}
+
 static void add_counters(void *mem, counters_t *n) {
     long v;
     CVodeGetNumSteps(mem, &v); n->steps += v;
@@ -400,7 +411,10 @@ static int event_iteration(fmi2Component c, int *terminate) {
 }
 
 /* Model Exchange under CVODE from 0 to stop; mesh.dte into dte[0..nout]. */
-static int run_me(double rtol, int exact, double *dte, counters_t *n, long *dirder) {
+enum { JAC_FD, JAC_FMU, JAC_ZERO };
+static const char *const JAC_NAMES[] = {"fd", "fmu", "zero"};
+
+static int run_me(double rtol, int kind, double *dte, counters_t *n, long *dirder) {
     SUNContext ctx = NULL;
     if (SUNContext_Create(NULL, &ctx) != 0) return 0;
     me_t m = {NULL, 0, 0};
@@ -428,7 +442,8 @@ static int run_me(double rtol, int exact, double *dte, counters_t *n, long *dird
         || CVodeSetUserData(mem, &m) != CV_SUCCESS
         || (nz > 0 && CVodeRootInit(mem, nz, roots) != CV_SUCCESS)
         || CVodeSetLinearSolver(mem, LS, A) != CV_SUCCESS
-        || (exact && CVodeSetJacFn(mem, jacobian) != CV_SUCCESS)
+        || (kind == JAC_FMU && CVodeSetJacFn(mem, jacobian) != CV_SUCCESS)
+        || (kind == JAC_ZERO && CVodeSetJacFn(mem, zero_jacobian) != CV_SUCCESS)
         || CVodeSetMaxNumSteps(mem, 1000000) != CV_SUCCESS
         || (jac_every > 0 && (CVodeSetLSetupFrequency(mem, jac_every) != CV_SUCCESS
                               || CVodeSetJacEvalFrequency(mem, jac_every) != CV_SUCCESS))
@@ -495,10 +510,10 @@ static int parse_list(const char *s, double *out, int max) {
 
 int main(int argc, char **argv) {
     double rtols[MAX_RTOLS] = {1e-6, 1e-8}, ref_rtol = 1e-10;
-    int nrtols = 2, repeat = 1, want_fd = 1, want_fmu = 1;
+    int nrtols = 2, repeat = 1, want[3] = {1, 1, 0};
     if (argc < 2) {
         fprintf(stderr, "usage: cvode_master <unpacked FMU dir> [--stop s] [--interval s] [--rtol a,b]"
-                        " [--ref-rtol r] [--repeat n] [--jac fd,fmu] [--jac-every n] [--profile] [name=value]...\n");
+                        " [--ref-rtol r] [--repeat n] [--jac fd,fmu,zero] [--jac-every n] [--profile] [name=value]...\n");
         return 1;
     }
     char path[4096];
@@ -515,8 +530,7 @@ int main(int argc, char **argv) {
         else if (strcmp(a, "--profile") == 0) profile = 1;
         else if (strcmp(a, "--jac-every") == 0) { jac_every = atol(v); i++; }
         else if (strcmp(a, "--jac") == 0) {
-            want_fd = strstr(v, "fd") != NULL;
-            want_fmu = strstr(v, "fmu") != NULL;
+            for (int k = JAC_FD; k <= JAC_ZERO; k++) want[k] = strstr(v, JAC_NAMES[k]) != NULL;
             i++;
         } else if (strchr(a, '=') && nsets < MAX_SETS) {
             char name[128];
@@ -568,8 +582,8 @@ int main(int argc, char **argv) {
     fflush(stdout);
 
     for (int i = 0; i < nrtols; i++) {
-        for (int exact = 0; exact <= 1; exact++) {
-            if ((exact && !want_fmu) || (!exact && !want_fd)) continue;
+        for (int kind = JAC_FD; kind <= JAC_ZERO; kind++) {
+            if (!want[kind]) continue;
             counters_t n;
             long dirder = 0;
             double best = INFINITY, wall = 0.0;
@@ -577,22 +591,22 @@ int main(int argc, char **argv) {
                 in_rhs = in_jac = in_roots = 0.0;
                 double w0 = wall_now();
                 t0 = cpu_now();
-                if (!run_me(rtols[i], exact, dte, &n, &dirder)) return 4;
+                if (!run_me(rtols[i], kind, dte, &n, &dirder)) return 4;
                 double t = cpu_now() - t0;
                 wall = wall_now() - w0;
                 if (t < best) best = t;
             }
             printf("run=me jac=%s rtol=%g cpu=%.4f ratio=%.2f err=%.2e steps=%ld rhs=%ld lin_rhs=%ld"
                    " jac_evals=%ld dirder=%ld setups=%ld newton=%ld conv_fails=%ld err_fails=%ld events=%ld",
-                   exact ? "fmu" : "fd", rtols[i], best, best / t_cs, largest_difference(dte, ref, span),
+                   JAC_NAMES[kind], rtols[i], best, best / t_cs, largest_difference(dte, ref, span),
                    n.steps, n.rhs, n.lin_rhs, n.jac, dirder, n.setups, n.newton, n.conv_fails,
                    n.err_fails, n.roots);
-            if (exact && want_fd) printf(" vs_fd=%.2e", largest_difference(dte, fd, span));
+            if (kind != JAC_FD && want[JAC_FD]) printf(" vs_fd=%.2e", largest_difference(dte, fd, span));
             if (profile) /* of the last run */
                 printf(" wall=%.4f in_rhs=%.4f in_jac=%.4f in_roots=%.4f", wall, in_rhs, in_jac, in_roots);
             printf("\n");
             fflush(stdout);
-            if (!exact) memcpy(fd, dte, ((size_t)nout + 1) * sizeof *fd);
+            if (kind == JAC_FD) memcpy(fd, dte, ((size_t)nout + 1) * sizeof *fd);
         }
     }
     free(ref);

@@ -13,7 +13,10 @@ rtol 1e-10. The cost comparison is the benchmark scripts/bench-cvode-jacobian.sh
   of the benchmark are within 40-130 rtol);
 - the Kahraman-Singh setting with impacts (test_model_exchange.py's): the event indicators stop
   CVODE at every contact change with either Jacobian, the same number of times, and the motion
-  agrees with Co-Simulation as through fmpy's CVode (1e-4 of the range).
+  agrees with Co-Simulation as through fmpy's CVode (1e-4 of the range). Here, unlike on the
+  default model, Newton needs a Jacobian: with J = 0 (the master's "zero" control) its
+  iteration fails to converge 236 times, with either true Jacobian never; so a wrong FMU
+  Jacobian is seen.
 """
 
 import os
@@ -91,3 +94,4 @@ def test_state_events_with_either_jacobian(master):
     assert exact["lin_rhs"] == 0 and exact["dirder"] == 16 * exact["jac_evals"]
     for r in (fd, exact):
         assert r["err"] < 1e-4, r
+        assert r["conv_fails"] == 0, r
