@@ -39,7 +39,11 @@ REPEAT="${REPEAT:-3}"
 STOP="${STOP:-0.05}"
 JACOBIANS="${JACOBIANS:-fd,fmu,zero}"
 
-if [ ! -f /usr/include/cvode/cvode.h ] || [ ! -f /usr/include/sunlinsol/sunlinsol_dense.h ]; then
+have_cvode() { # the headers the master includes, where the C compiler finds them
+    printf '#include <cvode/cvode.h>\n#include <sunlinsol/sunlinsol_dense.h>\n' \
+        | "${CC:-gcc}" -E -x c - >/dev/null 2>&1
+}
+if ! have_cvode; then
     sudo=()
     if [ "$(id -u)" -ne 0 ]; then
         command -v sudo >/dev/null 2>&1 && sudo -n true 2>/dev/null \

@@ -55,7 +55,7 @@ fi
 
 # SUNDIALS CVODE (Debian's libsundials-dev, 6.4.1 in Debian 12) for the C master of
 # tests/python/test_cvode_jacobian.py (tests/c_master/cvode_master.c).
-if [ "${1:-}" = --test ] && [ ! -f /usr/include/cvode/cvode.h ]; then
+if [ "${1:-}" = --test ] && ! printf '#include <cvode/cvode.h>\n' | cc -E -x c - >/dev/null 2>&1; then
     apt_install libsundials-dev
 fi
 

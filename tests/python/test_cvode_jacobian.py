@@ -39,7 +39,9 @@ def master(tmp_path_factory):
     """The unpacked FMU and the CVODE master built against it (the benchmark's flags)."""
     if not FMU.exists():
         pytest.fail(f"{FMU} is missing: run scripts/build-fmu.sh (or scripts/test-fmu.sh)")
-    if not Path("/usr/include/cvode/cvode.h").exists():
+    probe = subprocess.run(["cc", "-E", "-x", "c", "-"], input="#include <cvode/cvode.h>\n",
+                           capture_output=True, text=True)
+    if probe.returncode != 0:
         pytest.fail("SUNDIALS CVODE is missing: scripts/build-tools.sh --test installs Debian's "
                     "libsundials-dev")
     d = tmp_path_factory.mktemp("cvode")
