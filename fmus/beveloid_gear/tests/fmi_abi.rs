@@ -392,12 +392,70 @@ fn logger_honours_logging_on_and_categories() {
     assert!(quiet.logged(&["fmi2SetDebugLogging", "unknown log category \"logNothing\""]));
 
     let loud = fmu.instance("loud", true);
+    // SAFETY: as above; no categories (NULL with length 0): every category, the trace too.
+    let all = unsafe { (fmu.f.fmi2SetDebugLogging)(loud.c, fmi2True, 0, std::ptr::null()) };
+    assert_eq!(all, OK);
     assert_eq!(loud.enter(), OK);
     assert!(loud.log.messages().iter().any(|m| m.category == "logAll"
         && m.status == OK
         && m.text == "fmi2EnterInitializationMode called in state instantiated"));
     assert_eq!(loud.set_real("drive.torque", f64::NAN), ERROR);
     assert!(loud.logged(&["fmi2SetReal: drive.torque = NaN: must be finite"]));
+}
+
+/// `loggingOn` alone enables every category but the call trace (`logAll`): FMI 2.0 leaves the
+/// categories it sets to the FMU, and importers such as libcosim instantiate every FMU with it,
+/// where the trace of each call cost several microseconds per step. `fmi2SetDebugLogging` with
+/// no categories, or naming `logAll`, switches the trace on; naming `logAll` off, off again.
+#[test]
+fn the_call_trace_is_on_only_when_asked_for() {
+    let fmu = Fmu::load();
+    let traced = |inst: &Inst<'_>| inst.log.messages().iter().any(|m| m.category == "logAll");
+    let a = fmu.instance("a", true);
+    assert_eq!(a.enter(), OK);
+    assert_eq!(a.exit(), OK);
+    assert!(!traced(&a), "no trace under loggingOn alone");
+    assert!(
+        a.log.messages().iter().any(|m| m.category == "logEvents"),
+        "events under loggingOn"
+    );
+    let trace = [c"logAll".as_ptr()];
+    // SAFETY: symbols of the library loaded for this test, with the FMI 2.0 signatures; a live
+    // instance and one valid category string.
+    assert_eq!(
+        unsafe { (fmu.f.fmi2SetDebugLogging)(a.c, fmi2True, 1, trace.as_ptr()) },
+        OK
+    );
+    assert_eq!(a.do_step(0.0, 1e-5), OK);
+    assert!(a
+        .log
+        .messages()
+        .iter()
+        .any(|m| m.category == "logAll" && m.text == "fmi2DoStep called in state stepComplete"));
+    // SAFETY: as above.
+    assert_eq!(
+        unsafe { (fmu.f.fmi2SetDebugLogging)(a.c, fmi2False, 1, trace.as_ptr()) },
+        OK
+    );
+    a.log.clear();
+    assert_eq!(a.do_step(1e-5, 1e-5), OK);
+    assert!(!traced(&a), "the trace switched off again");
+
+    let b = fmu.instance("b", true);
+    // SAFETY: as above; no categories (NULL with length 0): every category.
+    assert_eq!(
+        unsafe { (fmu.f.fmi2SetDebugLogging)(b.c, fmi2True, 0, std::ptr::null()) },
+        OK
+    );
+    assert_eq!(b.enter(), OK);
+    assert!(
+        traced(&b),
+        "fmi2SetDebugLogging(fmi2True, 0 categories) traces"
+    );
+
+    let quiet = fmu.instance("quiet", false);
+    assert_eq!(quiet.enter(), OK);
+    assert!(quiet.log.messages().is_empty(), "nothing without loggingOn");
 }
 
 /// A relative tolerance set alone, with the default absolute one, is logged at initialization:
@@ -429,7 +487,7 @@ fn a_relative_tolerance_without_its_absolute_one_is_a_warning() {
     );
     assert_eq!(c.enter(), OK);
     assert_eq!(c.exit(), OK);
-    assert!(c.logged(&["fmi2ExitInitializationMode"]), "the log is on");
+    assert!(c.logged(&["initialized at t = 0 s"]), "the log is on");
     assert!(!c.logged(&["solver.abs_tol"]));
 }
 

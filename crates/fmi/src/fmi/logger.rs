@@ -125,8 +125,8 @@ pub fn c_string(s: &str) -> CString {
 }
 
 impl Logger {
-    /// A logger for one instance; `logging_on` enables every category (as `fmi2Instantiate`'s
-    /// `loggingOn` does).
+    /// A logger for one instance; `logging_on` (`fmi2Instantiate`'s `loggingOn`) enables every
+    /// category but the call trace of `logAll` (`Logger::at_instantiation`).
     pub fn new(
         callback: Option<fmi2CallbackLogger>,
         env: fmi2ComponentEnvironment,
@@ -137,7 +137,7 @@ impl Logger {
             callback: callback.map_or(Callback::None, Callback::Fmi2),
             env,
             instance_name: c_string(instance_name),
-            enabled: [logging_on; CATEGORIES.len()],
+            enabled: Self::at_instantiation(logging_on),
         }
     }
 
@@ -154,8 +154,20 @@ impl Logger {
             callback: callback.map_or(Callback::None, Callback::Fmi3),
             env,
             instance_name: c_string(instance_name),
-            enabled: [logging_on; CATEGORIES.len()],
+            enabled: Self::at_instantiation(logging_on),
         }
+    }
+
+    /// The categories enabled at instantiation: with `loggingOn` every one but `logAll`, the
+    /// trace of every FMI call. FMI 2.0 leaves the categories `loggingOn` enables to the FMU
+    /// (and FMI 3.0 calls them a vendor-defined set); importers such as libcosim instantiate
+    /// every FMU with `loggingOn`, where the trace's callbacks cost several microseconds per
+    /// communication step. `fmi2SetDebugLogging` (`fmi3SetDebugLogging`) with no categories,
+    /// "all debug messages", or naming `logAll` switches the trace on.
+    fn at_instantiation(logging_on: bool) -> [bool; CATEGORIES.len()] {
+        let mut enabled = [logging_on; CATEGORIES.len()];
+        enabled[Category::All as usize] = false;
+        enabled
     }
 
     /// Whether messages of this category are passed on. Warnings (a model used in a way that
