@@ -22,6 +22,10 @@ Each repeat runs, one after the other in this process and on one CPU (as scripts
 3. the same Python loop with two C no-op calls in place of the FMU's (its overhead, which the
    gear's own CPU does not include: subtracted in the "net" ratio).
 
+--sched both alternates libcosim's scheduling policy (SCHED_BATCH, as scripts/run-up.py sets it,
+and the default SCHED_OTHER) from repeat to repeat, to measure it side by side; the context
+switches per step (getrusage, the whole libcosim call) are printed with each repeat.
+
 It prints CPU per step of each, the ratio loop / gear (gross: against the replay loop as it is,
 net: against the replay less the loop's overhead) per repeat and the spread, and with --json the
 figures as JSON. Run it side by side with itself before and after a change (the machine's speed
@@ -36,6 +40,7 @@ import dataclasses
 import importlib.util
 import json
 import os
+import resource
 import sys
 import tempfile
 import time
@@ -160,6 +165,16 @@ def main(argv=None) -> int:
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--all-cpus", action="store_true",
                     help="let libcosim's worker threads run on every CPU (default: one CPU)")
+    ap.add_argument("--sched", choices=["batch", "other", "both"], default="batch",
+                    help="the scheduling policy of libcosim's threads: SCHED_BATCH (as "
+                         "scripts/run-up.py sets it), SCHED_OTHER, or both in turn, repeat by "
+                         "repeat (with --repeats 2n: n each, side by side)")
+    ap.add_argument("--breakdown", action="store_true",
+                    help="also run, in each repeat, the loop without recorded variables (the "
+                         "time-series observer idle) and with the set-point and ship speed set "
+                         "every 1000 steps only (libcosim stepped 1000 steps a call): what the "
+                         "observer and the per-step overrides cost (other work than the run-up's, "
+                         "for the breakdown only)")
     ap.add_argument("--json", type=Path, default=None, help="write the figures here as JSON")
     args = ap.parse_args(argv)
     run_up = load_run_up()
@@ -175,7 +190,14 @@ def main(argv=None) -> int:
     with tempfile.TemporaryDirectory() as tmp:
         ssp = ch.write_ssp(c, Path(tmp) / "run_up.ssp")
         for rep in range(args.repeats):
+            policy = args.sched if args.sched != "both" else ("batch", "other")[rep % 2]
+            # Inherited by the worker threads libcosim starts for the execution.
+            os.sched_setscheduler(0, os.SCHED_BATCH if policy == "batch" else os.SCHED_OTHER,
+                                  os.sched_param(0))
+            u0 = resource.getrusage(resource.RUSAGE_SELF)
             r = ch.run_libcosim(ssp, c, record=record, runup=runup)
+            u1 = resource.getrusage(resource.RUSAGE_SELF)
+            switches = (u1.ru_nvcsw - u0.ru_nvcsw) + (u1.ru_nivcsw - u0.ru_nivcsw)
             n = r["timing"]["steps"]
             drive = np.concatenate([[init[0]], r["motor.motor.torque"][:-1]])
             load = np.concatenate([[init[1]], r["propeller.shaft.torque"][:-1]])
@@ -192,27 +214,41 @@ def main(argv=None) -> int:
                 raise RuntimeError("the gear alone ended elsewhere than in libcosim")
             over = loop_overhead(n, c.step_ns)
             lib = r["timing"]["cpu_s"]
-            row = {"steps": n, "libcosim_cpu_us_per_step": lib / n * 1e6,
+            extra = {}
+            if args.breakdown:
+                quiet = ch.run_libcosim(ssp, c, record=[], runup=runup)["timing"]["cpu_s"]
+                stairs = run_up.RunUp(c, ns.rpm0, ns.rpm1, ns.hold0, ns.ramp, every=1000 * c.step)
+                stair = ch.run_libcosim(ssp, c, record=record, runup=stairs)["timing"]["cpu_s"]
+                extra = {"no_observer_cpu_us_per_step": quiet / n * 1e6,
+                         "overrides_every_1000_steps_cpu_us_per_step": stair / n * 1e6}
+            row = {"steps": n, "sched": policy, "libcosim_cpu_us_per_step": lib / n * 1e6,
+                   "context_switches_per_step": switches / n,
                    "gear_replay_cpu_us_per_step": gear_cpu / n * 1e6,
                    "replay_loop_overhead_us_per_step": over / n * 1e6,
                    "ratio_gross": lib / gear_cpu, "ratio_net": lib / (gear_cpu - over),
-                   "libcosim_wall_s": r["timing"]["wall_s"]}
+                   "libcosim_wall_s": r["timing"]["wall_s"], **extra}
             rows.append(row)
-            print(f"repeat {rep + 1}: libcosim {row['libcosim_cpu_us_per_step']:.2f} us/step, "
+            print(f"repeat {rep + 1} ({policy}): libcosim "
+                  f"{row['libcosim_cpu_us_per_step']:.2f} us/step "
+                  f"({row['context_switches_per_step']:.2f} context switches), "
                   f"gear alone {row['gear_replay_cpu_us_per_step']:.2f} (loop overhead "
                   f"{row['replay_loop_overhead_us_per_step']:.2f}), ratio "
                   f"{row['ratio_gross']:.3f} gross, {row['ratio_net']:.3f} net", flush=True)
-    gross = [r["ratio_gross"] for r in rows]
-    net = [r["ratio_net"] for r in rows]
-    summary = {"steps": rows[0]["steps"], "repeats": rows,
-               "ratio_gross": [min(gross), float(np.median(gross)), max(gross)],
-               "ratio_net": [min(net), float(np.median(net)), max(net)],
-               "load_average": list(os.getloadavg()) if hasattr(os, "getloadavg") else None,
-               "one_cpu": not args.all_cpus}
-    print(f"libcosim loop / gear FMU alone, CPU per step: gross {min(gross):.3f}-{max(gross):.3f} "
-          f"(median {np.median(gross):.3f}), net {min(net):.3f}-{max(net):.3f} (median "
-          f"{np.median(net):.3f}); goal 1.25; {rows[0]['steps']} steps, "
-          f"load average {os.getloadavg()[0]:.2f}")
+            if extra:
+                print(f"  without recorded variables {extra['no_observer_cpu_us_per_step']:.2f} "
+                      f"us/step, overrides every 1000 steps "
+                      f"{extra['overrides_every_1000_steps_cpu_us_per_step']:.2f}", flush=True)
+    summary = {"steps": rows[0]["steps"], "repeats": rows, "one_cpu": not args.all_cpus,
+               "load_average": list(os.getloadavg())}
+    for policy in sorted({r["sched"] for r in rows}):
+        gross = [r["ratio_gross"] for r in rows if r["sched"] == policy]
+        net = [r["ratio_net"] for r in rows if r["sched"] == policy]
+        summary[policy] = {"ratio_gross": [min(gross), float(np.median(gross)), max(gross)],
+                           "ratio_net": [min(net), float(np.median(net)), max(net)]}
+        print(f"{policy}: libcosim loop / gear FMU alone, CPU per step: gross "
+              f"{min(gross):.3f}-{max(gross):.3f} (median {np.median(gross):.3f}), net "
+              f"{min(net):.3f}-{max(net):.3f} (median {np.median(net):.3f}); goal 1.25; "
+              f"{rows[0]['steps']} steps, load average {os.getloadavg()[0]:.2f}")
     if args.json:
         with ch.atomic_output(args.json) as tmp, open(tmp, "w") as f:
             json.dump(summary, f, indent=1)

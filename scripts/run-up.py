@@ -345,10 +345,19 @@ def one_cpu() -> None:
     CPU, where the operating system allows it. libcosim hands every 50 us step of the four
     FMUs to its worker threads: on an otherwise idle machine, waking a thread on the other CPU
     each time costs more than the step (measured: 28 000 steps in 3.0 s of wall on two CPUs,
-    1.4 s on one). The numbers are the same bits either way (the fixed-step algorithm
+    1.4 s on one). They also run under SCHED_BATCH (Linux; inherited by the threads started
+    later), which keeps a woken thread from preempting the one that woke it: libcosim's main
+    thread, woken as each FMU's step finishes, took the CPU from the worker thread still
+    stepping the next one, 4.7 context switches per step instead of 2.0 (scripts/bench-cosim.py
+    measures what it costs). The numbers are the same bits either way (the fixed-step algorithm
     synchronizes every step)."""
     if hasattr(os, "sched_setaffinity"):
         os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
+    if hasattr(os, "SCHED_BATCH"):
+        try:
+            os.sched_setscheduler(0, os.SCHED_BATCH, os.sched_param(0))
+        except OSError:
+            pass
 
 
 def main(argv=None) -> int:
@@ -374,7 +383,8 @@ def main(argv=None) -> int:
     ap.add_argument("--replot", action="store_true",
                     help="only redraw the figure from the .npz of the last run")
     ap.add_argument("--all-cpus", action="store_true",
-                    help="let libcosim's worker threads run on every CPU (default: one CPU)")
+                    help="let libcosim's worker threads run on every CPU, under the default "
+                         "scheduling policy (default: one CPU, SCHED_BATCH)")
     args = ap.parse_args(argv)
     two = args.stages == 2
     for name, one, other in (("rpm0", 500.0, 300.0), ("rpm1", 3500.0, 1800.0),
