@@ -160,10 +160,10 @@ impl Logger {
 
     /// The categories enabled at instantiation: with `loggingOn` every one but `logAll`, the
     /// trace of every FMI call. FMI 2.0 leaves the categories `loggingOn` enables to the FMU
-    /// (and FMI 3.0 calls them a vendor-defined set); importers such as libcosim instantiate
-    /// every FMU with `loggingOn`, where the trace's callbacks cost several microseconds per
-    /// communication step. `fmi2SetDebugLogging` (`fmi3SetDebugLogging`) with no categories,
-    /// "all debug messages", or naming `logAll` switches the trace on.
+    /// ("Which LogCategories the FMU sets is unspecified"); importers such as libcosim
+    /// instantiate every FMU with `loggingOn`, where the trace's callbacks cost several
+    /// microseconds per communication step. `fmi2SetDebugLogging` (`fmi3SetDebugLogging`) with
+    /// no categories, "all debug messages", or naming `logAll` switches the trace on.
     fn at_instantiation(logging_on: bool) -> [bool; CATEGORIES.len()] {
         let mut enabled = [logging_on; CATEGORIES.len()];
         enabled[Category::All as usize] = false;
