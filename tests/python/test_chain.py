@@ -12,7 +12,10 @@
   changes the steady state by < 0.05 %; the same with the flexible shaft in the chain;
 - the run-up's overrides handed to libcosim directly through ctypes give the same bits as
   through libcosimpy's wrappers;
-- scripts/run-up.py writes its figure.
+- scripts/run-up.py writes its figure, with libcosim's threads on one CPU under SCHED_BATCH (the
+  default) and on every CPU under the default policy the same bits;
+- scripts/bench-cosim.py replays the gear FMU alone with libcosim's inputs to the same bits and
+  prints the ratio of the CPU per step.
 """
 
 import json
@@ -324,7 +327,8 @@ def test_chain_speed_and_gear_share(libcosim_run, fmpy_run):
 def test_run_up_script_writes_the_figure(tmp_path):
     """scripts/run-up.py on libcosim with a short ramp (the full run is 6 s of ramp): the
     figure is written and the chain follows the set-point to 3500 rpm; libcosim's threads on
-    one CPU (the default) and on all (--all-cpus) record the same bits."""
+    one CPU under SCHED_BATCH (the default) and on all under the default policy (--all-cpus)
+    record the same bits."""
     import subprocess
 
     runs = {}
@@ -346,6 +350,43 @@ def test_run_up_script_writes_the_figure(tmp_path):
     assert sorted(one) == sorted(every)
     for k in one:
         assert np.array_equal(one[k], every[k]), k
+
+
+def test_run_up_one_cpu_sets_sched_batch():
+    """scripts/run-up.py's one_cpu(): this process on one CPU and under SCHED_BATCH (inherited
+    by the threads libcosim starts later), in a child process."""
+    import subprocess
+
+    code = ("import importlib.util, os, sys; "
+            "spec = importlib.util.spec_from_file_location('run_up', sys.argv[1]); "
+            "m = importlib.util.module_from_spec(spec); spec.loader.exec_module(m); "
+            "m.one_cpu(); "
+            "print(len(os.sched_getaffinity(0)), os.sched_getscheduler(0) == os.SCHED_BATCH)")
+    proc = subprocess.run([sys.executable, "-c", code, str(ROOT / "scripts" / "run-up.py")],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert proc.stdout.split() == ["1", "True"]
+
+
+def test_bench_cosim_replays_the_gear_to_the_same_bits(tmp_path):
+    """scripts/bench-cosim.py with a short ramp: the gear FMU alone, fed the inputs libcosim
+    handed it, gives the same bits as libcosim's samples of the gear (it raises otherwise), and
+    the ratio of the CPU per step is printed and written (a benchmark: no bound on it)."""
+    import subprocess
+
+    out = tmp_path / "bench.json"
+    proc = subprocess.run(
+        [sys.executable, str(ROOT / "scripts" / "bench-cosim.py"), "--ramp", "0.02",
+         "--repeats", "2", "--sched", "both", "--json", str(out)],
+        capture_output=True, text=True, timeout=600,
+        env={**os.environ, "BEVELOID_FMU_DIR": str(FMU_DIR)})
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert "libcosim loop / gear FMU alone" in proc.stdout
+    summary = json.loads(out.read_text())
+    assert [r["sched"] for r in summary["repeats"]] == ["batch", "other"]
+    for r in summary["repeats"]:
+        assert r["steps"] == 8400
+        assert r["ratio_gross"] > 1 and r["ratio_net"] >= r["ratio_gross"]
 
 
 class _Ramp:
