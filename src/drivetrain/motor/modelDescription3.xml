@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="DriveMotor" instantiationToken="{0e57cabd-5ade-b220-21a5-0a9677221c29}" description="Electric drive motor: PI speed controller with anti-windup, torque-speed limit min(T_rated, P_rated/|omega|), first-order torque response" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="DriveMotor" instantiationToken="{79262787-13cf-fbf2-bbdf-74a7f275c79e}" description="Electric drive motor: PI speed controller with anti-windup, torque-speed limit min(T_rated, P_rated/|omega|), first-order torque response" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="drive_motor" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="drive_motor" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -49,7 +49,7 @@
     <Category name="logStatusDiscard" description="Messages with status fmi3Discard (failed steps)"/>
     <Category name="logStatusError" description="Messages with status fmi3Error (always reported)"/>
     <Category name="logStatusFatal" description="Messages with status fmi3Fatal (always reported)"/>
-    <Category name="logAll" description="Everything, including a trace of every FMI call"/>
+    <Category name="logAll" description="Everything, including a trace of every FMI call (the trace only when fmi3SetDebugLogging asks for it, with no categories or naming logAll: loggingOn alone leaves it off)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="1" tolerance="1e-7" stepSize="1e-4"/>
   <ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="MarinePropeller" instantiationToken="{f40aa0e0-e56e-a5c9-4a75-ff7b7dd51161}" description="Marine propeller load in open water: Q = K_Q(J) rho n^2 D^5, J = V_s(1 - w)/(n D), quadratic K_Q(J)" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="MarinePropeller" instantiationToken="{786b0d1a-ae1d-70b1-a6bd-df708303798e}" description="Marine propeller load in open water: Q = K_Q(J) rho n^2 D^5, J = V_s(1 - w)/(n D), quadratic K_Q(J)" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="marine_propeller" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="marine_propeller" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -44,7 +44,7 @@
     <Category name="logStatusDiscard" description="Messages with status fmi3Discard (failed steps)"/>
     <Category name="logStatusError" description="Messages with status fmi3Error (always reported)"/>
     <Category name="logStatusFatal" description="Messages with status fmi3Fatal (always reported)"/>
-    <Category name="logAll" description="Everything, including a trace of every FMI call"/>
+    <Category name="logAll" description="Everything, including a trace of every FMI call (the trace only when fmi3SetDebugLogging asks for it, with no categories or naming logAll: loggingOn alone leaves it off)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="1" tolerance="1e-7" stepSize="1e-4"/>
   <ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexibleShaft" guid="{217d4ae1-2fe1-a17d-f782-0607c3500c36}" description="Torsionally flexible shaft: spring-damper from the driving flange (speed in, torque out) to a lumped inertia at the driven end (torque in, speed out), or (shaft.driven_end = 2) to a driven inertia-type component (speed in, torque out)" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexibleShaft" guid="{06f93660-b9c6-59ba-f9df-20bd9e0a1b27}" description="Torsionally flexible shaft: spring-damper from the driving flange (speed in, torque out) to a lumped inertia at the driven end (torque in, speed out), or (shaft.driven_end = 2) to a driven inertia-type component (speed in, torque out)" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="flexible_shaft" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="flexible_shaft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -33,7 +33,7 @@
     <Category name="logStatusDiscard" description="Messages with status fmi2Discard (failed steps)"/>
     <Category name="logStatusError" description="Messages with status fmi2Error (always reported)"/>
     <Category name="logStatusFatal" description="Messages with status fmi2Fatal (always reported)"/>
-    <Category name="logAll" description="Everything, including a trace of every FMI call"/>
+    <Category name="logAll" description="Everything, including a trace of every FMI call (the trace only when fmi2SetDebugLogging asks for it, with no categories or naming logAll: loggingOn alone leaves it off)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="1" tolerance="1e-7" stepSize="1e-4"/>
   <ModelVariables>

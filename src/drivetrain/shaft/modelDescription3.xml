@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FlexibleShaft" instantiationToken="{217d4ae1-2fe1-a17d-f782-0607c3500c36}" description="Torsionally flexible shaft: spring-damper from the driving flange (speed in, torque out) to a lumped inertia at the driven end (torque in, speed out), or (shaft.driven_end = 2) to a driven inertia-type component (speed in, torque out)" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="FlexibleShaft" instantiationToken="{06f93660-b9c6-59ba-f9df-20bd9e0a1b27}" description="Torsionally flexible shaft: spring-damper from the driving flange (speed in, torque out) to a lumped inertia at the driven end (torque in, speed out), or (shaft.driven_end = 2) to a driven inertia-type component (speed in, torque out)" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="flexible_shaft" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="flexible_shaft" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -48,7 +48,7 @@
     <Category name="logStatusDiscard" description="Messages with status fmi3Discard (failed steps)"/>
     <Category name="logStatusError" description="Messages with status fmi3Error (always reported)"/>
     <Category name="logStatusFatal" description="Messages with status fmi3Fatal (always reported)"/>
-    <Category name="logAll" description="Everything, including a trace of every FMI call"/>
+    <Category name="logAll" description="Everything, including a trace of every FMI call (the trace only when fmi3SetDebugLogging asks for it, with no categories or naming logAll: loggingOn alone leaves it off)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="1" tolerance="1e-7" stepSize="1e-4"/>
   <ModelVariables>

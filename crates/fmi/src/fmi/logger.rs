@@ -31,7 +31,7 @@ pub enum Category {
     StatusError = 3,
     /// Messages with status `fmi2Fatal` (always reported).
     StatusFatal = 4,
-    /// Everything, including a trace of every FMI call.
+    /// Everything, including a trace of every FMI call (the trace only when asked for).
     All = 5,
 }
 
@@ -60,7 +60,12 @@ impl Category {
             Category::StatusDiscard => status("Discard", " (failed steps)"),
             Category::StatusError => status("Error", " (always reported)"),
             Category::StatusFatal => status("Fatal", " (always reported)"),
-            Category::All => "Everything, including a trace of every FMI call".into(),
+            Category::All => format!(
+                "Everything, including a trace of every FMI call (the trace only when \
+                 {p}SetDebugLogging asks for it, with no categories or naming logAll: \
+                 loggingOn alone leaves it off)",
+                p = standard.prefix()
+            ),
         }
     }
 
