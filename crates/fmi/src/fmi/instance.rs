@@ -952,16 +952,22 @@ enum Known {
 }
 
 impl<M: FmuModel> Instance<M> {
+    /// The variable behind value reference `vr` of the partial derivatives' `role` ("unknowns"
+    /// or "knowns"), or an error naming the valid range.
+    fn partial_variable(vr: u32, role: &str) -> FmiResult<&'static Var<M>> {
+        let vars = M::variables();
+        vars.get(vr as usize).ok_or_else(|| {
+            Failure::error(format!(
+                "unknown value reference {vr} among the {role} (this FMU has 0 to {})",
+                vars.len().saturating_sub(1)
+            ))
+        })
+    }
+
     /// The unknown behind value reference `vr`: a state derivative (Model Exchange) or a Real
     /// output.
     fn unknown(&self, vr: u32) -> FmiResult<Unknown<M::Outputs>> {
-        let vars = M::variables();
-        let var = vars.get(vr as usize).ok_or_else(|| {
-            Failure::error(format!(
-                "unknown value reference {vr} among the unknowns (this FMU has 0 to {})",
-                vars.len().saturating_sub(1)
-            ))
-        })?;
+        let var = Self::partial_variable(vr, "unknowns")?;
         let exchange = self.interface == Interface::ModelExchange;
         match var.access {
             Access::Output { get, .. } if var.ty == VarType::Real => Ok(Unknown::Output(get)),
@@ -984,12 +990,7 @@ impl<M: FmuModel> Instance<M> {
     /// input.
     fn known(&self, vr: u32) -> FmiResult<Known> {
         let vars = M::variables();
-        let var = vars.get(vr as usize).ok_or_else(|| {
-            Failure::error(format!(
-                "unknown value reference {vr} among the knowns (this FMU has 0 to {})",
-                vars.len().saturating_sub(1)
-            ))
-        })?;
+        let var = Self::partial_variable(vr, "knowns")?;
         let exchange = self.interface == Interface::ModelExchange;
         let state = vars.iter().find_map(|v| match v.access {
             Access::Derivative { index, of, .. } if of == var.name => Some(index),
