@@ -4,7 +4,7 @@
 # tests/c_master/cvode_master.c, with CVODE's own difference-quotient Jacobian ("fd"), with a
 # Jacobian function filled from fmi2GetDirectionalDerivative ("fmu") and, the control, with a
 # Jacobian function giving J = 0 ("zero": Newton becomes a fixed-point iteration; where it does
-# as well, the Jacobian does not matter), at rtol 1e-6 and 1e-8
+# as well, the Jacobian does not matter), at rtol 1e-6 and 1e-8 (RTOLS)
 # (absolute tolerance rtol x each state's nominal, as fmpy's CVode), state events on the event
 # indicators, output every 10 us over STOP (default 0.05 s); against the same FMU's
 # Co-Simulation at rtol 1e-10, abs_tol 1e-14 m (the accuracy reference) and at its defaults
@@ -20,7 +20,7 @@
 #
 #   scripts/bench-cvode-jacobian.sh [fmu]   # default out/beveloid_gear.fmu (built when missing)
 #   MODELS="full cheap" JACOBIANS=fd,fmu REPEAT=3 STOP=0.05 PROFILE=1 JAC_EVERY=1 \
-#       scripts/bench-cvode-jacobian.sh
+#       METHOD=adams MAX_ORDER=12 RTOLS=1e-6,1e-7,1e-8 scripts/bench-cvode-jacobian.sh
 #
 # Prints the master's lines and a Markdown table. CPU time: the process's CPU clock from
 # fmi2Instantiate to fmi2FreeInstance (set-up, initialization and the mesh table included),
@@ -28,6 +28,9 @@
 # calls of the right-hand side, the Jacobian function and the root function (the shares of the
 # last run's wall time). JAC_EVERY=n has CVODE set up its linear solver and evaluate the
 # Jacobian every n steps (1: a fresh Jacobian at every step; default: CVODE's own reuse).
+# METHOD=adams has CVODE use Adams-Moulton instead of BDF (still with Newton and the
+# Jacobian), MAX_ORDER=q caps its order (CVodeSetMaxOrd), RTOLS the relative tolerances
+# (default 1e-6,1e-8).
 # Needs Debian's libsundials-dev (CVODE 6.4.1 in Debian 12), installed with apt-get when
 # missing (as root or with password-less sudo), and gcc.
 set -euo pipefail
@@ -137,6 +140,9 @@ for model in $MODELS; do
     extra=()
     [ -z "${PROFILE:-}" ] || extra+=(--profile)
     [ -z "${JAC_EVERY:-}" ] || extra+=(--jac-every "$JAC_EVERY")
+    [ -z "${METHOD:-}" ] || extra+=(--method "$METHOD")
+    [ -z "${MAX_ORDER:-}" ] || extra+=(--max-order "$MAX_ORDER")
+    [ -z "${RTOLS:-}" ] || extra+=(--rtol "$RTOLS")
     "$tmp/cvode_master" "$tmp/fmu" "${span[@]}" --repeat "$REPEAT" --jac "$JACOBIANS" "${extra[@]}" \
         ${sets[@]+"${sets[@]}"} | sed "s/^/model=$model /" | tee -a "$results"
 done
@@ -159,7 +165,7 @@ get("run") == "me" {
     jac = get("jac") == "fd" ? "CVODE differences" : get("jac") == "fmu" ? "FMU Jacobian" : "J = 0"
     extra = get("jac") == "fmu" ? get("dirder") " dir. der." : get("lin_rhs")
     share = get("in_rhs") == "" ? "" : sprintf(" [in the FMU: RHS %.0f%%, Jacobian %.0f%%, indicators %.0f%%]", 100 * get("in_rhs") / get("wall"), 100 * get("in_jac") / get("wall"), 100 * get("in_roots") / get("wall"))
-    printf "| %s | ME rtol %s, %s | %s s (%s)%s | %s | %s + %s | %s | %s (%s) | %s | %s |\n", get("model"), get("rtol"), jac, get("cpu"), get("ratio"), share, get("steps"), get("rhs"), extra, get("jac_evals"), get("newton"), get("conv_fails"), get("err_fails"), get("err")
+    printf "| %s | ME %s rtol %s, %s | %s s (%s)%s | %s | %s + %s | %s | %s (%s) | %s | %s |\n", get("model"), toupper(get("method")), get("rtol"), jac, get("cpu"), get("ratio"), share, get("steps"), get("rhs"), extra, get("jac_evals"), get("newton"), get("conv_fails"), get("err_fails"), get("err")
 }' "$results"
 echo
 echo "(mesh.dte error: the largest difference from Co-Simulation at rtol 1e-10, abs_tol 1e-14 m," \

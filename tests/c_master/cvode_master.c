@@ -1,7 +1,8 @@
 /*
  * A C Model Exchange master on SUNDIALS CVODE (issue 26 item 4): integrates an unpacked FMI 2.0
- * FMU's Model Exchange interface with CVODE's BDF method and Newton iteration on a dense linear
- * solver (SUNDenseMatrix + SUNLinSol_Dense), with these Jacobians (--jac, default fd,fmu):
+ * FMU's Model Exchange interface with CVODE's BDF method (--method adams: Adams-Moulton; --max-order q:
+ * CVodeSetMaxOrd) and Newton iteration on a dense linear solver (SUNDenseMatrix +
+ * SUNLinSol_Dense), with these Jacobians (--jac, default fd,fmu):
  *
  *   fd   CVODE's own difference quotients (no Jacobian function; one right-hand side per state);
  *   fmu  a Jacobian function (CVodeSetJacFn) filling the dense matrix column by column from
@@ -18,6 +19,7 @@
  *
  *   cvode_master <unpacked FMU dir> [--stop 0.05] [--interval 1e-5] [--rtol 1e-6,1e-8]
  *                [--ref-rtol 1e-10] [--repeat 1] [--jac fd,fmu,zero] [--jac-every n] [--profile]
+ *                [--method bdf|adams] [--max-order q]
  *                [name=value]...
  *
  * name=value sets a parameter (Real, Integer or Boolean, by name) in every run. The runs:
@@ -32,7 +34,7 @@
  * Every run outputs at t_k = k x interval (CVODE in CV_NORMAL mode, interpolating; the FMU is
  * given the interpolated state) and is timed with the process's CPU clock from
  * fmi2Instantiate to fmi2FreeInstance (the best of --repeat runs). Prints one line per run,
- * "run=... key=value ...": cpu (s), ratio (cpu / that of cs), err (the largest |mesh.dte -
+ * "run=... key=value ...": method (me: bdf or adams), cpu (s), ratio (cpu / that of cs), err (the largest |mesh.dte -
  * reference| at the output times over the range of the reference's mesh.dte), and for me:
  * steps, rhs (CVodeGetNumRhsEvals), lin_rhs (CVodeGetNumLinRhsEvals, the difference
  * quotients'), jac_evals (CVodeGetNumJacEvals), dirder (fmi2GetDirectionalDerivative calls), setups
@@ -258,6 +260,8 @@ static setting_t sets[MAX_SETS];
 static int nsets = 0;
 static double stop = 0.05, interval = 1e-5;
 static long jac_every = 0; /* --jac-every: CVodeSetLSetupFrequency and CVodeSetJacEvalFrequency */
+static int lmm = CV_BDF; /* --method bdf|adams: CVODE's linear multistep method */
+static int max_order = 0; /* --max-order q: CVodeSetMaxOrd (0: the method's own, 5 or 12) */
 static long nout = 0; /* output times t_k = k interval, k = 0 .. nout */
 static fmi2ValueReference vr_dte;
 
@@ -436,7 +440,7 @@ static int run_me(double rtol, int kind, double *dte, counters_t *n, long *dirde
     for (int i = 0; i < nx; i++) NV_Ith_S(atol, i) *= rtol;
     TRY(fmu.get_real(m.c, &vr_dte, 1, &dte[0]));
 
-    mem = CVodeCreate(CV_BDF, ctx);
+    mem = CVodeCreate(lmm, ctx);
     if (!mem || CVodeInit(mem, rhs, 0.0, y) != CV_SUCCESS
         || CVodeSVtolerances(mem, rtol, atol) != CV_SUCCESS
         || CVodeSetUserData(mem, &m) != CV_SUCCESS
@@ -445,6 +449,7 @@ static int run_me(double rtol, int kind, double *dte, counters_t *n, long *dirde
         || (kind == JAC_FMU && CVodeSetJacFn(mem, jacobian) != CV_SUCCESS)
         || (kind == JAC_ZERO && CVodeSetJacFn(mem, zero_jacobian) != CV_SUCCESS)
         || CVodeSetMaxNumSteps(mem, 1000000) != CV_SUCCESS
+        || (max_order > 0 && CVodeSetMaxOrd(mem, max_order) != CV_SUCCESS)
         || (jac_every > 0 && (CVodeSetLSetupFrequency(mem, jac_every) != CV_SUCCESS
                               || CVodeSetJacEvalFrequency(mem, jac_every) != CV_SUCCESS))
         || CVodeSetNoInactiveRootWarn(mem) != CV_SUCCESS) {
@@ -513,7 +518,8 @@ int main(int argc, char **argv) {
     int nrtols = 2, repeat = 1, want[3] = {1, 1, 0};
     if (argc < 2) {
         fprintf(stderr, "usage: cvode_master <unpacked FMU dir> [--stop s] [--interval s] [--rtol a,b]"
-                        " [--ref-rtol r] [--repeat n] [--jac fd,fmu,zero] [--jac-every n] [--profile] [name=value]...\n");
+                        " [--ref-rtol r] [--repeat n] [--jac fd,fmu,zero] [--jac-every n] [--profile]"
+                        " [--method bdf|adams] [--max-order q] [name=value]...\n");
         return 1;
     }
     char path[4096];
@@ -529,6 +535,13 @@ int main(int argc, char **argv) {
         else if (strcmp(a, "--repeat") == 0) { repeat = atoi(v); i++; }
         else if (strcmp(a, "--profile") == 0) profile = 1;
         else if (strcmp(a, "--jac-every") == 0) { jac_every = atol(v); i++; }
+        else if (strcmp(a, "--max-order") == 0) { max_order = atoi(v); i++; }
+        else if (strcmp(a, "--method") == 0) {
+            if (strcmp(v, "bdf") == 0) lmm = CV_BDF;
+            else if (strcmp(v, "adams") == 0) lmm = CV_ADAMS;
+            else { fprintf(stderr, "bad --method %s (bdf or adams)\n", v); return 1; }
+            i++;
+        }
         else if (strcmp(a, "--jac") == 0) {
             for (int k = JAC_FD; k <= JAC_ZERO; k++) want[k] = strstr(v, JAC_NAMES[k]) != NULL;
             i++;
@@ -596,9 +609,9 @@ int main(int argc, char **argv) {
                 wall = wall_now() - w0;
                 if (t < best) best = t;
             }
-            printf("run=me jac=%s rtol=%g cpu=%.4f ratio=%.2f err=%.2e steps=%ld rhs=%ld lin_rhs=%ld"
+            printf("run=me jac=%s method=%s rtol=%g cpu=%.4f ratio=%.2f err=%.2e steps=%ld rhs=%ld lin_rhs=%ld"
                    " jac_evals=%ld dirder=%ld setups=%ld newton=%ld conv_fails=%ld err_fails=%ld events=%ld",
-                   JAC_NAMES[kind], rtols[i], best, best / t_cs, largest_difference(dte, ref, span),
+                   JAC_NAMES[kind], lmm == CV_ADAMS ? "adams" : "bdf", rtols[i], best, best / t_cs, largest_difference(dte, ref, span),
                    n.steps, n.rhs, n.lin_rhs, n.jac, dirder, n.setups, n.newton, n.conv_fails,
                    n.err_fails, n.roots);
             if (kind != JAC_FD && want[JAC_FD]) printf(" vs_fd=%.2e", largest_difference(dte, fd, span));

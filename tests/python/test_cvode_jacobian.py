@@ -67,7 +67,7 @@ def run(master, *args, sets=None):
     for line in r.stdout.splitlines():
         fields = dict(f.split("=", 1) for f in line.split())
         name = fields["run"] if fields["run"] != "me" else f"{fields['jac']} {fields['rtol']}"
-        runs[name] = {k: v if k in ("run", "jac") else float(v) for k, v in fields.items()}
+        runs[name] = {k: v if k in ("run", "jac", "method") else float(v) for k, v in fields.items()}
     print(r.stdout)
     return runs
 
@@ -84,6 +84,18 @@ def test_the_fmu_jacobian_is_used_and_both_agree_with_co_simulation(master):
     for r in (fd, exact):
         assert r["err"] < 500 * rtol, r
     assert exact["vs_fd"] < 500 * rtol
+
+
+def test_adams_with_the_fmu_jacobian_agrees_with_co_simulation(master):
+    """CVODE's Adams-Moulton method (--method adams, the bench's METHOD=adams) on the same
+    2 ms: the FMU's Jacobian serves it as it does BDF, and the motion is the same."""
+    rtol = 1e-8
+    runs = run(master, "--stop", "0.002", "--rtol", repr(rtol), "--jac", "fmu",
+               "--method", "adams")
+    adams = runs["fmu 1e-08"]
+    assert adams["method"] == "adams"
+    assert adams["jac_evals"] > 0 and adams["dirder"] == 16 * adams["jac_evals"]
+    assert adams["err"] < 500 * rtol, adams
 
 
 def test_state_events_with_either_jacobian(master):
