@@ -1,5 +1,7 @@
 //! Core-dynamics benchmark: simulated seconds per CPU second and right-hand-side evaluations per
-//! simulated second, for the default case and its harmonic-stiffness variant. Set BENCH_PERIODS
+//! simulated second, for the default case, its harmonic-stiffness variant and the full model
+//! without friction (which splits the full model's ratio into the roughness's evaluations and the
+//! friction's cost per evaluation). Set BENCH_PERIODS
 //! to change the run length (mesh periods), BENCH_CASE to run only the cases whose label
 //! contains it (e.g. `BENCH_CASE=full` for a profile of the full model). The full model's
 //! accuracy is measured against the same run at rtol 1e-10, atol 1e-14 over BENCH_ACCURACY_PERIODS
@@ -21,8 +23,17 @@ use std::time::Instant;
 mod cpu_time;
 use cpu_time::cpu_seconds;
 
-/// Simulated s per CPU s of one case (None when BENCH_CASE leaves it out).
-fn bench(label: &str, params: Params, periods: f64) -> Option<f64> {
+/// What one case measured: simulated s per CPU s, RHS evaluations per simulated s, CPU s per
+/// RHS evaluation.
+#[derive(Clone, Copy)]
+struct Rate {
+    per_cpu: f64,
+    evaluations: f64,
+    cost: f64,
+}
+
+/// One case's rate (None when BENCH_CASE leaves it out).
+fn bench(label: &str, params: Params, periods: f64) -> Option<Rate> {
     if let Ok(case) = std::env::var("BENCH_CASE") {
         if !label.contains(case.as_str()) {
             return None;
@@ -48,7 +59,11 @@ fn bench(label: &str, params: Params, periods: f64) -> Option<f64> {
         sim.evaluations() as f64 / t_end,
         cpu * 1e9 / sim.evaluations() as f64
     );
-    Some(t_end / cpu)
+    Some(Rate {
+        per_cpu: t_end / cpu,
+        evaluations: sim.evaluations() as f64 / t_end,
+        cost: cpu / sim.evaluations() as f64,
+    })
 }
 
 /// The machine the absolute figures are of: processor, cores and load.
@@ -204,17 +219,31 @@ fn main() {
     pe.model.friction = true;
     let friction = bench("PE stiffness + friction", pe, periods);
     let full = bench("full model (PE+rough+fric)", full_model(), periods);
+    let mut rough = full_model();
+    rough.model.friction = false;
+    let rough = bench("PE + roughness, no friction", rough, periods);
     // Ratios of simulated s per CPU s within this run: they carry over between machines, the
     // absolute rates above do not.
-    let ratio = |label: &str, a: Option<f64>, b: Option<f64>| {
+    let ratio = |label: &str, a: Option<Rate>, b: Option<Rate>| {
         if let (Some(a), Some(b)) = (a, b) {
-            println!("ratio {label:<46} {:>6.3}", a / b);
+            println!("ratio {label:<46} {:>6.3}", a.per_cpu / b.per_cpu);
         }
     };
     ratio("PE smooth / harmonic smooth", smooth, cheap);
     ratio("PE + friction / PE smooth", friction, smooth);
     ratio("full model / PE smooth", full, smooth);
     ratio("full model / harmonic smooth", full, cheap);
+    // The full model's ratio as (evaluations of the smooth model / its own) × (cost of one
+    // smooth evaluation / one of its own); without friction it is what the roughness's step
+    // count alone leaves, the bound of any cheaper friction at today's evaluations.
+    ratio("PE + roughness, no friction / PE smooth", rough, smooth);
+    if let (Some(f), Some(s)) = (full, smooth) {
+        println!(
+            "full model / PE smooth = {:.3} (evaluations) x {:.3} (cost per evaluation)",
+            s.evaluations / f.evaluations,
+            s.cost / f.cost
+        );
+    }
     let accuracy_periods: f64 = std::env::var("BENCH_ACCURACY_PERIODS")
         .ok()
         .and_then(|v| v.parse().ok())
