@@ -22,7 +22,7 @@ use crate::friction::{composite_roughness, XuKahraman, XuKahramanSpec};
 use crate::mesh::{self, HarmonicMesh, MeshExcitation};
 use crate::params::{Params, SolverMethod};
 use crate::solver::{
-    Active, Dopri5, Dopri5Options, Integrator, Restricted, Rk4, SolverError, Tolerances,
+    Active, Dopri5, Dopri5Options, Integrator, Norm, Restricted, Rk4, SolverError, Tolerances,
 };
 use crate::text::Number;
 
@@ -158,6 +158,44 @@ fn tolerances(params: &Params, system: &GearPair) -> Tolerances<NSTATE> {
         tol.atol[NDOF + i] = s.abs_tol * omega / arm;
     }
     tol
+}
+
+/// Tolerances of the torsional-only model's four states [θ_p, θ_g, θ̇_p, θ̇_g], measured in the
+/// pair's relative coordinates z = [δ_q, ρ, δ̇_q, ρ̇] with the max norm, so that `abs_tol` and
+/// `rel_tol` mean for the mesh what they mean for a single-coordinate model of it (e.g. the
+/// Kahraman–Singh equation):
+///
+/// - δ_q = V_θp θ_p + V_θg θ_g (m), the flanks' relative displacement along the line of action
+///   (the dynamic transmission error plus the STE), to `abs_tol` + `rel_tol`·|δ_q|, and its rate
+///   to `abs_tol`·ω + `rel_tol`·|δ̇_q| (ω the characteristic mesh frequency of [`tolerances`]);
+/// - ρ = (m_p a_p + m_g a_g)/(m_p + m_g) (m), the rigid-body rotation as the mass-weighted mean of
+///   the arcs a_p = V_θp θ_p, a_g = −V_θg θ_g at the mesh (m_i = J_i/V_θi², so that the kinetic
+///   energy is ½(m_p + m_g)ρ̇² + ½m_e δ̇_q²), absolute-only to `abs_tol` and its rate to
+///   `abs_tol`·ω, as the angles are in the full model (in the drivetrain mode it grows without
+///   bound; at nominal speed it does not move).
+///
+/// The absolute angles themselves would hold δ_q to `abs_tol` alone whatever `rel_tol` asks
+/// for: at `abs_tol` = 10⁻⁴ · `rel_tol` · b₀ that is 10⁴ times tighter than a relative
+/// coordinate with the same tolerances, 2.6× the evaluations of the C solver of
+/// `benches/c/dp5_ks.c` for 340× its accuracy (docs/benchmarks.md).
+fn torsional_tolerances(params: &Params, system: &GearPair) -> Tolerances<TORSIONAL_STATES> {
+    let s = &params.solver;
+    let omega = params.operating.speed.max(10.0) * params.pinion.teeth as f64;
+    let (vp, vg) = (system.normal()[THETA_P], system.normal()[THETA_G]);
+    let mp = params.pinion.body(&params.mesh).inertia / (vp * vp);
+    let mg = params.gear.body(&params.mesh).inertia / (vg * vg);
+    let (wp, wg) = (mp / (mp + mg) * vp, -mg / (mp + mg) * vg);
+    Tolerances {
+        rtol: [s.rel_tol, 0.0, s.rel_tol, 0.0],
+        atol: [s.abs_tol, s.abs_tol, s.abs_tol * omega, s.abs_tol * omega],
+        coordinates: Some(Box::new([
+            [vp, vg, 0.0, 0.0],
+            [wp, wg, 0.0, 0.0],
+            [0.0, 0.0, vp, vg],
+            [0.0, 0.0, wp, wg],
+        ])),
+        norm: Norm::Max,
+    }
 }
 
 /// The friction law of a parameter set: Xu & Kahraman with the pair's materials, oil and
@@ -358,10 +396,7 @@ impl Simulation {
             if torsional {
                 let pick = |v: &[f64; NSTATE]| TORSIONAL.map(|i| v[i]);
                 let reduced = Dopri5Options {
-                    tol: Tolerances {
-                        rtol: pick(&opts.tol.rtol),
-                        atol: pick(&opts.tol.atol),
-                    },
+                    tol: torsional_tolerances(params, system),
                     max_step: opts.max_step,
                     max_attempts: opts.max_attempts,
                     divergence_bound: pick(&opts.divergence_bound),

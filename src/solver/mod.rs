@@ -73,33 +73,88 @@ impl std::fmt::Display for SolverError {
 
 impl std::error::Error for SolverError {}
 
-/// Error weights: the scaled error of component i is e_i / (atol_i + rtol_i·max(|y_i|, |y_new,i|)).
+/// How the scaled errors of the components make one error norm.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Norm {
+    /// The root mean square over the N components (Hairer's DOPRI5).
+    Rms,
+    /// The largest scaled component (the max norm).
+    Max,
+}
+
+/// Error weights: the scaled error of component i is e_i / (atol_i + rtol_i·max(|y_i|, |y_new,i|)),
+/// of the state's own components or, with [`Tolerances::coordinates`] T, of z = T·y (e, y and
+/// y_new mapped alike), combined by [`Tolerances::norm`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct Tolerances<const N: usize> {
     /// Relative tolerance per component (-); 0 makes a component absolute-only.
     pub rtol: [f64; N],
-    /// Absolute tolerance per component (state units).
+    /// Absolute tolerance per component (state units, or those of z = T·y).
     pub atol: [f64; N],
+    /// The linear map T (row i: z_i = Σ_j T_ij y_j) to the coordinates the error is measured in;
+    /// none: the state's components. E.g. the mesh deflection and the rigid-body rotation of a
+    /// gear pair instead of its two absolute angles.
+    pub coordinates: Option<Box<[[f64; N]; N]>>,
+    /// RMS or max norm of the scaled components.
+    pub norm: Norm,
 }
 
 impl<const N: usize> Tolerances<N> {
-    /// The same relative and absolute tolerance for every component.
+    /// The same relative and absolute tolerance for every component, the RMS norm.
     pub fn uniform(rtol: f64, atol: f64) -> Self {
         Self {
             rtol: [rtol; N],
             atol: [atol; N],
+            coordinates: None,
+            norm: Norm::Rms,
         }
     }
 
-    /// RMS norm of the error vector `err` weighted by the tolerances at `y` and `y_new`.
+    /// The norm of the error vector `err` weighted by the tolerances at `y` and `y_new`.
+    #[inline]
     pub fn error_norm(&self, err: &[f64; N], y: &[f64; N], y_new: &[f64; N]) -> f64 {
-        let mut sum = 0.0;
-        for i in 0..N {
-            let sc = self.atol[i] + self.rtol[i] * y[i].abs().max(y_new[i].abs());
-            let r = err[i] / sc;
-            sum += r * r;
+        match &self.coordinates {
+            None => self.scaled_norm(err, y, y_new),
+            Some(t) => {
+                let map = |v: &[f64; N]| -> [f64; N] {
+                    std::array::from_fn(|i| {
+                        let mut z = 0.0;
+                        for j in 0..N {
+                            z += t[i][j] * v[j];
+                        }
+                        z
+                    })
+                };
+                self.scaled_norm(&map(err), &map(y), &map(y_new))
+            }
         }
-        (sum / N as f64).sqrt()
+    }
+
+    #[inline]
+    fn scaled_norm(&self, err: &[f64; N], y: &[f64; N], y_new: &[f64; N]) -> f64 {
+        let scaled = |i: usize| {
+            let sc = self.atol[i] + self.rtol[i] * y[i].abs().max(y_new[i].abs());
+            err[i] / sc
+        };
+        match self.norm {
+            Norm::Rms => {
+                let mut sum = 0.0;
+                for i in 0..N {
+                    let r = scaled(i);
+                    sum += r * r;
+                }
+                (sum / N as f64).sqrt()
+            }
+            Norm::Max => {
+                let mut max: f64 = 0.0;
+                for i in 0..N {
+                    // NaN propagates (the step is then rejected as non-finite).
+                    let r = scaled(i).abs();
+                    max = if r > max || r.is_nan() { r } else { max };
+                }
+                max
+            }
+        }
     }
 }
 

@@ -231,3 +231,31 @@ fn solver_errors_write_absurd_times_in_scientific_notation() {
         "step size underflow at t = 10000000000 s (h = 2e-6 s)"
     );
 }
+
+/// The max norm in mapped coordinates: the largest scaled component of T·e, each scaled by
+/// atol + rtol·max(|(T·y)_i|, |(T·y_new)_i|), against the same norm worked out by hand.
+#[test]
+fn the_error_norm_measures_the_mapped_coordinates() {
+    // z = [y0 − y1, (y0 + y1)/2]: a relative coordinate and a mean.
+    let tol = Tolerances {
+        rtol: [0.1, 0.0],
+        atol: [1.0, 2.0],
+        coordinates: Some(Box::new([[1.0, -1.0], [0.5, 0.5]])),
+        norm: Norm::Max,
+    };
+    let (err, y, y_new) = ([3.0, 1.0], [10.0, 0.0], [20.0, 30.0]);
+    // T·e = [2, 2]; T·y = [10, 5], T·y_new = [−10, 25]: scales 1 + 0.1·10 = 2 and 2.
+    assert_eq!(tol.error_norm(&err, &y, &y_new), 1.0);
+    let rms = Tolerances {
+        norm: Norm::Rms,
+        ..tol.clone()
+    };
+    assert_eq!(rms.error_norm(&err, &y, &y_new), 1.0);
+    let (err, y_new) = ([3.0, -1.0], [20.0, -30.0]);
+    // T·e = [4, 1]; T·y_new = [50, −5]: scales 1 + 0.1·50 = 6 and 2.
+    assert_eq!(tol.error_norm(&err, &y, &y_new), 4.0 / 6.0);
+    assert!(tol.error_norm(&[f64::NAN, 0.0], &y, &y_new).is_nan());
+    // Without a map, the state's components and the RMS norm.
+    let plain = Tolerances::<2>::uniform(0.0, 1.0);
+    assert_eq!(plain.error_norm(&[3.0, 4.0], &y, &y_new), (12.5f64).sqrt());
+}
