@@ -366,8 +366,6 @@ impl GearPair {
     /// same values as [`GearPair::mesh_state`], μ_i written into `mu`.
     #[inline]
     fn mesh_core(&self, t: f64, y: &State, mu: &mut [f64; MAX_PAIRS]) -> MeshCore {
-        let (phase, phase_rate) = self.phase(t, y);
-        let (sample, cell) = self.mesh.scalars(phase);
         let (q, qd) = y.split_at(NDOF);
         let mut vq = 0.0;
         let mut vqd = 0.0;
@@ -375,6 +373,22 @@ impl GearPair {
             vq += self.normal[i] * q[i];
             vqd += self.normal[i] * qd[i];
         }
+        self.mesh_core_at(t, y, vq, vqd, mu)
+    }
+
+    /// [`GearPair::mesh_core`] with V·q = `vq` and V·q̇ = `vqd` given (e.g. by the torsional
+    /// pair, whose translations are at rest).
+    #[inline]
+    fn mesh_core_at(
+        &self,
+        t: f64,
+        y: &State,
+        vq: f64,
+        vqd: f64,
+        mu: &mut [f64; MAX_PAIRS],
+    ) -> MeshCore {
+        let (phase, phase_rate) = self.phase(t, y);
+        let (sample, cell) = self.mesh.scalars(phase);
         let delta = vq - sample.ste;
         let delta_rate = vqd - sample.ste_slope * phase_rate;
         let elastic = sample.deflection(delta);
@@ -598,16 +612,20 @@ impl OdeSystem<4> for TorsionalPair<'_> {
         full[THETA_G] = y[1];
         full[NDOF + THETA_P] = y[2];
         full[NDOF + THETA_G] = y[3];
-        let m = pair.mesh_core(t, &full, &mut [0.0; MAX_PAIRS]);
+        // V·q and V·q̇ of the two angles alone: the translations' terms of the full sum are
+        // exact zeros, which leave the partial sums as they are (for a finite state the same
+        // bits, up to the sign of a sum that is exactly zero).
+        let (vp, vg) = (pair.normal[THETA_P], pair.normal[THETA_G]);
+        let (vq, vqd) = (vp * y[0] + vg * y[1], vp * y[2] + vg * y[3]);
+        let m = pair.mesh_core_at(t, &full, vq, vqd, &mut [0.0; MAX_PAIRS]);
         let tp = pair.drive_torque(t, &full);
-        let torsion = |i: usize, q: f64, qd: f64| {
-            -pair.normal[i] * m.force - pair.support_k[i] * q - pair.support_c[i] * qd
-                + pair.friction_dir[i] * m.friction_force
-        };
-        // Summed in the order of GearPair::rhs, so that both give the same bits.
-        let f_p = torsion(THETA_P, y[0], y[2]) + (tp + m.friction_moment_pinion);
+        // Summed in the order of GearPair::rhs, so that both give the same bits; its support
+        // and sliding-friction terms of the angles, −k_s θ − c_s θ̇ + d F_f, are exact zeros (the
+        // shafts have no torsional support, friction acts on them through its moments only),
+        // which leave the sum as it is.
+        let f_p = -pair.normal[THETA_P] * m.force + (tp + m.friction_moment_pinion);
         let f_g =
-            torsion(THETA_G, y[1], y[3]) + (-pair.inputs.load_torque + m.friction_moment_gear);
+            -pair.normal[THETA_G] * m.force + (-pair.inputs.load_torque + m.friction_moment_gear);
         dy[0] = y[2];
         dy[1] = y[3];
         dy[2] = f_p * pair.inv_mass[THETA_P];
