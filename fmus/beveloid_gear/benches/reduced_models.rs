@@ -10,13 +10,15 @@
 //! - the plain C DP5(4) (x in half backlashes: its atol is the physical one over b₀);
 //! - the Rust stepper (`Simulation::advance_to`) at 20 communication points per mesh period;
 //! - the FMU through its C ABI (the built cdylib, loaded with libloading), `fmi2DoStep` of one
-//!   communication interval at a time.
+//!   communication interval at a time; and the same at both tolerances × 0.8 (an accuracy
+//!   margin: the largest error over the run is a tail statistic, which moves by ±20 % and more
+//!   with a small change of the tolerances, for both solvers).
 //!
 //! Each is timed `BENCH_REPEATS` times (default 3), alternating, and its fastest run kept.
 //! Printed: mesh periods per CPU s and the ratio to the C solver's, right-hand-side evaluations,
 //! accepted and rejected steps per period, ns per evaluation, and the accuracy of each solver
-//! over the run: the largest |x − x_ref| over every communication point and at the end, in half
-//! backlashes, against the C solver at rtol 1e-12, atol 1e-16 b₀ (the C solver's x by its dense
+//! over the run: the largest and the RMS |x − x_ref| over every communication point and the one
+//! at the end, in half backlashes, against the C solver at rtol 1e-12, atol 1e-16 b₀ (the C solver's x by its dense
 //! output, the stepper's and the FMU's `mesh.dte` after every step, in runs apart from the timed
 //! ones: reading changes no solver's steps; the FMU's communication times k·h + h round apart
 //! from the stepper's (k + 1)·h, so the two agree to about 1e-12 only). The reference's own error is bounded by printing it against
@@ -48,6 +50,9 @@ const PER_PERIOD: usize = 20;
 /// The tolerances of the reference run: rtol, and atol over rtol · b₀.
 const REFERENCE_RTOL: f64 = 1e-12;
 const REFERENCE_ATOL_FACTOR: f64 = 1e-4;
+/// The FMU is also run at both tolerances times this, for its speed at an accuracy of the
+/// C solver's or better where the same tolerances leave it just short of it.
+const TIGHTER: f64 = 0.8;
 
 /// The Kahraman–Singh setting of the gear model (as in `tests/dynamics_limits.rs`) at rtol
 /// `rtol` and abs_tol `atol_factor` · rtol · b₀, and ω_n (rad/s), the time scale τ = ω_n t.
@@ -248,6 +253,13 @@ fn max_error(a: &[f64], b: &[f64]) -> f64 {
         .fold(0.0, f64::max)
 }
 
+/// The RMS of a − b over the run.
+fn rms_error(a: &[f64], b: &[f64]) -> f64 {
+    assert_eq!(a.len(), b.len());
+    let sum: f64 = a.iter().zip(b).map(|(a, b)| (a - b) * (a - b)).sum();
+    (sum / a.len() as f64).sqrt()
+}
+
 fn c_compile(dir: &Path) -> PathBuf {
     let exe = dir.join("dp5_ks");
     let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
@@ -314,7 +326,9 @@ fn main() {
     );
     for (convention, factor) in [("atol = rtol b0", 1.0), ("atol = 1e-4 rtol b0", 1e-4)] {
         let (p, _) = ks_params(RTOL, factor);
+        let (p_tighter, _) = ks_params(TIGHTER * RTOL, factor);
         let atol = factor * RTOL;
+        let mut tighter_cpu = f64::INFINITY;
         let (mut c_cpu, mut rust_cpu, mut abi_cpu) = (f64::INFINITY, f64::INFINITY, f64::INFINITY);
         let mut c = None;
         let mut rust = None;
@@ -329,6 +343,8 @@ fn main() {
             let (cpu, _, end) = through_abi(&fmu, &p, omega_n, periods, false);
             abi_cpu = abi_cpu.min(cpu);
             abi_end = end;
+            let (cpu, _, _) = through_abi(&fmu, &p_tighter, omega_n, periods, false);
+            tighter_cpu = tighter_cpu.min(cpu);
         }
         let (c, rust) = (c.unwrap(), rust.unwrap());
         let c_series = c_run(&exe, x0, periods, RTOL, atol, Some(&out));
@@ -347,7 +363,7 @@ fn main() {
         let x_ref_end = *reference.last().unwrap();
         println!("\n{convention} (atol {atol:e} b0), both solvers");
         println!(
-            "{:<24} {:>12} {:>9} {:>9} {:>9} {:>7} {:>10} {:>10} {:>8}",
+            "{:<24} {:>12} {:>9} {:>9} {:>9} {:>7} {:>10} {:>10} {:>10} {:>8}",
             "run",
             "periods/CPU s",
             "RHS/per",
@@ -355,20 +371,24 @@ fn main() {
             "rej/per",
             "ns/RHS",
             "max |err|",
+            "RMS err",
             "end |err|",
             "ratio"
         );
         let n = periods as f64;
         let c_rate = n / c_cpu.max(1e-9);
-        let row = |label: &str, cpu: f64, evals: f64, acc: f64, rej: f64, err: f64, end: f64| {
+        let row = |label: &str, cpu: f64, counts: [f64; 3], series: &[f64], end: f64| {
+            let [evals, acc, rej] = counts;
             let rate = n / cpu.max(1e-9);
             println!(
-                "{label:<24} {rate:>12.0} {:>9.1} {:>9.1} {:>9.1} {:>7.1} {err:>10.2e} {:>10.2e} \
-                 {:>8.3}",
+                "{label:<24} {rate:>12.0} {:>9.1} {:>9.1} {:>9.1} {:>7.1} {:>10.2e} {:>10.2e} \
+                 {:>10.2e} {:>8.3}",
                 evals / n,
                 (acc + rej) / n,
                 rej / n,
                 cpu * 1e9 / evals,
+                max_error(series, &reference),
+                rms_error(series, &reference),
                 (end - x_ref_end).abs(),
                 rate / c_rate
             );
@@ -376,30 +396,34 @@ fn main() {
         row(
             "plain C DP5(4), 1 DOF",
             c_cpu,
-            c.evaluations,
-            c.accepted,
-            c.rejected,
-            max_error(&c_series, &reference),
+            [c.evaluations, c.accepted, c.rejected],
+            &c_series,
             c.x_end,
         );
         let rust_series = stepper_series(&p, omega_n, periods);
         row(
             "Rust stepper (direct)",
             rust_cpu,
-            rust.1,
-            rust.2,
-            rust.3,
-            max_error(&rust_series, &reference),
+            [rust.1, rust.2, rust.3],
+            &rust_series,
             rust.4,
         );
         row(
             "FMU through the C ABI",
             abi_cpu,
-            rust.1,
-            rust.2,
-            rust.3,
-            max_error(&abi_series, &reference),
+            [rust.1, rust.2, rust.3],
+            &abi_series,
             abi_end,
+        );
+        let (_, tighter_series, tighter_end) =
+            through_abi(&fmu, &p_tighter, omega_n, periods, true);
+        let counts = stepper(&p_tighter, omega_n, periods);
+        row(
+            "FMU, tolerances x 0.8",
+            tighter_cpu,
+            [counts.1, counts.2, counts.3],
+            &tighter_series,
+            tighter_end,
         );
     }
     let _ = std::fs::remove_dir_all(&dir);
