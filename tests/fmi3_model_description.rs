@@ -253,6 +253,13 @@ fn check_against_fmi2<M: FmuModel>() {
             _ => {}
         }
     }
+    let time = M::variables().len().to_string();
+    let without_time = |deps: &str| -> String {
+        deps.split_whitespace()
+            .filter(|d| *d != time)
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
     let unknowns3: Vec<(String, String, String)> = e3
         .iter()
         .filter(|(n, _)| {
@@ -262,12 +269,13 @@ fn check_against_fmi2<M: FmuModel>() {
             (
                 n.clone(),
                 a["valueReference"].clone(),
-                a["dependencies"].clone(),
+                without_time(&a["dependencies"]),
             )
         })
         .collect();
     assert!(!unknowns3.is_empty());
-    // FMI 2.0 lists Outputs, Derivatives, InitialUnknowns in this order, FMI 3.0 the same.
+    // FMI 2.0 lists Outputs, Derivatives, InitialUnknowns in this order, FMI 3.0 the same
+    // (and `time`, which FMI 2.0's indices cannot name: no ScalarVariable).
     assert_eq!(unknowns2, unknowns3, "{id}");
     // Event indicators: the table's, in index order, without dependencies (all).
     let mut indicators: Vec<(usize, usize)> = M::variables()

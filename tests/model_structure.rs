@@ -194,6 +194,8 @@ fn check_xml<M: FmuModel>() {
         match M::dependencies(var.name) {
             // The model's own declaration: its inputs are the table's feedthrough.
             Some(declared) => {
+                // `time` is no ScalarVariable: FMI 2.0 leaves it out.
+                let declared: Vec<_> = declared.into_iter().filter(|d| d.0 != "time").collect();
                 let mut inputs: Vec<usize> = declared
                     .iter()
                     .map(|(n, _)| index(n))
@@ -298,6 +300,127 @@ fn check_exchange_dependencies<M: FmuModel>(configure: fn(&mut M::Params), warm_
     assert!(
         wrong.is_empty(),
         "{}: undeclared dependencies:\n{}",
+        M::info().model_identifier,
+        wrong.join("\n")
+    );
+}
+
+/// The FMI 3.0 `<Output>`, `<ContinuousStateDerivative>` or `<InitialUnknown>` elements, as
+/// (value reference, dependencies).
+fn unknowns3(xml: &str, element: &str) -> Vec<(usize, Vec<usize>)> {
+    xml.split(&format!("<{element} "))
+        .skip(1)
+        .map(|e| {
+            let attr = |name: &str| {
+                let at = e.find(&format!("{name}=\"")).expect(name) + name.len() + 2;
+                e[at..at + e[at..].find('"').unwrap()].to_string()
+            };
+            let deps = attr("dependencies")
+                .split_whitespace()
+                .map(|d| d.parse().unwrap())
+                .collect();
+            (attr("valueReference").parse().unwrap(), deps)
+        })
+        .collect()
+}
+
+/// The independent variable `time` in FMI 3.0 (whose knowns include it, unlike FMI 2.0's): an
+/// output or state derivative lists `time`'s value reference among its dependencies exactly
+/// when moving the time alone (same states and inputs, after `warm_up` seconds, Model
+/// Exchange) changes it for one of the parameter sets (the Real ones: an Integer one changes only
+/// when it switches), and an output whose initial value the
+/// start time changes lists it in `<InitialUnknown>` (where every unknown lists it, as it
+/// lists every parameter).
+fn check_time_dependencies<M: FmuModel>(configs: &[fn(&mut M::Params)], warm_up: f64) {
+    let vars = M::variables();
+    let xml = beveloid_fmi::fmi3::model_description::model_description::<M>();
+    let time = vars.len();
+    assert!(xml.contains(&format!("name=\"time\" valueReference=\"{time}\"")));
+    let n = beveloid::variables::state_count(vars);
+    // (value reference, declared on time) of the outputs, then the state derivatives.
+    let unknown_vrs: Vec<usize> = vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .map(|(vr, _)| vr)
+        .chain(
+            vars.iter()
+                .enumerate()
+                .filter_map(|(vr, v)| match v.access {
+                    Access::Derivative { .. } => Some(vr),
+                    _ => None,
+                }),
+        )
+        .collect();
+    let declared = |element: &str| -> BTreeSet<usize> {
+        unknowns3(&xml, element)
+            .into_iter()
+            .filter(|(_, deps)| deps.contains(&time))
+            .map(|(vr, _)| vr)
+            .collect()
+    };
+    let mut step_declared = declared("Output");
+    step_declared.extend(declared("ContinuousStateDerivative"));
+    let init_declared: BTreeSet<usize> = declared("InitialUnknown")
+        .into_iter()
+        .filter(|&vr| vars[vr].causality == Causality::Output)
+        .collect();
+    let read = |m: &M| -> Vec<f64> {
+        let mut dx = vec![0.0; n];
+        m.derivatives(&mut dx);
+        let mut values = outputs_of(m);
+        values.extend(dx);
+        values
+    };
+    let (mut step_seen, mut init_seen) = (BTreeSet::new(), BTreeSet::new());
+    for configure in configs {
+        let mut params = M::Params::default();
+        configure(&mut params);
+        let a = M::exit_initialization(params.clone(), 0.0, None).expect("a valid model");
+        let b = M::exit_initialization(params, 1e-3, None).expect("a valid model");
+        let (oa, ob) = (outputs_of(&a), outputs_of(&b));
+        init_seen.extend(
+            unknown_vrs
+                .iter()
+                .zip(oa.iter().zip(&ob))
+                .filter(|(_, (x, y))| x.to_bits() != y.to_bits())
+                .map(|(vr, _)| *vr),
+        );
+        let mut m = a;
+        m.do_step(warm_up).expect("the warm-up steps");
+        let base = read(&m);
+        let mut p = M::from_snapshot(&m.snapshot()).unwrap();
+        p.set_time(m.time() + 1e-4);
+        step_seen.extend(
+            unknown_vrs
+                .iter()
+                .zip(base.iter().zip(&read(&p)))
+                .filter(|(_, (x, y))| x.to_bits() != y.to_bits())
+                .map(|(vr, _)| *vr),
+        );
+    }
+    let mut wrong = Vec::new();
+    for (phase, declared, seen, exact) in [
+        ("in continuous-time mode", &step_declared, &step_seen, true),
+        ("in initialization mode", &init_declared, &init_seen, false),
+    ] {
+        let undeclared = seen.difference(declared);
+        // A declared dependency of a Real unknown shows (an Integer one may not switch).
+        let unseen = declared
+            .difference(seen)
+            .filter(|&&vr| exact && vars[vr].ty == VarType::Real);
+        for vr in undeclared.chain(unseen) {
+            wrong.push(format!(
+                "{} {phase}: declared on time {}, observed {}",
+                vars[*vr].name,
+                declared.contains(vr),
+                seen.contains(vr)
+            ));
+        }
+    }
+    assert!(
+        wrong.is_empty(),
+        "{}:\n{}",
         M::info().model_identifier,
         wrong.join("\n")
     );
@@ -421,6 +544,7 @@ fn gear_outputs_depend_on_what_the_model_description_says() {
     let mut sparsity = configs.to_vec();
     sparsity.push(|p| p.model.drive_mode = DriveMode::Drivetrain);
     check_jacobian_sparsity::<GearFmu>(&sparsity, 2e-4);
+    check_time_dependencies::<GearFmu>(&sparsity, 2e-4);
     for configure in configs {
         check_exchange_dependencies::<GearFmu>(configure, 2e-4);
     }
@@ -432,6 +556,7 @@ fn propeller_outputs_depend_on_what_the_model_description_says() {
     check_xml::<PropellerFmu>();
     check_exchange_dependencies::<PropellerFmu>(|_| {}, 1e-3);
     check_jacobian_sparsity::<PropellerFmu>(&[|_| {}], 1e-3);
+    check_time_dependencies::<PropellerFmu>(&[|_| {}], 1e-3);
 }
 
 #[test]
@@ -474,6 +599,15 @@ fn motor_outputs_depend_on_what_the_model_description_says() {
         },
         1e-3,
     );
+    check_time_dependencies::<MotorFmu>(
+        &[|p| {
+            p.motor.speed_setpoint = 200.0;
+            p.shaft_speed = 150.0;
+            p.initial_torque = 300.0;
+            p.motor.rated_power = 1e4;
+        }],
+        1e-3,
+    );
 }
 
 #[test]
@@ -509,4 +643,5 @@ fn shaft_outputs_depend_on_what_the_model_description_says() {
         1e-3,
     );
     check_exchange_dependencies::<ShaftFmu>(configs[1], 1e-3);
+    check_time_dependencies::<ShaftFmu>(&configs, 1e-3);
 }

@@ -1,5 +1,5 @@
 //! The true dependencies of the gear pair's outputs and state derivatives on its continuous
-//! states and inputs, with their kinds: `<ModelStructure>`'s `dependencies` and
+//! states, inputs and time, with their kinds: `<ModelStructure>`'s `dependencies` and
 //! `dependenciesKind`, over every parameter set (the union of the drive modes, with and without
 //! translations, friction and a tabulated mesh). `tests/model_structure.rs` checks them against
 //! the exact Jacobian and finite differences both ways.
@@ -30,6 +30,8 @@ const RATES: [&str; 8] = [
 /// The pinion's rotation: the mesh phase in the drivetrain mode, so every tabulated quantity
 /// depends on it.
 const PHASE: &str = "state.pinion.theta";
+/// The independent variable: the mesh phase in the nominal-speed mode (n·Ω·t).
+const TIME: &str = "time";
 /// The input torques.
 const TORQUES: [&str; 2] = ["drive.torque", "load.torque"];
 
@@ -44,8 +46,19 @@ fn all_states() -> Dependencies {
 }
 
 /// The knowns of the output or state derivative `unknown` with their kinds (None for a name
-/// that is neither).
+/// that is neither). The mesh phase is the pinion's rotation in the drivetrain mode and the
+/// nominal rotation, a function of time, in the nominal-speed mode: what depends on
+/// `PHASE` beyond a factor depends on `TIME` too (FMI 3.0 lists it; FMI 2.0 cannot).
 pub fn dependencies(unknown: &str) -> Option<Dependencies> {
+    let mut d = on_states_and_inputs(unknown)?;
+    if d.contains(&(PHASE, Dependent)) {
+        d.push((TIME, Dependent));
+    }
+    Some(d)
+}
+
+/// [`dependencies`] on the continuous states and inputs.
+fn on_states_and_inputs(unknown: &str) -> Option<Dependencies> {
     if let Some(of) = unknown
         .strip_prefix("der(")
         .and_then(|s| s.strip_suffix(')'))

@@ -305,10 +305,11 @@ pub trait FmuModel: Sized + 'static {
     ) -> Option<Self::Outputs> {
         None
     }
-    /// The knowns (continuous states and inputs, by name) the output or state derivative
-    /// called `unknown` truly depends on, with the kind of each dependency: the `dependencies`
-    /// and `dependenciesKind` of `<ModelStructure>`, over every parameter set (a known whose
-    /// partial derivative is zero for every parameter set is left out). Default: None, the
+    /// The knowns (continuous states, inputs and `"time"`, by name) the output or state
+    /// derivative called `unknown` truly depends on, with the kind of each dependency: the
+    /// `dependencies` and `dependenciesKind` of `<ModelStructure>`, over every parameter set (a
+    /// known whose partial derivative is zero for every parameter set is left out; `time` is
+    /// listed in FMI 3.0 only, FMI 2.0 has no index for it). Default: None, the
     /// table's declaration ([`variables::Feedthrough`], [`variables::Depends`]), every kind
     /// `dependent`.
     fn dependencies(_unknown: &str) -> Option<Vec<(&'static str, DependencyKind)>> {

@@ -683,9 +683,16 @@ fn vr_of<P, O>(vars: &[Variable<P, O>], name: &str) -> usize {
 /// - `derivatives`: every state derivative in state order, with the knowns of its [`Depends`];
 /// - `initial`: the outputs (on their feedthrough's initial inputs), the calculated parameters,
 ///   the continuous states and their derivatives (computed at initialization: on every input),
-///   each also on every parameter (all are `initial="exact"` knowns there);
+///   each also on every parameter (all are `initial="exact"` knowns there) and, for a model
+///   whose unknowns depend on `time`, on `time` (the start time);
 /// - `indicators`: every event indicator, in index order (FMI 3.0 lists them, without
 ///   dependencies: they may depend on everything; FMI 2.0 only counts them).
+///
+/// The independent variable `time` is a known at [`ModelStructure::time`], the value reference
+/// FMI 3.0 gives it: its knowns include it ("the independent variable should be treated as any
+/// other variable when it comes to dependencies"), so an output or derivative whose model
+/// declares a dependency on `"time"` ([`FmuModel::dependencies`]) lists it. FMI 2.0's indices
+/// name `ScalarVariable`s, and `time` is none: its rendering leaves `time` out.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ModelStructure {
     /// (output, knowns).
@@ -699,6 +706,8 @@ pub struct ModelStructure {
     /// The `dependenciesKind` of the outputs and derivatives whose model declares them
     /// ([`FmuModel::dependencies`]): (unknown, the kind of each of its knowns, in their order).
     pub kinds: Vec<(usize, Vec<DependencyKind>)>,
+    /// The value reference of `time` (one past the table's).
+    pub time: usize,
 }
 
 impl ModelStructure {
@@ -787,6 +796,7 @@ impl ModelStructure {
             initial,
             indicators: indicators.into_iter().map(|(_, vr)| vr).collect(),
             kinds: Vec::new(),
+            time: vars.len(),
         }
     }
 
@@ -804,6 +814,7 @@ impl ModelStructure {
             })
             .collect();
         let mut kinds = Vec::new();
+        let time = graph.time;
         for (vr, knowns) in graph.outputs.iter_mut().chain(graph.derivatives.iter_mut()) {
             let Some(mut declared) = M::dependencies(vars[*vr].name) else {
                 continue;
@@ -811,10 +822,13 @@ impl ModelStructure {
             let mut pairs: Vec<(usize, DependencyKind)> = declared
                 .drain(..)
                 .map(|(name, kind)| {
+                    if name == "time" {
+                        return (time, kind);
+                    }
                     let known = vr_of(vars, name);
                     assert!(
                         states.contains(&known) || vars[known].causality == Causality::Input,
-                        "{}: a dependency on {name}, neither a continuous state nor an input",
+                        "{}: a dependency on {name}, neither time, a continuous state nor an input",
                         vars[*vr].name
                     );
                     (known, kind)
@@ -826,6 +840,16 @@ impl ModelStructure {
             kinds.push((*vr, pairs.into_iter().map(|p| p.1).collect()));
         }
         graph.kinds = kinds;
+        if graph
+            .outputs
+            .iter()
+            .chain(&graph.derivatives)
+            .any(|(_, k)| k.contains(&time))
+        {
+            for (_, knowns) in &mut graph.initial {
+                knowns.push(time);
+            }
+        }
         graph
     }
 
@@ -876,14 +900,28 @@ fn write_structure(
                         let with_kinds = element != "InitialUnknowns";
                         w.create_element(element).write_inner_content(|w| {
                             for (vr, knowns) in unknowns.iter() {
+                                // Without `time`, which is no ScalarVariable (nor its kind).
+                                let kept: Vec<bool> =
+                                    knowns.iter().map(|&k| k != graph.time).collect();
+                                let knowns: Vec<usize> = knowns
+                                    .iter()
+                                    .copied()
+                                    .filter(|&k| k != graph.time)
+                                    .collect();
                                 let mut el = w.create_element("Unknown").with_attributes([
                                     ("index", reference(standard, *vr).as_str()),
-                                    ("dependencies", list(knowns).as_str()),
+                                    ("dependencies", list(&knowns).as_str()),
                                 ]);
                                 if let (true, Some(k)) = (with_kinds, graph.kinds_of(*vr)) {
+                                    let k: Vec<DependencyKind> = k
+                                        .iter()
+                                        .zip(&kept)
+                                        .filter(|(_, &keep)| keep)
+                                        .map(|(k, _)| *k)
+                                        .collect();
                                     el = el.with_attribute((
                                         "dependenciesKind",
-                                        kind_list(k).as_str(),
+                                        kind_list(&k).as_str(),
                                     ));
                                 }
                                 el.write_empty()?;
