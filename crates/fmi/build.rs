@@ -7,7 +7,7 @@
 //! 2. In the library, `src/fmi/signatures.rs` turns each entry into a Rust function-pointer type,
 //!    and `export_fmi2!` writes each `#[no_mangle]` export from its entry and coerces it to that
 //!    type (`const _: TYPE = fmi2Xxx;`): an export that differs from the table fails to compile.
-//! 3. Here the same table (`include!`d, with the callback `fmi2_functions!`) becomes a generated C
+//! 3. Here the same table (`include!`d, with the callback `entries!`) becomes a generated C
 //!    header `fmi2_exports.h` declaring each function; a C file including the standard
 //!    `fmi2Functions.h` and then the generated header is compiled with warnings as errors, so a
 //!    table entry that differs from the standard's declaration is a "conflicting types" error.
@@ -17,7 +17,7 @@
 //!
 //!
 //! FMI 3.0 is checked the same way and independently: `src/fmi3/signatures_table.rs` (macro
-//! `fmi3_functions!`, coerced to by `export_fmi3!`), a generated `fmi3_exports.h`, a C file
+//! `fmi3_table!`, coerced to by `export_fmi3!`), a generated `fmi3_exports.h`, a C file
 //! including `fmi3Functions.h`, and `_Static_assert`s on `src/fmi3/types.rs` (among them that
 //! `fmi3Boolean` is C `bool`, one byte).
 //!
@@ -41,37 +41,20 @@ struct Entry {
     ret: &'static str,
 }
 
-macro_rules! fmi2_functions {
+/// The entries of a signature table: the callback of `fmi2_table!` and `fmi3_table!`.
+macro_rules! entries {
     ($($name:ident : $ty:ident ( $($p:ident : $pt:ty),* ) -> $ret:ty = $body:tt $(($reason:ident))? ;)*) => {
-        fn table() -> Vec<Entry> {
-            vec![$(Entry {
-                name: stringify!($name),
-                ty: stringify!($ty),
-                params: vec![$((stringify!($p), stringify!($pt))),*],
-                ret: stringify!($ret),
-            }),*]
-        }
+        vec![$(Entry {
+            name: stringify!($name),
+            ty: stringify!($ty),
+            params: vec![$((stringify!($p), stringify!($pt))),*],
+            ret: stringify!($ret),
+        }),*]
     };
 }
 
 include!("src/fmi/signatures_table.rs");
-fmi2_table!(fmi2_functions);
-
-macro_rules! fmi3_functions {
-    ($($name:ident : $ty:ident ( $($p:ident : $pt:ty),* ) -> $ret:ty = $body:tt $(($reason:ident))? ;)*) => {
-        fn table3() -> Vec<Entry> {
-            vec![$(Entry {
-                name: stringify!($name),
-                ty: stringify!($ty),
-                params: vec![$((stringify!($p), stringify!($pt))),*],
-                ret: stringify!($ret),
-            }),*]
-        }
-    };
-}
-
 include!("src/fmi3/signatures_table.rs");
-fmi3_table!(fmi3_functions);
 
 /// The C spelling of a Rust type of the table: `T`, `*const T` or `*mut T` with `T` an alias of
 /// `types.rs` (same name in C), `c_char` (char) or `()` (void).
@@ -99,150 +82,73 @@ fn c_type(rust: &str) -> String {
     }
 }
 
-/// `_Static_assert`s that the Rust alias has the C typedef's size and signedness.
+/// Appends `_Static_assert(condition, "message");` to `out`.
+fn assert_c(out: &mut String, condition: &str, message: &str) {
+    writeln!(out, "_Static_assert({condition}, \"{message}\");").unwrap();
+}
+
+/// The checks of C typedefs against the Rust aliases of the same names, one macro per kind:
+/// `sizes!` (the size), `ints!` (size and signedness), `floats!` (size, and not an integer),
+/// `layout!` (a struct's size, alignment and field offsets), `values!` (an enumerator's value).
+macro_rules! sizes {
+    ($out:ident: $($t:ident),*) => {$(
+        assert_c($out, &format!("sizeof({}) == {}", stringify!($t), size_of::<$t>()), stringify!($t));
+    )*};
+}
+macro_rules! ints {
+    ($out:ident: $($t:ident),*) => {$(
+        let rel = if $t::MIN != 0 { "<" } else { ">" };
+        let name = stringify!($t);
+        assert_c($out, &format!("sizeof({name}) == {} && ({name})-1 {rel} 0", size_of::<$t>()), name);
+    )*};
+}
+macro_rules! floats {
+    ($out:ident: $($t:ident),*) => {$(
+        let name = stringify!($t);
+        assert_c($out, &format!("sizeof({name}) == {} && ({name})0.5 != 0", size_of::<$t>()), name);
+    )*};
+}
+macro_rules! layout {
+    ($out:ident: $s:ident { $($field:ident),* }) => {
+        let s = stringify!($s);
+        let (size, align) = (size_of::<$s>(), align_of::<$s>());
+        assert_c($out, &format!("sizeof({s}) == {size} && _Alignof({s}) == {align}"), s);
+        $(assert_c(
+            $out,
+            &format!("offsetof({s}, {}) == {}", stringify!($field), offset_of!($s, $field)),
+            concat!("offset of ", stringify!($field)),
+        );)*
+    };
+}
+macro_rules! values {
+    ($out:ident: $($v:ident),*) => {$(
+        assert_c($out, &format!("{} == {}", stringify!($v), $v as i64), stringify!($v));
+    )*};
+}
+
+/// `_Static_assert`s that the aliases of `src/fmi/types.rs` have the C typedefs' sizes and
+/// signedness (the enums' signedness is the compiler's), the callback struct's and the event
+/// info's layout, and the enumerators' values.
 fn type_checks(out: &mut String) {
     use std::mem::{align_of, offset_of, size_of};
     use types::*;
-    let ints: [(&str, usize, bool); 8] = [
-        (
-            "fmi2ValueReference",
-            size_of::<fmi2ValueReference>(),
-            fmi2ValueReference::MIN != 0,
-        ),
-        (
-            "fmi2Integer",
-            size_of::<fmi2Integer>(),
-            fmi2Integer::MIN != 0,
-        ),
-        (
-            "fmi2Boolean",
-            size_of::<fmi2Boolean>(),
-            fmi2Boolean::MIN != 0,
-        ),
-        ("fmi2Status", size_of::<fmi2Status>(), true),
-        ("fmi2Type", size_of::<fmi2Type>(), true),
-        ("fmi2StatusKind", size_of::<fmi2StatusKind>(), true),
-        ("fmi2Char", size_of::<fmi2Char>(), true),
-        ("size_t", size_of::<size_t>(), false),
-    ];
-    for (name, size, signed) in ints {
-        writeln!(
-            out,
-            "_Static_assert(sizeof({name}) == {size}, \"size of {name}\");"
-        )
-        .unwrap();
-        // Enums may be unsigned in C; only the integer typedefs must match in signedness.
-        if !matches!(
-            name,
-            "fmi2Status" | "fmi2Type" | "fmi2StatusKind" | "fmi2Char"
-        ) {
-            let rel = if signed { "<" } else { ">" };
-            writeln!(
-                out,
-                "_Static_assert(({name})-1 {rel} 0, \"signedness of {name}\");"
-            )
-            .unwrap();
-        }
-    }
-    writeln!(
-        out,
-        "_Static_assert(sizeof(fmi2Real) == {} && (fmi2Real)0.5 != 0, \"fmi2Real\");",
-        size_of::<fmi2Real>()
-    )
-    .unwrap();
-    for name in [
-        "fmi2Component",
-        "fmi2ComponentEnvironment",
-        "fmi2FMUstate",
-        "fmi2String",
-    ] {
-        writeln!(
-            out,
-            "_Static_assert(sizeof({name}) == {}, \"size of {name}\");",
-            size_of::<fmi2Component>()
-        )
-        .unwrap();
-    }
-    let s = "fmi2CallbackFunctions";
-    writeln!(
-        out,
-        "_Static_assert(sizeof({s}) == {} && _Alignof({s}) == {}, \"{s}\");",
-        size_of::<fmi2CallbackFunctions>(),
-        align_of::<fmi2CallbackFunctions>()
-    )
-    .unwrap();
-    for (field, off) in [
-        ("logger", offset_of!(fmi2CallbackFunctions, logger)),
-        (
-            "allocateMemory",
-            offset_of!(fmi2CallbackFunctions, allocateMemory),
-        ),
-        ("freeMemory", offset_of!(fmi2CallbackFunctions, freeMemory)),
-        (
-            "stepFinished",
-            offset_of!(fmi2CallbackFunctions, stepFinished),
-        ),
-        (
-            "componentEnvironment",
-            offset_of!(fmi2CallbackFunctions, componentEnvironment),
-        ),
-    ] {
-        writeln!(
-            out,
-            "_Static_assert(offsetof({s}, {field}) == {off}, \"offset of {field}\");"
-        )
-        .unwrap();
-    }
-    let s = "fmi2EventInfo";
-    writeln!(
-        out,
-        "_Static_assert(sizeof({s}) == {} && _Alignof({s}) == {}, \"{s}\");",
-        size_of::<fmi2EventInfo>(),
-        align_of::<fmi2EventInfo>()
-    )
-    .unwrap();
-    for (field, off) in [
-        (
-            "newDiscreteStatesNeeded",
-            offset_of!(fmi2EventInfo, newDiscreteStatesNeeded),
-        ),
-        (
-            "terminateSimulation",
-            offset_of!(fmi2EventInfo, terminateSimulation),
-        ),
-        (
-            "nominalsOfContinuousStatesChanged",
-            offset_of!(fmi2EventInfo, nominalsOfContinuousStatesChanged),
-        ),
-        (
-            "valuesOfContinuousStatesChanged",
-            offset_of!(fmi2EventInfo, valuesOfContinuousStatesChanged),
-        ),
-        (
-            "nextEventTimeDefined",
-            offset_of!(fmi2EventInfo, nextEventTimeDefined),
-        ),
-        ("nextEventTime", offset_of!(fmi2EventInfo, nextEventTime)),
-    ] {
-        writeln!(
-            out,
-            "_Static_assert(offsetof({s}, {field}) == {off}, \"offset of {field}\");"
-        )
-        .unwrap();
-    }
-    let enums = [
-        ("fmi2True", fmi2True),
-        ("fmi2False", fmi2False),
-        ("fmi2ModelExchange", fmi2ModelExchange),
-        ("fmi2CoSimulation", fmi2CoSimulation),
-        ("fmi2DoStepStatus", fmi2DoStepStatus),
-        ("fmi2PendingStatus", fmi2PendingStatus),
-        ("fmi2LastSuccessfulTime", fmi2LastSuccessfulTime),
-        ("fmi2Terminated", fmi2Terminated),
-    ];
-    for (name, v) in enums {
-        writeln!(out, "_Static_assert({name} == {v}, \"value of {name}\");").unwrap();
-    }
+    ints!(out: fmi2ValueReference, fmi2Integer, fmi2Boolean, size_t);
+    floats!(out: fmi2Real);
+    sizes!(out: fmi2Status, fmi2Type, fmi2StatusKind, fmi2Char);
+    sizes!(out: fmi2Component, fmi2ComponentEnvironment, fmi2FMUstate, fmi2String);
+    layout!(out: fmi2CallbackFunctions {
+        logger, allocateMemory, freeMemory, stepFinished, componentEnvironment
+    });
+    layout!(out: fmi2EventInfo {
+        newDiscreteStatesNeeded,
+        terminateSimulation,
+        nominalsOfContinuousStatesChanged,
+        valuesOfContinuousStatesChanged,
+        nextEventTimeDefined,
+        nextEventTime
+    });
+    values!(out: fmi2True, fmi2False, fmi2ModelExchange, fmi2CoSimulation);
+    values!(out: fmi2DoStepStatus, fmi2PendingStatus, fmi2LastSuccessfulTime, fmi2Terminated);
 }
 
 /// `_Static_assert`s that the FMI 3.0 aliases of `src/fmi3/types.rs` have the C typedefs' sizes
@@ -250,91 +156,22 @@ fn type_checks(out: &mut String) {
 fn type_checks3(out: &mut String) {
     use std::mem::size_of;
     use types3::*;
-    // (name, size, signed) of the integer typedefs.
-    let ints: [(&str, usize, bool); 11] = [
-        ("fmi3ValueReference", size_of::<fmi3ValueReference>(), false),
-        ("fmi3Int8", size_of::<fmi3Int8>(), true),
-        ("fmi3UInt8", size_of::<fmi3UInt8>(), false),
-        ("fmi3Int16", size_of::<fmi3Int16>(), true),
-        ("fmi3UInt16", size_of::<fmi3UInt16>(), false),
-        ("fmi3Int32", size_of::<fmi3Int32>(), true),
-        ("fmi3UInt32", size_of::<fmi3UInt32>(), false),
-        ("fmi3Int64", size_of::<fmi3Int64>(), true),
-        ("fmi3UInt64", size_of::<fmi3UInt64>(), false),
-        ("fmi3Byte", size_of::<fmi3Byte>(), false),
-        ("size_t", size_of::<size_t>(), false),
-    ];
-    for (name, size, signed) in ints {
-        let rel = if signed { "<" } else { ">" };
-        writeln!(
-            out,
-            "_Static_assert(sizeof({name}) == {size} && ({name})-1 {rel} 0, \"{name}\");"
-        )
-        .unwrap();
-    }
-    for (name, size) in [
-        ("fmi3Float32", size_of::<fmi3Float32>()),
-        ("fmi3Float64", size_of::<fmi3Float64>()),
-    ] {
-        writeln!(
-            out,
-            "_Static_assert(sizeof({name}) == {size} && ({name})0.5 != 0, \"{name}\");"
-        )
-        .unwrap();
-    }
+    ints!(out: fmi3ValueReference, fmi3Int8, fmi3UInt8, fmi3Int16, fmi3UInt16, fmi3Int32);
+    ints!(out: fmi3UInt32, fmi3Int64, fmi3UInt64, fmi3Byte, size_t);
+    floats!(out: fmi3Float32, fmi3Float64);
     for (name, size) in [
         ("fmi3Boolean", size_of::<fmi3Boolean>()),
         ("fmi3Clock", size_of::<fmi3Clock>()),
     ] {
-        writeln!(
-            out,
-            "_Static_assert(sizeof({name}) == {size} && _Generic(({name})0, bool: 1, default: 0), \
-             \"{name} is a one-byte C bool\");"
-        )
-        .unwrap();
+        let condition =
+            format!("sizeof({name}) == {size} && _Generic(({name})0, bool: 1, default: 0)");
+        assert_c(out, &condition, &format!("{name} is a one-byte C bool"));
     }
-    for (name, size) in [
-        ("fmi3Status", size_of::<fmi3Status>()),
-        ("fmi3DependencyKind", size_of::<fmi3DependencyKind>()),
-        ("fmi3IntervalQualifier", size_of::<fmi3IntervalQualifier>()),
-        ("fmi3Char", size_of::<fmi3Char>()),
-    ] {
-        writeln!(
-            out,
-            "_Static_assert(sizeof({name}) == {size}, \"size of {name}\");"
-        )
-        .unwrap();
-    }
-    for name in [
-        "fmi3Instance",
-        "fmi3InstanceEnvironment",
-        "fmi3FMUState",
-        "fmi3String",
-        "fmi3Binary",
-        "fmi3LogMessageCallback",
-        "fmi3ClockUpdateCallback",
-        "fmi3IntermediateUpdateCallback",
-        "fmi3LockPreemptionCallback",
-        "fmi3UnlockPreemptionCallback",
-    ] {
-        writeln!(
-            out,
-            "_Static_assert(sizeof({name}) == {}, \"size of {name}\");",
-            size_of::<fmi3Instance>()
-        )
-        .unwrap();
-    }
-    for (name, v) in [
-        ("fmi3True", fmi3True as i32),
-        ("fmi3False", fmi3False as i32),
-        ("fmi3OK", fmi3OK),
-        ("fmi3Warning", fmi3Warning),
-        ("fmi3Discard", fmi3Discard),
-        ("fmi3Error", fmi3Error),
-        ("fmi3Fatal", fmi3Fatal),
-    ] {
-        writeln!(out, "_Static_assert({name} == {v}, \"value of {name}\");").unwrap();
-    }
+    sizes!(out: fmi3Status, fmi3DependencyKind, fmi3IntervalQualifier, fmi3Char);
+    sizes!(out: fmi3Instance, fmi3InstanceEnvironment, fmi3FMUState, fmi3String, fmi3Binary);
+    sizes!(out: fmi3LogMessageCallback, fmi3ClockUpdateCallback, fmi3IntermediateUpdateCallback);
+    sizes!(out: fmi3LockPreemptionCallback, fmi3UnlockPreemptionCallback);
+    values!(out: fmi3True, fmi3False, fmi3OK, fmi3Warning, fmi3Discard, fmi3Error, fmi3Fatal);
 }
 
 /// Writes `<prefix>_exports.h` declaring every entry of `table` and a C file including the
@@ -404,14 +241,14 @@ fn main() {
         &out_dir,
         ("src/fmi", "fmi2"),
         "fmi2Functions.h",
-        table(),
+        fmi2_table!(entries),
         type_checks,
     );
     check_signatures(
         &out_dir,
         ("src/fmi3", "fmi3"),
         "fmi3Functions.h",
-        table3(),
+        fmi3_table!(entries),
         type_checks3,
     );
 }
