@@ -835,10 +835,16 @@ impl<M: FmuModel> Instance<M> {
         Ok(Status::Ok)
     }
 
+    /// The Model Exchange model, for the array `what` of `n` values, which must have one per
+    /// continuous state.
+    fn exchange_states(&mut self, what: &str, n: usize) -> FmiResult<&mut M> {
+        Self::check_length(what, n, variables::state_count(M::variables()))?;
+        self.exchange_model()
+    }
+
     /// `fmi2SetContinuousStates`: `x` must have the model's length and be finite.
     pub fn set_continuous_states(&mut self, x: &[f64]) -> FmiResult {
-        let n = variables::state_count(M::variables());
-        Self::check_length("x[]", x.len(), n)?;
+        Self::check_length("x[]", x.len(), variables::state_count(M::variables()))?;
         if let Some(i) = x.iter().position(|v| !v.is_finite()) {
             return Err(Failure::error(format!(
                 "x[{i}] = {} ({}) is not finite",
@@ -855,17 +861,14 @@ impl<M: FmuModel> Instance<M> {
 
     /// `fmi2GetContinuousStates`.
     pub fn continuous_states(&mut self, x: &mut [f64]) -> FmiResult {
-        let n = variables::state_count(M::variables());
-        Self::check_length("x[]", x.len(), n)?;
-        self.exchange_model()?.continuous_states(x);
+        self.exchange_states("x[]", x.len())?.continuous_states(x);
         Ok(Status::Ok)
     }
 
     /// `fmi2GetDerivatives`.
     pub fn derivatives(&mut self, dx: &mut [f64]) -> FmiResult {
-        let n = variables::state_count(M::variables());
-        Self::check_length("derivatives[]", dx.len(), n)?;
-        self.exchange_model()?.derivatives(dx);
+        self.exchange_states("derivatives[]", dx.len())?
+            .derivatives(dx);
         if let Some(i) = dx.iter().position(|v| !v.is_finite()) {
             // The states are finite (checked when set): they overflow the model. Discard, as
             // the standards suggest: the importer may retry from a smaller step.

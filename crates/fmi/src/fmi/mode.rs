@@ -157,6 +157,11 @@ const fn mask(modes: &[Mode]) -> u16 {
     m
 }
 
+/// Every state but `modes`.
+const fn all_but(modes: &[Mode]) -> u16 {
+    mask(&Mode::ALL) & !mask(modes)
+}
+
 use Mode::*;
 
 /// No state: the function needs a feature this FMU does not have (FMI 3.0's Event Mode in
@@ -164,30 +169,9 @@ use Mode::*;
 pub const NEVER: u16 = 0;
 
 /// `fmi2SetDebugLogging`: every state but fatal.
-pub const SET_DEBUG_LOGGING: u16 = mask(&[
-    Instantiated,
-    InitializationMode,
-    EventMode,
-    ContinuousTimeMode,
-    StepComplete,
-    StepInProgress,
-    StepFailed,
-    StepCanceled,
-    Terminated,
-    Error,
-]);
+pub const SET_DEBUG_LOGGING: u16 = all_but(&[Fatal]);
 /// `fmi2FreeInstance`, `fmi2Reset` and the FMU-state functions.
-pub const FREE_INSTANCE: u16 = mask(&[
-    Instantiated,
-    InitializationMode,
-    EventMode,
-    ContinuousTimeMode,
-    StepComplete,
-    StepFailed,
-    StepCanceled,
-    Terminated,
-    Error,
-]);
+pub const FREE_INSTANCE: u16 = all_but(&[StepInProgress, Fatal]);
 /// `fmi2SetupExperiment`, `fmi2EnterInitializationMode`.
 pub const INSTANTIATED: u16 = mask(&[Instantiated]);
 /// `fmi2ExitInitializationMode`.
@@ -195,16 +179,7 @@ pub const INITIALIZATION: u16 = mask(&[InitializationMode]);
 /// `fmi2Terminate`.
 pub const TERMINATE: u16 = mask(&[EventMode, ContinuousTimeMode, StepComplete, StepFailed]);
 /// `fmi2GetReal/Integer/Boolean/String`, `fmi2GetDirectionalDerivative`.
-pub const GET: u16 = mask(&[
-    InitializationMode,
-    EventMode,
-    ContinuousTimeMode,
-    StepComplete,
-    StepFailed,
-    StepCanceled,
-    Terminated,
-    Error,
-]);
+pub const GET: u16 = all_but(&[Instantiated, StepInProgress, Fatal]);
 /// `fmi2SetReal/Integer/Boolean/String`, `fmi2SetRealInputDerivatives`.
 pub const SET: u16 = mask(&[
     Instantiated,
