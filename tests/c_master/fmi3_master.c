@@ -3,7 +3,7 @@
  * compiled for the build machine and for aarch64 Linux (run under qemu-user), it runs one
  * Co-Simulation instance of any of the project's FMUs from its unpacked shared library through
  * the fmi3* functions only, with the types of fmi_headers/fmi3FunctionTypes.h. The same
- * interface as platform_master.c (FMI 2.0):
+ * interface as platform_master.c (FMI 2.0), read by the same master_run.h:
  *
  *   fmi3_master <library> <instantiation token> <stop time> <steps> <every>
  *               [r|i|b:<vr>=<value>]... -- <vr>...
@@ -21,12 +21,9 @@
  */
 #include <dlfcn.h>
 #include <fenv.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
 #include "fmi3FunctionTypes.h"
-
-#define MAX_VARS 64
+#define MASTER_VR fmi3ValueReference
+#include "master_run.h"
 
 static void logger(fmi3InstanceEnvironment env, fmi3Status status, fmi3String category,
                    fmi3String message) {
@@ -110,12 +107,10 @@ static int setup_fp_environment(void) {
     } while (0)
 
 int main(int argc, char **argv) {
-    if (argc < 7) {
-        fprintf(stderr, "usage: fmi3_master lib token stop steps every [r|i|b:vr=value]... -- vr...\n");
-        return 1;
-    }
-    void *lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
-    if (!lib) { fprintf(stderr, "cannot load %s: %s\n", argv[1], dlerror()); return 2; }
+    struct run run;
+    if (parse_run(argc, argv, "fmi3_master lib token stop steps every [r|i|b:vr=value]... -- vr...", &run)) return 1;
+    void *lib = dlopen(run.library, RTLD_NOW | RTLD_LOCAL);
+    if (!lib) { fprintf(stderr, "cannot load %s: %s\n", run.library, dlerror()); return 2; }
     LOAD(instantiate, fmi3InstantiateCoSimulationTYPE, "fmi3InstantiateCoSimulation");
     LOAD(enter, fmi3EnterInitializationModeTYPE, "fmi3EnterInitializationMode");
     LOAD(exit_init, fmi3ExitInitializationModeTYPE, "fmi3ExitInitializationMode");
@@ -127,58 +122,33 @@ int main(int argc, char **argv) {
     LOAD(terminate, fmi3TerminateTYPE, "fmi3Terminate");
     LOAD(free_instance, fmi3FreeInstanceTYPE, "fmi3FreeInstance");
 
-    const char *token = argv[2];
-    double stop = strtod(argv[3], NULL);
-    long steps = strtol(argv[4], NULL, 10);
-    long every = strtol(argv[5], NULL, 10);
-    if (!(stop > 0.0) || steps <= 0 || every <= 0) { fprintf(stderr, "bad stop/steps/every\n"); return 1; }
-
     if (setup_fp_environment() != 0) { fprintf(stderr, "bad FMI3_MASTER_FPENV\n"); return 1; }
-    fmi3Instance c = instantiate("fmi3_master", token, "", fmi3False, fmi3False, fmi3False,
+    fmi3Instance c = instantiate("fmi3_master", run.token, "", fmi3False, fmi3False, fmi3False,
                                  fmi3False, NULL, 0, NULL, logger, NULL);
     if (!c) { fprintf(stderr, "fmi3InstantiateCoSimulation returned NULL\n"); return 4; }
 
-    int i = 6;
-    for (; i < argc && strcmp(argv[i], "--") != 0; i++) {
-        char kind = argv[i][0];
-        const char *rest = argv[i] + 2;
-        const char *eq = strchr(rest, '=');
-        if (argv[i][1] != ':' || !eq) { fprintf(stderr, "bad parameter %s\n", argv[i]); return 1; }
-        fmi3ValueReference vr = (fmi3ValueReference)strtoul(rest, NULL, 10);
-        double value = strtod(eq + 1, NULL);
-        if (kind == 'r') {
-            fmi3Float64 v = value;
-            EXPECT(set_float64(c, &vr, 1, &v, 1));
-        } else if (kind == 'i') {
-            fmi3Int32 v = (fmi3Int32)value;
-            EXPECT(set_int32(c, &vr, 1, &v, 1));
-        } else if (kind == 'b') {
-            fmi3Boolean v = value != 0.0 ? fmi3True : fmi3False;
-            EXPECT(set_boolean(c, &vr, 1, &v, 1));
-        } else {
-            fprintf(stderr, "bad parameter kind in %s\n", argv[i]);
-            return 1;
-        }
+    for (size_t j = 0; j < run.n_settings; j++) {
+        const struct setting *s = &run.settings[j];
+        fmi3Float64 r = s->value;
+        fmi3Int32 i = (fmi3Int32)s->value;
+        fmi3Boolean b = s->value != 0.0 ? fmi3True : fmi3False;
+        if (s->kind == 'r') EXPECT(set_float64(c, &s->vr, 1, &r, 1));
+        if (s->kind == 'i') EXPECT(set_int32(c, &s->vr, 1, &i, 1));
+        if (s->kind == 'b') EXPECT(set_boolean(c, &s->vr, 1, &b, 1));
     }
-    fmi3ValueReference vr_out[MAX_VARS];
     fmi3Float64 out[MAX_VARS];
-    size_t n = 0;
-    for (i = i + 1; i < argc && n < MAX_VARS; i++) vr_out[n++] = (fmi3ValueReference)strtoul(argv[i], NULL, 10);
+    size_t n = run.n_outputs;
 
-    EXPECT(enter(c, fmi3False, 0.0, 0.0, fmi3True, stop));
+    EXPECT(enter(c, fmi3False, 0.0, 0.0, fmi3True, run.stop));
     EXPECT(exit_init(c));
-    double h = stop / (double)steps;
-    for (long k = 0; k <= steps; k++) {
-        /* t_k = k h, so that every platform takes exactly the same communication points. */
-        double t = (double)k * h;
-        if (k % every == 0 || k == steps) {
-            EXPECT(get_float64(c, vr_out, n, out, n));
-            printf("%.17g", t);
-            for (size_t j = 0; j < n; j++) printf(" %.17g", out[j]);
-            printf("\n");
+    for (long k = 0; k <= run.steps; k++) {
+        double t = point(&run, k);
+        if (reported(&run, k)) {
+            EXPECT(get_float64(c, run.outputs, n, out, n));
+            print_row(t, out, n);
         }
-        if (k < steps) {
-            double next = (double)(k + 1) * h;
+        if (k < run.steps) {
+            double next = point(&run, k + 1);
             /* Computed here, in the master's own environment, not in the one of the call: a
                volatile store is ordered before the FP-control write of EXPECT, where the
                compiler could move plain arithmetic past it. */

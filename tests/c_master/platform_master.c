@@ -12,10 +12,9 @@
  * any status other than fmi2OK.
  */
 #include <stdarg.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
 #include "fmi2FunctionTypes.h"
+#define MASTER_VR fmi2ValueReference
+#include "master_run.h"
 
 #ifdef _WIN32
 #include <windows.h>
@@ -34,8 +33,6 @@ static void *symbol(library_t lib, const char *name) { return dlsym(lib, name); 
 static void close_library(library_t lib) { dlclose(lib); }
 static const char *load_error(void) { return dlerror(); }
 #endif
-
-#define MAX_VARS 64
 
 static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status status,
                    fmi2String category, fmi2String message, ...) {
@@ -56,12 +53,10 @@ static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status sta
     if ((call) != fmi2OK) { fprintf(stderr, "%s: status is not fmi2OK\n", #call); return 3; }
 
 int main(int argc, char **argv) {
-    if (argc < 7) {
-        fprintf(stderr, "usage: platform_master lib guid stop steps every [r|i|b:vr=value]... -- vr...\n");
-        return 1;
-    }
-    library_t lib = open_library(argv[1]);
-    if (!lib) { fprintf(stderr, "cannot load %s: %s\n", argv[1], load_error()); return 2; }
+    struct run run;
+    if (parse_run(argc, argv, "platform_master lib guid stop steps every [r|i|b:vr=value]... -- vr...", &run)) return 1;
+    library_t lib = open_library(run.library);
+    if (!lib) { fprintf(stderr, "cannot load %s: %s\n", run.library, load_error()); return 2; }
     LOAD(instantiate, fmi2InstantiateTYPE, "fmi2Instantiate");
     LOAD(setup, fmi2SetupExperimentTYPE, "fmi2SetupExperiment");
     LOAD(enter, fmi2EnterInitializationModeTYPE, "fmi2EnterInitializationMode");
@@ -74,58 +69,32 @@ int main(int argc, char **argv) {
     LOAD(terminate, fmi2TerminateTYPE, "fmi2Terminate");
     LOAD(free_instance, fmi2FreeInstanceTYPE, "fmi2FreeInstance");
 
-    const char *guid = argv[2];
-    double stop = strtod(argv[3], NULL);
-    long steps = strtol(argv[4], NULL, 10);
-    long every = strtol(argv[5], NULL, 10);
-    if (!(stop > 0.0) || steps <= 0 || every <= 0) { fprintf(stderr, "bad stop/steps/every\n"); return 1; }
-
     fmi2CallbackFunctions cb = {logger, calloc, free, NULL, NULL};
-    fmi2Component c = instantiate("platform_master", fmi2CoSimulation, guid, "", &cb, fmi2False, fmi2False);
+    fmi2Component c = instantiate("platform_master", fmi2CoSimulation, run.token, "", &cb, fmi2False, fmi2False);
     if (!c) { fprintf(stderr, "fmi2Instantiate returned NULL\n"); return 4; }
-    EXPECT(setup(c, fmi2False, 0.0, 0.0, fmi2True, stop));
+    EXPECT(setup(c, fmi2False, 0.0, 0.0, fmi2True, run.stop));
 
-    int i = 6;
-    for (; i < argc && strcmp(argv[i], "--") != 0; i++) {
-        char kind = argv[i][0];
-        const char *rest = argv[i] + 2;
-        const char *eq = strchr(rest, '=');
-        if (argv[i][1] != ':' || !eq) { fprintf(stderr, "bad parameter %s\n", argv[i]); return 1; }
-        fmi2ValueReference vr = (fmi2ValueReference)strtoul(rest, NULL, 10);
-        double value = strtod(eq + 1, NULL);
-        if (kind == 'r') {
-            fmi2Real v = value;
-            EXPECT(set_real(c, &vr, 1, &v));
-        } else if (kind == 'i') {
-            fmi2Integer v = (fmi2Integer)value;
-            EXPECT(set_integer(c, &vr, 1, &v));
-        } else if (kind == 'b') {
-            fmi2Boolean v = value != 0.0 ? fmi2True : fmi2False;
-            EXPECT(set_boolean(c, &vr, 1, &v));
-        } else {
-            fprintf(stderr, "bad parameter kind in %s\n", argv[i]);
-            return 1;
-        }
+    for (size_t j = 0; j < run.n_settings; j++) {
+        const struct setting *s = &run.settings[j];
+        fmi2Real r = s->value;
+        fmi2Integer i = (fmi2Integer)s->value;
+        fmi2Boolean b = s->value != 0.0 ? fmi2True : fmi2False;
+        if (s->kind == 'r') EXPECT(set_real(c, &s->vr, 1, &r));
+        if (s->kind == 'i') EXPECT(set_integer(c, &s->vr, 1, &i));
+        if (s->kind == 'b') EXPECT(set_boolean(c, &s->vr, 1, &b));
     }
-    fmi2ValueReference vr_out[MAX_VARS];
     fmi2Real out[MAX_VARS];
-    size_t n = 0;
-    for (i = i + 1; i < argc && n < MAX_VARS; i++) vr_out[n++] = (fmi2ValueReference)strtoul(argv[i], NULL, 10);
 
     EXPECT(enter(c));
     EXPECT(exit_init(c));
-    double h = stop / (double)steps;
-    for (long k = 0; k <= steps; k++) {
-        /* t_k = k h, so that every platform takes exactly the same communication points. */
-        double t = (double)k * h;
-        if (k % every == 0 || k == steps) {
-            EXPECT(get_real(c, vr_out, n, out));
-            printf("%.17g", t);
-            for (size_t j = 0; j < n; j++) printf(" %.17g", out[j]);
-            printf("\n");
+    for (long k = 0; k <= run.steps; k++) {
+        double t = point(&run, k);
+        if (reported(&run, k)) {
+            EXPECT(get_real(c, run.outputs, run.n_outputs, out));
+            print_row(t, out, run.n_outputs);
         }
-        if (k < steps) {
-            double next = (double)(k + 1) * h;
+        if (k < run.steps) {
+            double next = point(&run, k + 1);
             EXPECT(do_step(c, t, next - t, fmi2True));
         }
     }
