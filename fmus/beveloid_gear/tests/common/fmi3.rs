@@ -3,34 +3,26 @@
 
 use super::text;
 #[allow(unused_imports)]
-pub use super::{guid, n_indicators, n_states, vr, Args, Functions3, Ret};
+pub use super::{guid, n_indicators, n_states, vr, Args, Functions3, Instance, Loaded, Ret};
 use beveloid_fmi::fmi3::types::*;
-use libloading::Library;
 use std::ffi::{c_void, CString};
 
 pub const OK: fmi3Status = fmi3OK;
 pub const DISCARD: fmi3Status = fmi3Discard;
 pub const ERROR: fmi3Status = fmi3Error;
 
-/// The loaded library.
-pub struct Fmu3 {
-    pub lib: Library,
-    pub f: Functions3,
+/// The library driven through FMI 3.0.
+pub type Fmu3 = Loaded<Functions3>;
+
+impl super::Standard for Functions3 {
+    type Message = Message3;
+    type Keep = ();
+    unsafe fn free(&self, c: *mut c_void) {
+        (self.fmi3FreeInstance)(c)
+    }
 }
 
 impl Fmu3 {
-    /// The library `cargo test` built beside the tests (the one of `tests/common`).
-    pub fn load() -> Self {
-        let path = super::library_path();
-        // SAFETY: the library built from this crate; the symbols have the FMI 3.0 signatures of
-        // signatures_table.rs (checked against fmi_headers/ by build.rs).
-        unsafe {
-            let lib = Library::new(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-            let f = Functions3::load(&lib);
-            Self { lib, f }
-        }
-    }
-
     /// A new Co-Simulation instance of the gear pair; panics if instantiation fails.
     pub fn instance(&self, name: &str) -> Inst3<'_> {
         self.try_instance(name, &guid(), false)
@@ -58,7 +50,12 @@ impl Fmu3 {
             "fmi3InstantiateModelExchange: {:?}",
             log.messages()
         );
-        Inst3 { fmu: self, c, log }
+        Inst3 {
+            fmu: self,
+            c,
+            log,
+            _keep: (),
+        }
     }
 
     /// `fmi3InstantiateCoSimulation`; on NULL, the messages it logged.
@@ -91,7 +88,12 @@ impl Fmu3 {
         if c.is_null() {
             return Err(log.messages());
         }
-        Ok(Inst3 { fmu: self, c, log })
+        Ok(Inst3 {
+            fmu: self,
+            c,
+            log,
+            _keep: (),
+        })
     }
 }
 
@@ -122,18 +124,7 @@ pub unsafe extern "C" fn log_message(
 }
 
 /// An FMI 3.0 instance; freed on drop.
-pub struct Inst3<'a> {
-    pub fmu: &'a Fmu3,
-    pub c: fmi3Instance,
-    pub log: Box<Log3>,
-}
-
-impl Drop for Inst3<'_> {
-    fn drop(&mut self) {
-        // SAFETY: `self.c` is a live instance of the loaded library.
-        unsafe { (self.fmu.f.fmi3FreeInstance)(self.c) }
-    }
-}
+pub type Inst3<'a> = Instance<'a, Functions3>;
 
 // SAFETY (for every method below): `self.c` is a live instance of the loaded library until
 // `Drop`; the function pointers have the FMI 3.0 signatures; pointer arguments are live locals
@@ -301,29 +292,10 @@ impl Inst3<'_> {
     }
     /// Every output (vr order): Float64s with one fmi3GetFloat64, Int32s with one fmi3GetInt32.
     pub fn outputs(&self) -> Vec<f64> {
-        use beveloid::simulation::variables::variables;
-        use beveloid::variables::{Causality, VarType};
-        let outs: Vec<(u32, VarType)> = variables()
-            .iter()
-            .enumerate()
-            .filter(|(_, v)| v.causality == Causality::Output)
-            .map(|(i, v)| (i as u32, v.ty))
-            .collect();
-        let pick = |ty| {
-            outs.iter()
-                .filter(|o| o.1 == ty)
-                .map(|o| o.0)
-                .collect::<Vec<_>>()
-        };
-        let (s1, r) = self.get_float64s(&pick(VarType::Real));
-        let (s2, i) = self.get_int32s(&pick(VarType::Integer));
+        use beveloid::variables::VarType;
+        let (s1, r) = self.get_float64s(&super::output_refs(VarType::Real));
+        let (s2, i) = self.get_int32s(&super::output_refs(VarType::Integer));
         assert_eq!((s1, s2), (OK, OK), "{:?}", self.log.messages());
-        let (mut r, mut i) = (r.into_iter(), i.into_iter());
-        outs.iter()
-            .map(|o| match o.1 {
-                VarType::Real => r.next().unwrap(),
-                _ => i.next().unwrap() as f64,
-            })
-            .collect()
+        super::in_vr_order(r, i)
     }
 }

@@ -134,6 +134,30 @@ impl Outcome for *const c_char {
     }
 }
 
+/// One standard's functions, loaded from a library.
+pub trait Load {
+    /// Every function of `lib`.
+    unsafe fn load(lib: &Library) -> Self;
+}
+
+/// What an instance of one standard needs besides its functions.
+pub trait Standard: Load {
+    /// A logged message.
+    type Message;
+    /// What the instance must keep alive (FMI 2.0: the callback struct it was given).
+    type Keep;
+    /// Frees the instance `c` (`fmi2FreeInstance`, `fmi3FreeInstance`).
+    unsafe fn free(&self, c: *mut c_void);
+}
+
+impl Standard for Functions {
+    type Message = Message;
+    type Keep = Box<fmi2CallbackFunctions>;
+    unsafe fn free(&self, c: *mut c_void) {
+        (self.fmi2FreeInstance)(c)
+    }
+}
+
 /// The importer's view of one standard's signature table (`fmi2_table!`/`fmi3_table!` of the
 /// library, the table `build.rs` checks against the standard's headers): a struct of every
 /// exported function, loaded with the types of `signatures.rs`, and a call of each.
@@ -142,11 +166,12 @@ macro_rules! importer {
         /// Every exported function of one standard, loaded with the types of `signatures.rs`.
         #[allow(non_snake_case)]
         pub struct $functions { $(pub $name: $ty),* }
-        impl $functions {
-            /// Every function of `lib`.
-            pub unsafe fn load(lib: &Library) -> Self {
+        impl Load for $functions {
+            unsafe fn load(lib: &Library) -> Self {
                 Self { $($name: *lib.get::<$ty>(stringify!($name).as_bytes()).expect(stringify!($name))),* }
             }
+        }
+        impl $functions {
             /// Calls every function but those in `skip` on `instance` with the arguments `args`;
             /// the name and what it returned.
             pub unsafe fn call_all(
@@ -190,29 +215,49 @@ pub fn n_indicators() -> usize {
     beveloid::variables::event_indicator_count(beveloid::simulation::variables::variables())
 }
 
-/// The loaded library.
-pub struct Fmu {
+/// The loaded library, with the functions of one standard ([`Functions`], [`Functions3`]).
+pub struct Loaded<F> {
     pub lib: Library,
-    pub f: Functions,
+    pub f: F,
 }
 
-impl Fmu {
+/// The library driven through FMI 2.0.
+pub type Fmu = Loaded<Functions>;
+
+impl<F: Load> Loaded<F> {
+    /// The library `cargo test` built beside the tests.
     pub fn load() -> Self {
         Self::load_from(&library_path())
     }
 
     /// The FMU library at `path`.
     pub fn load_from(path: &std::path::Path) -> Self {
-        // SAFETY: `self.c` is an instance of the loaded library, alive until `Drop`; the function
-        // pointers have the FMI 2.0 signatures (build.rs checks them against fmi_headers/); pointer
-        // arguments are live locals.
+        // SAFETY: a library of this workspace; its symbols have the signatures of the tables
+        // (build.rs checks them against fmi_headers/).
         unsafe {
             let lib = Library::new(path).unwrap_or_else(|e| panic!("load {}: {e}", path.display()));
-            let f = Functions::load(&lib);
+            let f = F::load(&lib);
             Self { lib, f }
         }
     }
+}
 
+/// An instance of one standard; freed on drop.
+pub struct Instance<'a, F: Standard> {
+    pub fmu: &'a Loaded<F>,
+    pub c: *mut c_void,
+    pub log: Box<Log<F::Message>>,
+    _keep: F::Keep,
+}
+
+impl<F: Standard> Drop for Instance<'_, F> {
+    fn drop(&mut self) {
+        // SAFETY: `self.c` is a live instance of the loaded library until now.
+        unsafe { self.fmu.f.free(self.c) }
+    }
+}
+
+impl Fmu {
     /// A new instance (its log collected separately); panics if instantiation fails.
     pub fn instance(&self, name: &str, logging_on: bool) -> Inst<'_> {
         match self.try_instance(name, fmi2CoSimulation, &guid(), logging_on) {
@@ -267,7 +312,7 @@ impl Fmu {
             fmu: self,
             c,
             log,
-            _callbacks: callbacks,
+            _keep: callbacks,
         })
     }
 }
@@ -363,22 +408,8 @@ pub fn vr(name: &str) -> fmi2ValueReference {
         .0 as fmi2ValueReference
 }
 
-/// An instance; freed on drop.
-pub struct Inst<'a> {
-    pub fmu: &'a Fmu,
-    pub c: fmi2Component,
-    pub log: Box<Log>,
-    _callbacks: Box<fmi2CallbackFunctions>,
-}
-
-impl Drop for Inst<'_> {
-    fn drop(&mut self) {
-        // SAFETY: `self.c` is an instance of the loaded library, alive until `Drop`; the function
-        // pointers have the FMI 2.0 signatures (build.rs checks them against fmi_headers/); pointer
-        // arguments are live locals.
-        unsafe { (self.fmu.f.fmi2FreeInstance)(self.c) }
-    }
-}
+/// An FMI 2.0 instance; freed on drop.
+pub type Inst<'a> = Instance<'a, Functions>;
 
 impl Inst<'_> {
     pub fn setup(&self, stop: Option<f64>) -> fmi2Status {
@@ -555,21 +586,24 @@ pub fn output_refs(ty: beveloid::variables::VarType) -> Vec<u32> {
 /// Every output value (vr order) read through the ABI: Reals with one fmi2GetReal, Integers with
 /// one fmi2GetInteger.
 pub fn abi_outputs(inst: &Inst) -> Vec<f64> {
-    use beveloid::simulation::variables::variables;
-    use beveloid::variables::{Causality, VarType};
-    let outs: Vec<(usize, VarType)> = variables()
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Output)
-        .map(|(i, v)| (i, v.ty))
-        .collect();
+    use beveloid::variables::VarType;
     let (reals, ints) = (output_refs(VarType::Real), output_refs(VarType::Integer));
     let (s1, r) = inst.get_reals(&reals);
     let (s2, i) = inst.get_integers(&ints);
     assert_eq!((s1, s2), (OK, OK), "{:?}", inst.log.messages());
-    let (mut r, mut i) = (r.into_iter(), i.into_iter());
-    outs.iter()
-        .map(|o| match o.1 {
+    in_vr_order(r, i)
+}
+
+/// The outputs in value-reference order, from the Real ones and the Integer ones (each in
+/// value-reference order, as [`output_refs`] lists them).
+pub fn in_vr_order(reals: Vec<f64>, integers: Vec<i32>) -> Vec<f64> {
+    use beveloid::simulation::variables::variables;
+    use beveloid::variables::{Causality, VarType};
+    let (mut r, mut i) = (reals.into_iter(), integers.into_iter());
+    variables()
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .map(|v| match v.ty {
             VarType::Real => r.next().unwrap(),
             _ => i.next().unwrap() as f64,
         })
