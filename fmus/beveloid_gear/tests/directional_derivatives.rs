@@ -744,3 +744,47 @@ fn random_arguments_never_crash() {
         common::fmi3::OK
     );
 }
+
+/// FMI 3.0's `time` is listed among the dependencies of the unknowns that depend on it, but the
+/// partial derivatives are along the states and inputs only: its value reference is an error
+/// that says so, as a known and as an unknown, in Model Exchange and in Co-Simulation.
+#[test]
+fn time_is_refused_with_a_message_saying_why() {
+    let fmu3 = Fmu3::load();
+    let me3 = fmu3.me_instance("me3");
+    me3.cheap();
+    me3.initialize(None);
+    let cs3 = fmu3.instance("cs3");
+    cs3.cheap();
+    cs3.initialize(None);
+    let time = variables().len() as u32;
+    let (u, k) = (vr("mesh.force"), vr("drive.torque"));
+    for inst in [&me3, &cs3] {
+        for (unknown, known) in [(u, time), (time, k)] {
+            inst.log.clear();
+            let mut out = [f64::NAN];
+            // SAFETY: one unknown, one known, one seed and one sensitivity.
+            let s = unsafe {
+                (inst.fmu.f.fmi3GetDirectionalDerivative)(
+                    inst.c,
+                    &unknown,
+                    1,
+                    &known,
+                    1,
+                    &1.0,
+                    1,
+                    out.as_mut_ptr(),
+                    1,
+                )
+            };
+            assert_eq!(s, common::fmi3::ERROR);
+            let messages = inst.log.messages();
+            assert!(
+                messages
+                    .iter()
+                    .any(|m| m.text.contains(&format!("value reference {time} is time"))),
+                "{messages:?}"
+            );
+        }
+    }
+}

@@ -956,9 +956,17 @@ enum Known {
 
 impl<M: FmuModel> Instance<M> {
     /// The variable behind value reference `vr` of the partial derivatives' `role` ("unknowns"
-    /// or "knowns"), or an error naming the valid range.
-    fn partial_variable(vr: u32, role: &str) -> FmiResult<&'static Var<M>> {
+    /// or "knowns"), or an error naming the valid range. FMI 3.0's `time` (one past the table)
+    /// is a variable, listed among the dependencies where the unknowns depend on it, but the
+    /// model's derivatives are along the states and inputs only.
+    fn partial_variable(&self, vr: u32, role: &str) -> FmiResult<&'static Var<M>> {
         let vars = M::variables();
+        if self.words.standard == Standard::Fmi3 && vr as usize == vars.len() {
+            return Err(Failure::error(format!(
+                "value reference {vr} is time, the independent variable: the partial derivatives \
+                 are not provided with respect to it, nor of it"
+            )));
+        }
         vars.get(vr as usize).ok_or_else(|| {
             Failure::error(format!(
                 "unknown value reference {vr} among the {role} (this FMU has 0 to {})",
@@ -970,7 +978,7 @@ impl<M: FmuModel> Instance<M> {
     /// The unknown behind value reference `vr`: a state derivative (Model Exchange) or a Real
     /// output.
     fn unknown(&self, vr: u32) -> FmiResult<Unknown<M::Outputs>> {
-        let var = Self::partial_variable(vr, "unknowns")?;
+        let var = self.partial_variable(vr, "unknowns")?;
         let exchange = self.interface == Interface::ModelExchange;
         match var.access {
             Access::Output { get, .. } if var.ty == VarType::Real => Ok(Unknown::Output(get)),
@@ -993,7 +1001,7 @@ impl<M: FmuModel> Instance<M> {
     /// input.
     fn known(&self, vr: u32) -> FmiResult<Known> {
         let vars = M::variables();
-        let var = Self::partial_variable(vr, "knowns")?;
+        let var = self.partial_variable(vr, "knowns")?;
         let exchange = self.interface == Interface::ModelExchange;
         let state = vars.iter().find_map(|v| match v.access {
             Access::Derivative { index, of, .. } if of == var.name => Some(index),
