@@ -266,58 +266,29 @@ fn render<M: FmuModel>(standard: Standard, token: &str, generated: Option<&str>)
 /// The capability flags of `<ModelExchange>` and `<CoSimulation>` (after `modelIdentifier`) in
 /// each standard's words: the same FMU (FMU states, variable steps, no intermediate update or
 /// event mode) described twice; `derivatives`: the model provides exact directional (and, in
-/// FMI 3.0, adjoint) derivatives ([`FmuModel::PROVIDES_DERIVATIVES`]).
+/// FMI 3.0, adjoint) derivatives ([`FmuModel::PROVIDES_DERIVATIVES`]). Each interface's list
+/// is the flags the standard's two interfaces share before (`head`) and after (`tail`) its own.
 fn interfaces(standard: Standard, derivatives: bool) -> [Vec<(&'static str, &'static str)>; 2] {
-    let flag = if derivatives { "true" } else { "false" };
-    let derivative_flags = [
-        "providesDirectionalDerivative",
-        "providesDirectionalDerivatives",
-        "providesAdjointDerivatives",
-    ];
-    interface_flags(standard).map(|flags| {
-        flags
-            .iter()
-            .map(|&(k, v)| {
-                (
-                    k,
-                    if derivative_flags.contains(&k) {
-                        flag
-                    } else {
-                        v
-                    },
-                )
-            })
-            .collect()
-    })
-}
-
-/// [`interfaces`] of a model without derivatives.
-fn interface_flags(standard: Standard) -> [&'static [(&'static str, &'static str)]; 2] {
-    match standard {
-        Standard::Fmi2 => [
+    type Flags = &'static [(&'static str, &'static str)];
+    let (head, me, cs, tail): (Flags, Flags, Flags, Flags) = match standard {
+        Standard::Fmi2 => (
+            &[("needsExecutionTool", "false")],
+            &[("completedIntegratorStepNotNeeded", "true")],
             &[
-                ("needsExecutionTool", "false"),
-                ("completedIntegratorStepNotNeeded", "true"),
-                ("canBeInstantiatedOnlyOncePerProcess", "false"),
-                ("canNotUseMemoryManagementFunctions", "true"),
-                ("canGetAndSetFMUstate", "true"),
-                ("canSerializeFMUstate", "true"),
-                ("providesDirectionalDerivative", "false"),
-            ],
-            &[
-                ("needsExecutionTool", "false"),
                 ("canHandleVariableCommunicationStepSize", "true"),
                 ("canInterpolateInputs", "false"),
                 ("maxOutputDerivativeOrder", "0"),
                 ("canRunAsynchronuously", "false"),
+            ],
+            &[
                 ("canBeInstantiatedOnlyOncePerProcess", "false"),
                 ("canNotUseMemoryManagementFunctions", "true"),
                 ("canGetAndSetFMUstate", "true"),
                 ("canSerializeFMUstate", "true"),
                 ("providesDirectionalDerivative", "false"),
             ],
-        ],
-        Standard::Fmi3 => [
+        ),
+        Standard::Fmi3 => (
             &[
                 ("needsExecutionTool", "false"),
                 ("canBeInstantiatedOnlyOncePerProcess", "false"),
@@ -326,27 +297,31 @@ fn interface_flags(standard: Standard) -> [&'static [(&'static str, &'static str
                 ("providesDirectionalDerivatives", "false"),
                 ("providesAdjointDerivatives", "false"),
                 ("providesPerElementDependencies", "false"),
-                ("needsCompletedIntegratorStep", "false"),
-                ("providesEvaluateDiscreteStates", "false"),
             ],
+            &[("needsCompletedIntegratorStep", "false")],
             &[
-                ("needsExecutionTool", "false"),
-                ("canBeInstantiatedOnlyOncePerProcess", "false"),
-                ("canGetAndSetFMUState", "true"),
-                ("canSerializeFMUState", "true"),
-                ("providesDirectionalDerivatives", "false"),
-                ("providesAdjointDerivatives", "false"),
-                ("providesPerElementDependencies", "false"),
                 ("canHandleVariableCommunicationStepSize", "true"),
                 ("maxOutputDerivativeOrder", "0"),
                 ("providesIntermediateUpdate", "false"),
                 ("mightReturnEarlyFromDoStep", "false"),
                 ("canReturnEarlyAfterIntermediateUpdate", "false"),
                 ("hasEventMode", "false"),
-                ("providesEvaluateDiscreteStates", "false"),
             ],
-        ],
+            &[("providesEvaluateDiscreteStates", "false")],
+        ),
+    };
+    let derivative_flags = [
+        "providesDirectionalDerivative",
+        "providesDirectionalDerivatives",
+        "providesAdjointDerivatives",
+    ];
+    let mut flags = [me, cs].map(|own| [head, own, tail].concat());
+    for (name, value) in flags.iter_mut().flatten() {
+        if derivatives && derivative_flags.contains(name) {
+            *value = "true";
+        }
     }
+    flags
 }
 
 fn write_document<M: FmuModel>(
