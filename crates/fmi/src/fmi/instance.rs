@@ -983,18 +983,24 @@ impl<M: FmuModel> Instance<M> {
         match var.access {
             Access::Output { get, .. } if var.ty == VarType::Real => Ok(Unknown::Output(get)),
             Access::Derivative { index, .. } if exchange => Ok(Unknown::Derivative(index)),
-            _ => Err(Failure::error(format!(
-                "value reference {vr} ({}) is not an unknown of the partial derivatives: \
-                 those are the {} outputs{}",
-                var.name,
-                self.words.standard.type_name(VarType::Real),
-                if exchange {
-                    " and the state derivatives"
-                } else {
-                    " (in Co-Simulation)"
-                }
-            ))),
+            _ => Err(self.not_partial(vr, var, "an unknown", "outputs", "state derivatives")),
         }
+    }
+
+    /// The refusal of `var` as `role` of the partial derivatives, which are the Real `of` (and
+    /// in Model Exchange the `states`).
+    fn not_partial(&self, vr: u32, var: &Var<M>, role: &str, of: &str, states: &str) -> Failure {
+        let exchange = self.interface == Interface::ModelExchange;
+        Failure::error(format!(
+            "value reference {vr} ({}) is not {role} of the partial derivatives: those are the \
+             {} {of}{}",
+            var.name,
+            self.words.standard.type_name(VarType::Real),
+            match exchange {
+                true => format!(" and the {states}"),
+                false => " (in Co-Simulation)".into(),
+            }
+        ))
     }
 
     /// The known behind value reference `vr`: a continuous state (Model Exchange) or a Real
@@ -1017,17 +1023,7 @@ impl<M: FmuModel> Instance<M> {
                 .count();
             return Ok(Known::Input(index));
         }
-        Err(Failure::error(format!(
-            "value reference {vr} ({}) is not a known of the partial derivatives: those are \
-             the {} inputs{}",
-            var.name,
-            self.words.standard.type_name(VarType::Real),
-            if exchange {
-                " and the continuous states"
-            } else {
-                " (in Co-Simulation)"
-            }
-        )))
+        Err(self.not_partial(vr, var, "a known", "inputs", "continuous states"))
     }
 
     /// `fmi2GetDirectionalDerivative`, `fmi3GetDirectionalDerivative` and
