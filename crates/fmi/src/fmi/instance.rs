@@ -835,10 +835,16 @@ impl<M: FmuModel> Instance<M> {
         Ok(Status::Ok)
     }
 
+    /// The Model Exchange model, for the array `what` of `n` values, which must have one per
+    /// continuous state.
+    fn exchange_states(&mut self, what: &str, n: usize) -> FmiResult<&mut M> {
+        Self::check_length(what, n, variables::state_count(M::variables()))?;
+        self.exchange_model()
+    }
+
     /// `fmi2SetContinuousStates`: `x` must have the model's length and be finite.
     pub fn set_continuous_states(&mut self, x: &[f64]) -> FmiResult {
-        let n = variables::state_count(M::variables());
-        Self::check_length("x[]", x.len(), n)?;
+        Self::check_length("x[]", x.len(), variables::state_count(M::variables()))?;
         if let Some(i) = x.iter().position(|v| !v.is_finite()) {
             return Err(Failure::error(format!(
                 "x[{i}] = {} ({}) is not finite",
@@ -855,17 +861,14 @@ impl<M: FmuModel> Instance<M> {
 
     /// `fmi2GetContinuousStates`.
     pub fn continuous_states(&mut self, x: &mut [f64]) -> FmiResult {
-        let n = variables::state_count(M::variables());
-        Self::check_length("x[]", x.len(), n)?;
-        self.exchange_model()?.continuous_states(x);
+        self.exchange_states("x[]", x.len())?.continuous_states(x);
         Ok(Status::Ok)
     }
 
     /// `fmi2GetDerivatives`.
     pub fn derivatives(&mut self, dx: &mut [f64]) -> FmiResult {
-        let n = variables::state_count(M::variables());
-        Self::check_length("derivatives[]", dx.len(), n)?;
-        self.exchange_model()?.derivatives(dx);
+        self.exchange_states("derivatives[]", dx.len())?
+            .derivatives(dx);
         if let Some(i) = dx.iter().position(|v| !v.is_finite()) {
             // The states are finite (checked when set): they overflow the model. Discard, as
             // the standards suggest: the importer may retry from a smaller step.
@@ -953,9 +956,17 @@ enum Known {
 
 impl<M: FmuModel> Instance<M> {
     /// The variable behind value reference `vr` of the partial derivatives' `role` ("unknowns"
-    /// or "knowns"), or an error naming the valid range.
-    fn partial_variable(vr: u32, role: &str) -> FmiResult<&'static Var<M>> {
+    /// or "knowns"), or an error naming the valid range. FMI 3.0's `time` (one past the table)
+    /// is a variable, listed among the dependencies where the unknowns depend on it, but the
+    /// model's derivatives are along the states and inputs only.
+    fn partial_variable(&self, vr: u32, role: &str) -> FmiResult<&'static Var<M>> {
         let vars = M::variables();
+        if self.words.standard == Standard::Fmi3 && vr as usize == vars.len() {
+            return Err(Failure::error(format!(
+                "value reference {vr} is time, the independent variable: the partial derivatives \
+                 are not provided with respect to it, nor of it"
+            )));
+        }
         vars.get(vr as usize).ok_or_else(|| {
             Failure::error(format!(
                 "unknown value reference {vr} among the {role} (this FMU has 0 to {})",
@@ -967,30 +978,36 @@ impl<M: FmuModel> Instance<M> {
     /// The unknown behind value reference `vr`: a state derivative (Model Exchange) or a Real
     /// output.
     fn unknown(&self, vr: u32) -> FmiResult<Unknown<M::Outputs>> {
-        let var = Self::partial_variable(vr, "unknowns")?;
+        let var = self.partial_variable(vr, "unknowns")?;
         let exchange = self.interface == Interface::ModelExchange;
         match var.access {
             Access::Output { get, .. } if var.ty == VarType::Real => Ok(Unknown::Output(get)),
             Access::Derivative { index, .. } if exchange => Ok(Unknown::Derivative(index)),
-            _ => Err(Failure::error(format!(
-                "value reference {vr} ({}) is not an unknown of the partial derivatives: \
-                 those are the {} outputs{}",
-                var.name,
-                self.words.standard.type_name(VarType::Real),
-                if exchange {
-                    " and the state derivatives"
-                } else {
-                    " (in Co-Simulation)"
-                }
-            ))),
+            _ => Err(self.not_partial(vr, var, "an unknown", "outputs", "state derivatives")),
         }
+    }
+
+    /// The refusal of `var` as `role` of the partial derivatives, which are the Real `of` (and
+    /// in Model Exchange the `states`).
+    fn not_partial(&self, vr: u32, var: &Var<M>, role: &str, of: &str, states: &str) -> Failure {
+        let exchange = self.interface == Interface::ModelExchange;
+        Failure::error(format!(
+            "value reference {vr} ({}) is not {role} of the partial derivatives: those are the \
+             {} {of}{}",
+            var.name,
+            self.words.standard.type_name(VarType::Real),
+            match exchange {
+                true => format!(" and the {states}"),
+                false => " (in Co-Simulation)".into(),
+            }
+        ))
     }
 
     /// The known behind value reference `vr`: a continuous state (Model Exchange) or a Real
     /// input.
     fn known(&self, vr: u32) -> FmiResult<Known> {
         let vars = M::variables();
-        let var = Self::partial_variable(vr, "knowns")?;
+        let var = self.partial_variable(vr, "knowns")?;
         let exchange = self.interface == Interface::ModelExchange;
         let state = vars.iter().find_map(|v| match v.access {
             Access::Derivative { index, of, .. } if of == var.name => Some(index),
@@ -1006,17 +1023,7 @@ impl<M: FmuModel> Instance<M> {
                 .count();
             return Ok(Known::Input(index));
         }
-        Err(Failure::error(format!(
-            "value reference {vr} ({}) is not a known of the partial derivatives: those are \
-             the {} inputs{}",
-            var.name,
-            self.words.standard.type_name(VarType::Real),
-            if exchange {
-                " and the continuous states"
-            } else {
-                " (in Co-Simulation)"
-            }
-        )))
+        Err(self.not_partial(vr, var, "a known", "inputs", "continuous states"))
     }
 
     /// `fmi2GetDirectionalDerivative`, `fmi3GetDirectionalDerivative` and

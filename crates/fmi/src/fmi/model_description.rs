@@ -266,58 +266,29 @@ fn render<M: FmuModel>(standard: Standard, token: &str, generated: Option<&str>)
 /// The capability flags of `<ModelExchange>` and `<CoSimulation>` (after `modelIdentifier`) in
 /// each standard's words: the same FMU (FMU states, variable steps, no intermediate update or
 /// event mode) described twice; `derivatives`: the model provides exact directional (and, in
-/// FMI 3.0, adjoint) derivatives ([`FmuModel::PROVIDES_DERIVATIVES`]).
+/// FMI 3.0, adjoint) derivatives ([`FmuModel::PROVIDES_DERIVATIVES`]). Each interface's list
+/// is the flags the standard's two interfaces share before (`head`) and after (`tail`) its own.
 fn interfaces(standard: Standard, derivatives: bool) -> [Vec<(&'static str, &'static str)>; 2] {
-    let flag = if derivatives { "true" } else { "false" };
-    let derivative_flags = [
-        "providesDirectionalDerivative",
-        "providesDirectionalDerivatives",
-        "providesAdjointDerivatives",
-    ];
-    interface_flags(standard).map(|flags| {
-        flags
-            .iter()
-            .map(|&(k, v)| {
-                (
-                    k,
-                    if derivative_flags.contains(&k) {
-                        flag
-                    } else {
-                        v
-                    },
-                )
-            })
-            .collect()
-    })
-}
-
-/// [`interfaces`] of a model without derivatives.
-fn interface_flags(standard: Standard) -> [&'static [(&'static str, &'static str)]; 2] {
-    match standard {
-        Standard::Fmi2 => [
+    type Flags = &'static [(&'static str, &'static str)];
+    let (head, me, cs, tail): (Flags, Flags, Flags, Flags) = match standard {
+        Standard::Fmi2 => (
+            &[("needsExecutionTool", "false")],
+            &[("completedIntegratorStepNotNeeded", "true")],
             &[
-                ("needsExecutionTool", "false"),
-                ("completedIntegratorStepNotNeeded", "true"),
-                ("canBeInstantiatedOnlyOncePerProcess", "false"),
-                ("canNotUseMemoryManagementFunctions", "true"),
-                ("canGetAndSetFMUstate", "true"),
-                ("canSerializeFMUstate", "true"),
-                ("providesDirectionalDerivative", "false"),
-            ],
-            &[
-                ("needsExecutionTool", "false"),
                 ("canHandleVariableCommunicationStepSize", "true"),
                 ("canInterpolateInputs", "false"),
                 ("maxOutputDerivativeOrder", "0"),
                 ("canRunAsynchronuously", "false"),
+            ],
+            &[
                 ("canBeInstantiatedOnlyOncePerProcess", "false"),
                 ("canNotUseMemoryManagementFunctions", "true"),
                 ("canGetAndSetFMUstate", "true"),
                 ("canSerializeFMUstate", "true"),
                 ("providesDirectionalDerivative", "false"),
             ],
-        ],
-        Standard::Fmi3 => [
+        ),
+        Standard::Fmi3 => (
             &[
                 ("needsExecutionTool", "false"),
                 ("canBeInstantiatedOnlyOncePerProcess", "false"),
@@ -326,27 +297,31 @@ fn interface_flags(standard: Standard) -> [&'static [(&'static str, &'static str
                 ("providesDirectionalDerivatives", "false"),
                 ("providesAdjointDerivatives", "false"),
                 ("providesPerElementDependencies", "false"),
-                ("needsCompletedIntegratorStep", "false"),
-                ("providesEvaluateDiscreteStates", "false"),
             ],
+            &[("needsCompletedIntegratorStep", "false")],
             &[
-                ("needsExecutionTool", "false"),
-                ("canBeInstantiatedOnlyOncePerProcess", "false"),
-                ("canGetAndSetFMUState", "true"),
-                ("canSerializeFMUState", "true"),
-                ("providesDirectionalDerivatives", "false"),
-                ("providesAdjointDerivatives", "false"),
-                ("providesPerElementDependencies", "false"),
                 ("canHandleVariableCommunicationStepSize", "true"),
                 ("maxOutputDerivativeOrder", "0"),
                 ("providesIntermediateUpdate", "false"),
                 ("mightReturnEarlyFromDoStep", "false"),
                 ("canReturnEarlyAfterIntermediateUpdate", "false"),
                 ("hasEventMode", "false"),
-                ("providesEvaluateDiscreteStates", "false"),
             ],
-        ],
+            &[("providesEvaluateDiscreteStates", "false")],
+        ),
+    };
+    let derivative_flags = [
+        "providesDirectionalDerivative",
+        "providesDirectionalDerivatives",
+        "providesAdjointDerivatives",
+    ];
+    let mut flags = [me, cs].map(|own| [head, own, tail].concat());
+    for (name, value) in flags.iter_mut().flatten() {
+        if derivatives && derivative_flags.contains(name) {
+            *value = "true";
+        }
     }
+    flags
 }
 
 fn write_document<M: FmuModel>(
@@ -683,9 +658,16 @@ fn vr_of<P, O>(vars: &[Variable<P, O>], name: &str) -> usize {
 /// - `derivatives`: every state derivative in state order, with the knowns of its [`Depends`];
 /// - `initial`: the outputs (on their feedthrough's initial inputs), the calculated parameters,
 ///   the continuous states and their derivatives (computed at initialization: on every input),
-///   each also on every parameter (all are `initial="exact"` knowns there);
+///   each also on every parameter (all are `initial="exact"` knowns there) and, for a model
+///   whose unknowns depend on `time`, on `time` (the start time);
 /// - `indicators`: every event indicator, in index order (FMI 3.0 lists them, without
 ///   dependencies: they may depend on everything; FMI 2.0 only counts them).
+///
+/// The independent variable `time` is a known at [`ModelStructure::time`], the value reference
+/// FMI 3.0 gives it: its knowns include it ("the independent variable should be treated as any
+/// other variable when it comes to dependencies"), so an output or derivative whose model
+/// declares a dependency on `"time"` ([`FmuModel::dependencies`]) lists it. FMI 2.0's indices
+/// name `ScalarVariable`s, and `time` is none: its rendering leaves `time` out.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ModelStructure {
     /// (output, knowns).
@@ -699,6 +681,8 @@ pub struct ModelStructure {
     /// The `dependenciesKind` of the outputs and derivatives whose model declares them
     /// ([`FmuModel::dependencies`]): (unknown, the kind of each of its knowns, in their order).
     pub kinds: Vec<(usize, Vec<DependencyKind>)>,
+    /// The value reference of `time` (one past the table's).
+    pub time: usize,
 }
 
 impl ModelStructure {
@@ -787,6 +771,7 @@ impl ModelStructure {
             initial,
             indicators: indicators.into_iter().map(|(_, vr)| vr).collect(),
             kinds: Vec::new(),
+            time: vars.len(),
         }
     }
 
@@ -804,6 +789,7 @@ impl ModelStructure {
             })
             .collect();
         let mut kinds = Vec::new();
+        let time = graph.time;
         for (vr, knowns) in graph.outputs.iter_mut().chain(graph.derivatives.iter_mut()) {
             let Some(mut declared) = M::dependencies(vars[*vr].name) else {
                 continue;
@@ -811,10 +797,13 @@ impl ModelStructure {
             let mut pairs: Vec<(usize, DependencyKind)> = declared
                 .drain(..)
                 .map(|(name, kind)| {
+                    if name == "time" {
+                        return (time, kind);
+                    }
                     let known = vr_of(vars, name);
                     assert!(
                         states.contains(&known) || vars[known].causality == Causality::Input,
-                        "{}: a dependency on {name}, neither a continuous state nor an input",
+                        "{}: a dependency on {name}, neither time, a continuous state nor an input",
                         vars[*vr].name
                     );
                     (known, kind)
@@ -826,6 +815,16 @@ impl ModelStructure {
             kinds.push((*vr, pairs.into_iter().map(|p| p.1).collect()));
         }
         graph.kinds = kinds;
+        if graph
+            .outputs
+            .iter()
+            .chain(&graph.derivatives)
+            .any(|(_, k)| k.contains(&time))
+        {
+            for (_, knowns) in &mut graph.initial {
+                knowns.push(time);
+            }
+        }
         graph
     }
 
@@ -876,14 +875,28 @@ fn write_structure(
                         let with_kinds = element != "InitialUnknowns";
                         w.create_element(element).write_inner_content(|w| {
                             for (vr, knowns) in unknowns.iter() {
+                                // Without `time`, which is no ScalarVariable (nor its kind).
+                                let kept: Vec<bool> =
+                                    knowns.iter().map(|&k| k != graph.time).collect();
+                                let knowns: Vec<usize> = knowns
+                                    .iter()
+                                    .copied()
+                                    .filter(|&k| k != graph.time)
+                                    .collect();
                                 let mut el = w.create_element("Unknown").with_attributes([
                                     ("index", reference(standard, *vr).as_str()),
-                                    ("dependencies", list(knowns).as_str()),
+                                    ("dependencies", list(&knowns).as_str()),
                                 ]);
                                 if let (true, Some(k)) = (with_kinds, graph.kinds_of(*vr)) {
+                                    let k: Vec<DependencyKind> = k
+                                        .iter()
+                                        .zip(&kept)
+                                        .filter(|(_, &keep)| keep)
+                                        .map(|(k, _)| *k)
+                                        .collect();
                                     el = el.with_attribute((
                                         "dependenciesKind",
-                                        kind_list(k).as_str(),
+                                        kind_list(&k).as_str(),
                                     ));
                                 }
                                 el.write_empty()?;
