@@ -27,15 +27,30 @@ use crate::solver::{
 use crate::text::Number;
 
 /// Why a simulation could not be created or advanced.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SimError {
     /// A parameter or input value was rejected.
-    Invalid(crate::variables::ValueError),
-    /// The parameter set describes a gear pair that cannot be built (e.g. cannot mesh).
-    Model(String),
+    #[error(transparent)]
+    Invalid(#[from] crate::variables::ValueError),
+    /// The parameter set describes a gear pair whose mesh cannot be built (e.g. cannot mesh);
+    /// the message names the shared mesh parameters by their variable names
+    /// ([`variable_names`]).
+    #[error("{}", variable_names(&.0.to_string()))]
+    Mesh(#[source] mesh::MeshError),
+    /// The friction law refuses a value.
+    #[error(transparent)]
+    Friction(#[from] crate::params::RangeError),
+    /// A state to start from has a value that is not finite.
+    #[error("the state must be finite")]
+    NonFiniteState,
+    /// A snapshot that does not fit the model (its vectors, its integrator).
+    #[error(transparent)]
+    Snapshot(#[from] SnapshotError),
     /// The integrator failed; the simulation stays at the last good time.
+    #[error(transparent)]
     Solver(SolverError),
     /// A requested time lies before the current time.
+    #[error("requested time {} s lies before the current time {} s", Number(*.requested), Number(*.now))]
     Backwards {
         /// Current time (s).
         now: f64,
@@ -43,26 +58,6 @@ pub enum SimError {
         requested: f64,
     },
 }
-
-impl std::fmt::Display for SimError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            SimError::Invalid(e) => write!(f, "{e}"),
-            SimError::Model(e) => write!(f, "{e}"),
-            SimError::Solver(e) => write!(f, "{e}"),
-            SimError::Backwards { now, requested } => {
-                write!(
-                    f,
-                    "requested time {} s lies before the current time {} s",
-                    Number(*requested),
-                    Number(*now)
-                )
-            }
-        }
-    }
-}
-
-impl std::error::Error for SimError {}
 
 /// The integrator in use.
 #[derive(Debug, Clone, PartialEq)]
@@ -291,8 +286,8 @@ impl Simulation {
             *self = Self::start(params, system, t0, self.mesh_builds + 1);
             return Ok(());
         }
-        variables::validate(&params).map_err(SimError::Invalid)?;
-        let friction = friction_law(&params).map_err(|e| SimError::Model(e.to_string()))?;
+        variables::validate(&params)?;
+        let friction = friction_law(&params)?;
         // Nothing fails from here on: the mesh moves to the new system.
         let placeholder = MeshExcitation::Harmonic(HarmonicMesh::from_params(&params));
         let mesh = self.system.take_mesh(placeholder);
@@ -325,10 +320,9 @@ impl Simulation {
     }
 
     fn build_system(params: &Params) -> Result<GearPair, SimError> {
-        variables::validate(params).map_err(SimError::Invalid)?;
-        let mesh =
-            mesh::build(params).map_err(|e| SimError::Model(variable_names(&e.to_string())))?;
-        let friction = friction_law(params).map_err(|e| SimError::Model(e.to_string()))?;
+        variables::validate(params)?;
+        let mesh = mesh::build(params).map_err(SimError::Mesh)?;
+        let friction = friction_law(params)?;
         Ok(GearPair::new(params, mesh, friction))
     }
 
@@ -429,7 +423,7 @@ impl Simulation {
             ("load.torque", inputs.load_torque),
         ] {
             if let Some((_, var)) = variables::by_name(name) {
-                var.check(v).map_err(SimError::Invalid)?;
+                var.check(v)?;
             }
         }
         if inputs == self.system.inputs {
@@ -446,7 +440,7 @@ impl Simulation {
     /// Replaces the state at the current time (initial conditions) and restarts the integrator.
     pub fn set_state(&mut self, y: State) -> Result<(), SimError> {
         if y.iter().any(|v| !v.is_finite()) {
-            return Err(SimError::Model("the state must be finite".into()));
+            return Err(SimError::NonFiniteState);
         }
         self.y = y;
         let (system, t) = (&self.system, self.t);
@@ -562,15 +556,14 @@ impl Simulation {
     /// Restores a snapshot; the model is rebuilt if its parameters differ from the current ones
     /// (keeping the mesh excitation unless a parameter it depends on differs).
     pub fn restore(&mut self, snap: &Snapshot) -> Result<(), SimError> {
-        variables::validate(&snap.params).map_err(SimError::Invalid)?;
+        variables::validate(&snap.params)?;
         let mut mesh_builds = self.mesh_builds;
         let system = if mesh_key(&snap.params) != mesh_key(&self.params) {
             mesh_builds += 1;
             Self::build_system(&snap.params)?
         } else if !same_model(&snap.params, &self.params) {
             // Other parameters, the same mesh: no table build.
-            let friction =
-                friction_law(&snap.params).map_err(|e| SimError::Model(e.to_string()))?;
+            let friction = friction_law(&snap.params)?;
             GearPair::new(&snap.params, self.system.mesh().clone(), friction)
         } else {
             let mut s = self.system.clone();
@@ -581,8 +574,7 @@ impl Simulation {
             s
         };
         let mut method = Self::build_method(&snap.params, &system, snap.time, snap.y()?);
-        snap.apply_to(&mut method)
-            .map_err(|e| SimError::Model(e.to_string()))?;
+        snap.apply_to(&mut method)?;
         self.params = snap.params.clone();
         self.system = system;
         self.method = method;

@@ -174,7 +174,7 @@ impl Snapshot {
 
     /// The state vector at the snapshot's time.
     pub fn y(&self) -> Result<State, SimError> {
-        arr_of(&self.state).map_err(|e| SimError::Model(e.to_string()))
+        Ok(arr_of(&self.state)?)
     }
 
     /// Writes the integrator state into a freshly built integrator of the same kind (for the
