@@ -300,7 +300,7 @@ fn parameters_at_their_bounds_give_messages_naming_existing_variables() {
                 check_message(&names, &groups, &what, &e);
             }
             if let Err(e) = GearFmu::exit_initialization(p, 0.0, None) {
-                check_message(&names, &groups, &what, &e);
+                check_message(&names, &groups, &what, &e.to_string());
             }
         }
     }

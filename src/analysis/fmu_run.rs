@@ -110,7 +110,8 @@ pub fn record_csv(
     path: &Path,
 ) -> Result<usize, String> {
     let points = communication_points(stop, interval)?;
-    let mut fmu = GearFmu::exit_initialization(params, 0.0, Some(stop))?;
+    let mut fmu =
+        GearFmu::exit_initialization(params, 0.0, Some(stop)).map_err(|e| e.to_string())?;
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     }

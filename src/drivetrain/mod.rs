@@ -4,6 +4,11 @@
 //! `flexible_shaft`). Each cdylib under `fmus/` exports one of them with
 //! [`export_fmi2!`](beveloid_fmi::export_fmi2).
 
+#[cfg(feature = "fmu")]
+pub mod fmu;
 pub mod motor;
 pub mod propeller;
 pub mod shaft;
+
+#[cfg(feature = "fmu")]
+pub use fmu::DrivetrainFmuError;

@@ -3,13 +3,35 @@
 //! description is committed beside this file (`modelDescription.xml`, `variables.md`).
 
 use super::variables::{self, Variable};
-use super::{SimError, Simulation, Snapshot};
-use crate::dynamics::{Inputs, Outputs, State};
+use super::{SimError, Simulation, Snapshot, SnapshotError};
+use crate::dynamics::{Inputs, Outputs, State, NSTATE};
 use crate::params::{DriveMode, Params, TOLERANCE_LENGTH};
 use crate::solver::SolverError;
 use crate::text::Number;
-use crate::variables::DependencyKind;
+use crate::variables::{DependencyKind, ValueError};
 use beveloid_fmi::fmi::{DefaultExperiment, FmuModel, ModelInfo, StepError};
+
+/// Why the gear FMU refuses a parameter set, an input, a snapshot or states (its
+/// [`FmuModel::Error`]); the FMI layer logs its message.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum GearFmuError {
+    /// A value its variable refuses: the tolerance of `fmi2SetupExperiment` as
+    /// `solver.rel_tol` or `solver.abs_tol`.
+    #[error(transparent)]
+    Value(#[from] ValueError),
+    /// The simulation cannot be built, take the inputs or restore the snapshot.
+    #[error(transparent)]
+    Simulation(#[from] SimError),
+    /// Bytes that are not a snapshot of the gear pair.
+    #[error(transparent)]
+    Snapshot(#[from] SnapshotError),
+    /// Continuous states of another length than [`NSTATE`].
+    #[error("the gear pair has {NSTATE} states")]
+    StateCount {
+        /// The number given.
+        len: usize,
+    },
+}
 
 /// The crossed beveloid gear-pair FMU.
 #[derive(Debug, Clone)]
@@ -122,6 +144,7 @@ impl FmuModel for GearFmu {
     type Params = Params;
     type Outputs = Outputs;
     type Snapshot = Snapshot;
+    type Error = GearFmuError;
 
     fn info() -> &'static ModelInfo {
         &INFO
@@ -141,13 +164,11 @@ impl FmuModel for GearFmu {
         params: &mut Params,
         tolerance: f64,
         explicit: &dyn Fn(&str) -> bool,
-    ) -> Result<(), String> {
+    ) -> Result<(), GearFmuError> {
         // Both values are checked, also where an explicit one is kept.
         let mut applied = params.clone();
-        variables::set_by_name(&mut applied, "solver.rel_tol", tolerance)
-            .map_err(|e| e.to_string())?;
-        variables::set_by_name(&mut applied, "solver.abs_tol", tolerance * TOLERANCE_LENGTH)
-            .map_err(|e| e.to_string())?;
+        variables::set_by_name(&mut applied, "solver.rel_tol", tolerance)?;
+        variables::set_by_name(&mut applied, "solver.abs_tol", tolerance * TOLERANCE_LENGTH)?;
         if !explicit("solver.rel_tol") {
             params.solver.rel_tol = applied.solver.rel_tol;
         }
@@ -161,9 +182,9 @@ impl FmuModel for GearFmu {
         params: Params,
         start_time: f64,
         stop_time: Option<f64>,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, GearFmuError> {
         let warnings = variables::initialization_warnings(&params);
-        let mut sim = Simulation::with_start_time(params, start_time).map_err(|e| e.to_string())?;
+        let mut sim = Simulation::with_start_time(params, start_time)?;
         if let Some(stop) = stop_time {
             sim.set_time_limit(stop);
         }
@@ -181,12 +202,9 @@ impl FmuModel for GearFmu {
         params: Params,
         start_time: f64,
         stop_time: Option<f64>,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, GearFmuError> {
         let warnings = variables::initialization_warnings(&params);
-        previous
-            .sim
-            .rebuild(params, start_time)
-            .map_err(|e| e.to_string())?;
+        previous.sim.rebuild(params, start_time)?;
         if let Some(stop) = stop_time {
             previous.sim.set_time_limit(stop);
         }
@@ -201,7 +219,7 @@ impl FmuModel for GearFmu {
     /// In the nominal-speed mode a change of the input torques during the run changes the
     /// mesh load but not the speed (the holding drive absorbs the imbalance): the first such
     /// change gives a warning that names the drivetrain mode, which chains want.
-    fn set_inputs(&mut self, params: &Params) -> Result<(), String> {
+    fn set_inputs(&mut self, params: &Params) -> Result<(), GearFmuError> {
         let inputs = Inputs {
             drive_torque: params.operating.drive_torque,
             load_torque: params.operating.load_torque,
@@ -213,7 +231,7 @@ impl FmuModel for GearFmu {
             before.speed,
             self.sim.params().model.drive_mode == DriveMode::NominalSpeed,
         );
-        self.sim.set_inputs(inputs).map_err(|e| e.to_string())?;
+        self.sim.set_inputs(inputs)?;
         if changed && nominal && !self.warned_nominal_inputs {
             self.warned_nominal_inputs = true;
             self.warnings.push(format!(
@@ -261,14 +279,13 @@ impl FmuModel for GearFmu {
         self.sim.snapshot()
     }
 
-    fn restore(&mut self, snapshot: &Snapshot) -> Result<(), String> {
-        self.sim.restore(snapshot).map_err(|e| e.to_string())
+    fn restore(&mut self, snapshot: &Snapshot) -> Result<(), GearFmuError> {
+        Ok(self.sim.restore(snapshot)?)
     }
 
-    fn from_snapshot(snapshot: &Snapshot) -> Result<Self, String> {
-        let mut sim = Simulation::with_start_time(snapshot.params.clone(), snapshot.time)
-            .map_err(|e| e.to_string())?;
-        sim.restore(snapshot).map_err(|e| e.to_string())?;
+    fn from_snapshot(snapshot: &Snapshot) -> Result<Self, GearFmuError> {
+        let mut sim = Simulation::with_start_time(snapshot.params.clone(), snapshot.time)?;
+        sim.restore(snapshot)?;
         Ok(Self::wrap(sim))
     }
 
@@ -276,8 +293,8 @@ impl FmuModel for GearFmu {
         snapshot.to_bytes()
     }
 
-    fn snapshot_from_bytes(bytes: &[u8]) -> Result<Snapshot, String> {
-        Snapshot::from_bytes(bytes).map_err(|e| e.to_string())
+    fn snapshot_from_bytes(bytes: &[u8]) -> Result<Snapshot, GearFmuError> {
+        Ok(Snapshot::from_bytes(bytes)?)
     }
 
     fn set_time(&mut self, t: f64) {
@@ -290,8 +307,10 @@ impl FmuModel for GearFmu {
         x.copy_from_slice(self.sim.state());
     }
 
-    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
-        let y: State = x.try_into().map_err(|_| "the gear pair has 16 states")?;
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), GearFmuError> {
+        let y: State = x
+            .try_into()
+            .map_err(|_| GearFmuError::StateCount { len: x.len() })?;
         self.sim.place(self.sim.time(), y);
         Ok(())
     }

@@ -52,10 +52,23 @@ static INFO: ModelInfo = ModelInfo {
     user_guide: &[],
 };
 
+/// The mock's one error: snapshot bytes that are not three numbers.
+#[derive(Debug)]
+struct BadSnapshot;
+
+impl std::fmt::Display for BadSnapshot {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("bad mock snapshot")
+    }
+}
+
+impl std::error::Error for BadSnapshot {}
+
 impl FmuModel for Mock {
     type Params = P;
     type Outputs = O;
     type Snapshot = (P, f64);
+    type Error = BadSnapshot;
     fn info() -> &'static ModelInfo {
         &INFO
     }
@@ -105,13 +118,13 @@ impl FmuModel for Mock {
         static G: OnceLock<String> = OnceLock::new();
         G.get_or_init(model_description::guid_of::<Self>)
     }
-    fn exit_initialization(p: P, t: f64, _: Option<f64>) -> Result<Self, String> {
+    fn exit_initialization(p: P, t: f64, _: Option<f64>) -> Result<Self, BadSnapshot> {
         Ok(Self { p, t })
     }
     fn params(&self) -> &P {
         &self.p
     }
-    fn set_inputs(&mut self, p: &P) -> Result<(), String> {
+    fn set_inputs(&mut self, p: &P) -> Result<(), BadSnapshot> {
         self.p.u = p.u;
         Ok(())
     }
@@ -131,11 +144,11 @@ impl FmuModel for Mock {
     fn snapshot(&self) -> (P, f64) {
         (self.p.clone(), self.t)
     }
-    fn restore(&mut self, s: &(P, f64)) -> Result<(), String> {
+    fn restore(&mut self, s: &(P, f64)) -> Result<(), BadSnapshot> {
         (self.p, self.t) = (s.0.clone(), s.1);
         Ok(())
     }
-    fn from_snapshot(s: &(P, f64)) -> Result<Self, String> {
+    fn from_snapshot(s: &(P, f64)) -> Result<Self, BadSnapshot> {
         Ok(Self {
             p: s.0.clone(),
             t: s.1,
@@ -147,21 +160,21 @@ impl FmuModel for Mock {
             .flat_map(|v| v.to_le_bytes())
             .collect()
     }
-    fn snapshot_from_bytes(b: &[u8]) -> Result<(P, f64), String> {
+    fn snapshot_from_bytes(b: &[u8]) -> Result<(P, f64), BadSnapshot> {
         let v: Vec<f64> = b
             .chunks_exact(8)
             .map(|c| f64::from_le_bytes(c.try_into().unwrap()))
             .collect();
         match v.as_slice() {
             [gain, u, t] => Ok((P { gain: *gain, u: *u }, *t)),
-            _ => Err("bad mock snapshot".into()),
+            _ => Err(BadSnapshot),
         }
     }
     fn set_time(&mut self, t: f64) {
         self.t = t;
     }
     fn continuous_states(&self, _: &mut [f64]) {}
-    fn set_continuous_states(&mut self, _: &[f64]) -> Result<(), String> {
+    fn set_continuous_states(&mut self, _: &[f64]) -> Result<(), BadSnapshot> {
         Ok(())
     }
     fn derivatives(&self, _: &mut [f64]) {}

@@ -13,9 +13,11 @@ mod common;
 
 use beveloid::drivetrain::{motor::MotorFmu, propeller::PropellerFmu, shaft::ShaftFmu};
 use beveloid::geometry::{GeometryError, PairGeometry};
+use beveloid::mesh::MeshError;
 use beveloid::params::{ranges, Params};
-use beveloid::simulation::fmu::GearFmu;
+use beveloid::simulation::fmu::{GearFmu, GearFmuError};
 use beveloid::simulation::variables;
+use beveloid::simulation::SimError;
 use beveloid::variables::{self as generic, Access, VarType, Variable};
 use beveloid_fmi::fmi::FmuModel;
 
@@ -48,7 +50,9 @@ where
                     var.name
                 );
             }
-            let answer = M::exit_initialization(p, 0.0, Some(0.1)).map(|_| ());
+            let answer = M::exit_initialization(p, 0.0, Some(0.1))
+                .map(|_| ())
+                .map_err(|e| e.to_string());
             out.push(End {
                 name: var.name,
                 value,
@@ -212,6 +216,19 @@ fn a_combination_refusal_names_the_other_parameters() {
     let e = GearFmu::exit_initialization(p.clone(), 0.0, None)
         .err()
         .unwrap();
+    // The FMU's error wraps the geometry's, which carries the parameters.
+    match &e {
+        GearFmuError::Simulation(SimError::Mesh(MeshError::Geometry(
+            GeometryError::Combination {
+                parameter, with, ..
+            },
+        ))) => {
+            assert_eq!(parameter, "gear.helix_angle");
+            assert!(with.iter().any(|w| w == "pinion.helix_angle"), "{with:?}");
+        }
+        other => panic!("{other:?}"),
+    }
+    let e = e.to_string();
     assert!(
         e.contains("gear.helix_angle = -0.17453292519943295 rad")
             && e.contains("pinion.helix_angle = 0.7853981633974483 rad")

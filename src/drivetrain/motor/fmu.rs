@@ -9,6 +9,7 @@
 
 use super::physics::{MotorParams, MotorState};
 use super::variables;
+use crate::drivetrain::DrivetrainFmuError;
 use crate::variables::DependencyKind::{self, Constant, Dependent, Discrete, Fixed};
 use crate::variables::{check_all, Variable};
 use beveloid_fmi::fmi::{DefaultExperiment, FmuModel, ModelInfo, StepError};
@@ -105,6 +106,7 @@ impl FmuModel for MotorFmu {
     type Params = MotorFmuParams;
     type Outputs = MotorOutputs;
     type Snapshot = MotorFmu;
+    type Error = DrivetrainFmuError;
 
     fn info() -> &'static ModelInfo {
         &INFO
@@ -120,8 +122,8 @@ impl FmuModel for MotorFmu {
         params: MotorFmuParams,
         start_time: f64,
         _stop_time: Option<f64>,
-    ) -> Result<Self, String> {
-        check_all(Self::variables(), &params).map_err(|e| e.to_string())?;
+    ) -> Result<Self, DrivetrainFmuError> {
+        check_all(Self::variables(), &params)?;
         let state = MotorState::holding(&params.motor, params.initial_torque);
         let motor = &params.motor;
         Ok(Self {
@@ -136,7 +138,7 @@ impl FmuModel for MotorFmu {
         &self.params
     }
 
-    fn set_inputs(&mut self, params: &MotorFmuParams) -> Result<(), String> {
+    fn set_inputs(&mut self, params: &MotorFmuParams) -> Result<(), DrivetrainFmuError> {
         self.params.shaft_speed = params.shaft_speed;
         self.params.motor.speed_setpoint = params.motor.speed_setpoint;
         Ok(())
@@ -192,7 +194,7 @@ impl FmuModel for MotorFmu {
         x.copy_from_slice(&[self.state.integral, self.state.torque]);
     }
 
-    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), DrivetrainFmuError> {
         self.state.integral = x[0];
         self.state.torque = x[1];
         Ok(())

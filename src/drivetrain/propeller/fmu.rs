@@ -9,6 +9,7 @@
 
 use super::physics::PropellerParams;
 use super::variables;
+use crate::drivetrain::DrivetrainFmuError;
 use crate::variables::DependencyKind::{self, Dependent};
 use crate::variables::{check_all, Variable};
 use beveloid_fmi::fmi::{DefaultExperiment, FmuModel, ModelInfo, StepError};
@@ -85,6 +86,7 @@ impl FmuModel for PropellerFmu {
     type Params = PropellerFmuParams;
     type Outputs = PropellerOutputs;
     type Snapshot = PropellerFmu;
+    type Error = DrivetrainFmuError;
 
     fn info() -> &'static ModelInfo {
         &INFO
@@ -100,8 +102,8 @@ impl FmuModel for PropellerFmu {
         params: PropellerFmuParams,
         start_time: f64,
         _stop_time: Option<f64>,
-    ) -> Result<Self, String> {
-        check_all(Self::variables(), &params).map_err(|e| e.to_string())?;
+    ) -> Result<Self, DrivetrainFmuError> {
+        check_all(Self::variables(), &params)?;
         Ok(Self {
             params,
             time: start_time,
@@ -112,7 +114,7 @@ impl FmuModel for PropellerFmu {
         &self.params
     }
 
-    fn set_inputs(&mut self, params: &PropellerFmuParams) -> Result<(), String> {
+    fn set_inputs(&mut self, params: &PropellerFmuParams) -> Result<(), DrivetrainFmuError> {
         self.params.shaft_speed = params.shaft_speed;
         self.params.propeller.ship_speed = params.propeller.ship_speed;
         Ok(())
@@ -148,7 +150,7 @@ impl FmuModel for PropellerFmu {
     /// The propeller has no continuous state.
     fn continuous_states(&self, _x: &mut [f64]) {}
 
-    fn set_continuous_states(&mut self, _x: &[f64]) -> Result<(), String> {
+    fn set_continuous_states(&mut self, _x: &[f64]) -> Result<(), DrivetrainFmuError> {
         Ok(())
     }
 
@@ -225,6 +227,14 @@ mod tests {
         let mut p = PropellerFmuParams::default();
         p.propeller.diameter = -1.0;
         let e = PropellerFmu::exit_initialization(p, 0.0, None).unwrap_err();
-        assert!(e.contains("propeller.diameter = -1"), "{e}");
+        let DrivetrainFmuError::Value(v) = &e else {
+            panic!("not a value error: {e:?}");
+        };
+        assert_eq!((v.name.as_str(), v.value), ("propeller.diameter", -1.0));
+        assert!(
+            e.to_string()
+                .starts_with("propeller.diameter = -1: out of range"),
+            "{e}"
+        );
     }
 }

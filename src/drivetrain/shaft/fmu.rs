@@ -3,6 +3,7 @@
 
 use super::physics::propagator;
 use super::variables;
+use crate::drivetrain::DrivetrainFmuError;
 use crate::variables::DependencyKind::{self, Constant, Fixed};
 use crate::variables::{check_all, Variable};
 use beveloid_fmi::fmi::{DefaultExperiment, FmuModel, ModelInfo, StepError};
@@ -139,6 +140,7 @@ impl FmuModel for ShaftFmu {
     type Params = ShaftFmuParams;
     type Outputs = ShaftOutputs;
     type Snapshot = ShaftFmu;
+    type Error = DrivetrainFmuError;
 
     fn info() -> &'static ModelInfo {
         &INFO
@@ -154,8 +156,8 @@ impl FmuModel for ShaftFmu {
         params: ShaftFmuParams,
         start_time: f64,
         _stop_time: Option<f64>,
-    ) -> Result<Self, String> {
-        check_all(Self::variables(), &params).map_err(|e| e.to_string())?;
+    ) -> Result<Self, DrivetrainFmuError> {
+        check_all(Self::variables(), &params)?;
         Ok(Self {
             twist: params.initial_torque / params.stiffness,
             speed_b: if params.is_coupling() {
@@ -172,7 +174,7 @@ impl FmuModel for ShaftFmu {
         &self.params
     }
 
-    fn set_inputs(&mut self, params: &ShaftFmuParams) -> Result<(), String> {
+    fn set_inputs(&mut self, params: &ShaftFmuParams) -> Result<(), DrivetrainFmuError> {
         self.params.speed_a = params.speed_a;
         self.params.torque_b = params.torque_b;
         self.params.speed_b_input = params.speed_b_input;
@@ -233,7 +235,7 @@ impl FmuModel for ShaftFmu {
         x.copy_from_slice(&[self.twist, self.speed_b]);
     }
 
-    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), DrivetrainFmuError> {
         self.twist = x[0];
         // As a coupling the second state is the input flange_b.speed_input, not integrated.
         self.speed_b = if self.params.is_coupling() {

@@ -101,6 +101,16 @@ impl Category {
 /// Room for a call trace ("fmi2SetReal called in state stepComplete") built on the stack.
 const TRACE_BUFFER: usize = 128;
 
+/// A category `fmi2SetDebugLogging` was given that the FMU does not log under.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown log category \"{name}\" (known: {})", .known.join(", "))]
+pub struct UnknownCategory {
+    /// The name given.
+    pub name: String,
+    /// The categories the FMU knows.
+    pub known: Vec<&'static str>,
+}
+
 /// The importer's logger callback, of either standard.
 #[derive(Clone, Copy)]
 enum Callback {
@@ -190,7 +200,11 @@ impl Logger {
     }
 
     /// `fmi2SetDebugLogging`: switch the named categories (all if none are named).
-    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), String> {
+    pub fn set_debug_logging(
+        &mut self,
+        on: bool,
+        categories: &[&str],
+    ) -> Result<(), UnknownCategory> {
         if categories.is_empty() {
             self.enabled = [on; CATEGORIES.len()];
             return Ok(());
@@ -200,11 +214,10 @@ impl Logger {
             match CATEGORIES.iter().find(|(_, n)| n == name) {
                 Some((c, _)) => idx.push(*c as usize),
                 None => {
-                    let known: Vec<&str> = CATEGORIES.iter().map(|(_, n)| *n).collect();
-                    return Err(format!(
-                        "unknown log category \"{name}\" (known: {})",
-                        known.join(", ")
-                    ));
+                    return Err(UnknownCategory {
+                        name: name.to_string(),
+                        known: CATEGORIES.iter().map(|(_, n)| *n).collect(),
+                    })
                 }
             }
         }

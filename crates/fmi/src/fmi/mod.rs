@@ -187,6 +187,10 @@ pub trait FmuModel: Sized + 'static {
     type Outputs: Clone;
     /// The whole model state as plain data.
     type Snapshot: Clone;
+    /// Why the model refuses a parameter set, an input, a snapshot or states; its `Display`
+    /// is the message the layer logs (after its own context, e.g. "the parameters do not give
+    /// a valid model: ").
+    type Error: std::error::Error + 'static;
 
     /// Name, identifier, description, default experiment.
     fn info() -> &'static ModelInfo;
@@ -212,7 +216,7 @@ pub trait FmuModel: Sized + 'static {
         _params: &mut Self::Params,
         _tolerance: f64,
         _explicit: &dyn Fn(&str) -> bool,
-    ) -> Result<(), String> {
+    ) -> Result<(), Self::Error> {
         Ok(())
     }
     /// Validates the parameters and builds the model at `start_time`; it must not integrate
@@ -222,7 +226,7 @@ pub trait FmuModel: Sized + 'static {
         params: Self::Params,
         start_time: f64,
         stop_time: Option<f64>,
-    ) -> Result<Self, String>;
+    ) -> Result<Self, Self::Error>;
     /// Builds the model for `params` at `start_time` after a parameter change before
     /// initialization, from the model built before the change: expensive parts whose parameters
     /// did not change may be reused, the result must equal that of
@@ -232,14 +236,14 @@ pub trait FmuModel: Sized + 'static {
         params: Self::Params,
         start_time: f64,
         stop_time: Option<f64>,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, Self::Error> {
         drop(previous);
         Self::exit_initialization(params, start_time, stop_time)
     }
     /// The parameter set in use, with the current inputs.
     fn params(&self) -> &Self::Params;
     /// Takes the input values of `params` (which differs from [`FmuModel::params`] only there).
-    fn set_inputs(&mut self, params: &Self::Params) -> Result<(), String>;
+    fn set_inputs(&mut self, params: &Self::Params) -> Result<(), Self::Error>;
     /// A warning the model has for the importer after it was built (an inconsistent but
     /// admissible parameter set) or after [`FmuModel::set_inputs`] (logged with status
     /// `fmi2Warning`, category `logStatusWarning`); the layer takes them until none is left,
@@ -257,13 +261,13 @@ pub trait FmuModel: Sized + 'static {
     /// A snapshot of the model.
     fn snapshot(&self) -> Self::Snapshot;
     /// Restores a snapshot into this model.
-    fn restore(&mut self, snapshot: &Self::Snapshot) -> Result<(), String>;
+    fn restore(&mut self, snapshot: &Self::Snapshot) -> Result<(), Self::Error>;
     /// Builds a model from a snapshot.
-    fn from_snapshot(snapshot: &Self::Snapshot) -> Result<Self, String>;
+    fn from_snapshot(snapshot: &Self::Snapshot) -> Result<Self, Self::Error>;
     /// The snapshot's byte form (versioned and checksummed).
     fn snapshot_to_bytes(snapshot: &Self::Snapshot) -> Vec<u8>;
     /// Parses [`FmuModel::snapshot_to_bytes`]; any corruption is an error.
-    fn snapshot_from_bytes(bytes: &[u8]) -> Result<Self::Snapshot, String>;
+    fn snapshot_from_bytes(bytes: &[u8]) -> Result<Self::Snapshot, Self::Error>;
 
     /// Model Exchange: moves the model to time `t` (s, finite) without integrating; the
     /// outputs, derivatives and event indicators are then those at `t`.
@@ -273,7 +277,7 @@ pub trait FmuModel: Sized + 'static {
     fn continuous_states(&self, x: &mut [f64]);
     /// Model Exchange: replaces the continuous states (finite values of the right length,
     /// checked by the layer); the model may refuse values it cannot evaluate.
-    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String>;
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), Self::Error>;
     /// Model Exchange: the derivatives dx/dt at the current time, states and inputs.
     fn derivatives(&self, dx: &mut [f64]);
     /// Model Exchange: the event indicators z at the current point (length: the table's

@@ -12,7 +12,7 @@ use super::instance::time_tolerance;
 use super::mode::{self, Mode};
 use super::session::{Experiment, Session};
 use super::FmuModel;
-use crate::fmi::variables::Access;
+use crate::fmi::variables::{Access, ValueError};
 use crate::framing::{fnv1a, frame, unframe, FrameError};
 use std::cell::OnceCell;
 
@@ -83,29 +83,22 @@ impl<M: FmuModel> FmuState<M> {
     }
 
     /// Parses the byte form; truncated, corrupted or foreign bytes are an error.
-    pub fn from_bytes(bytes: &[u8]) -> Result<Self, String> {
+    pub fn from_bytes(bytes: &[u8]) -> Result<Self, StateError<M::Error>> {
         let payload = unframe(MAGIC, FORMAT_VERSION, bytes).map_err(|e| match e {
-            FrameError::BadMagic => "the bytes are not a serialized FMU state".to_string(),
-            FrameError::Truncated => format!(
-                "serialized FMU state is truncated or has trailing bytes ({} bytes)",
-                bytes.len()
-            ),
-            FrameError::Version { found, expected } => format!(
-                "serialized FMU state has format version {found}, this FMU reads {expected}"
-            ),
-            FrameError::Checksum => {
-                "serialized FMU state is corrupted (checksum mismatch)".to_string()
-            }
+            FrameError::BadMagic => StateError::NotAState,
+            FrameError::Truncated => StateError::BadLength { len: bytes.len() },
+            FrameError::Version { found, expected } => StateError::Version { found, expected },
+            FrameError::Checksum => StateError::Checksum,
         })?;
         let mut r = Reader {
             bytes: payload,
             pos: 0,
         };
         if r.u64()? != fnv1a(M::guid().as_bytes()) {
-            return Err("serialized FMU state belongs to another FMU (GUID differs)".into());
+            return Err(StateError::OtherFmu);
         }
         let body_end = payload.len();
-        let mode = Mode::from_u8(r.u8()?).ok_or("serialized FMU state has an invalid mode")?;
+        let mode = Mode::from_u8(r.u8()?).ok_or(StateError::InvalidMode)?;
         let experiment = Experiment {
             start: r.f64()?,
             stop: r.opt()?,
@@ -119,11 +112,11 @@ impl<M: FmuModel> FmuState<M> {
             .filter(|v| matches!(v.access, Access::Param { .. }))
             .collect();
         if r.u32()? as usize != settable.len() {
-            return Err("serialized FMU state has a different number of parameters".into());
+            return Err(StateError::ParameterCount);
         }
         for var in settable {
             let value = r.f64()?;
-            var.check(value).map_err(|e| e.to_string())?;
+            var.check(value)?;
             if let Access::Param { set, .. } = var.access {
                 set(&mut params, value);
             }
@@ -131,12 +124,12 @@ impl<M: FmuModel> FmuState<M> {
         let model = match r.u8()? {
             0 => None,
             _ => {
-                let n = usize::try_from(r.u64()?).map_err(|_| "model snapshot too large")?;
-                Some(M::snapshot_from_bytes(r.take(n)?)?)
+                let n = usize::try_from(r.u64()?).map_err(|_| StateError::SnapshotTooLarge)?;
+                Some(M::snapshot_from_bytes(r.take(n)?).map_err(StateError::Model)?)
             }
         };
         if r.pos != body_end {
-            return Err("serialized FMU state has unread bytes".into());
+            return Err(StateError::UnreadBytes);
         }
         check_consistent(
             mode,
@@ -165,10 +158,9 @@ fn check_consistent(
     time: f64,
     last_successful_time: f64,
     has_model: bool,
-) -> Result<(), String> {
-    let bad = |what: &str| Err(format!("serialized FMU state is inconsistent: {what}"));
+) -> Result<(), Inconsistency> {
     if mode.bit() & mode::FREE_INSTANCE == 0 || mode == Mode::StepCanceled {
-        return bad(&format!("state {} cannot be saved", mode.name()));
+        return Err(Inconsistency::Unsaveable { mode: mode.name() });
     }
     let Experiment {
         start,
@@ -178,10 +170,10 @@ fn check_consistent(
     let stop_ok = stop.map_or(true, |s| s.is_finite() && s >= start);
     let tol_ok = tolerance.map_or(true, |t| t.is_finite() && t > 0.0);
     if !start.is_finite() || !stop_ok || !tol_ok {
-        return bad("invalid experiment settings (start time, stop time, tolerance)");
+        return Err(Inconsistency::Experiment);
     }
     if !time.is_finite() || !last_successful_time.is_finite() || time < start {
-        return bad("time is not finite or before the start time");
+        return Err(Inconsistency::Time);
     }
     // Co-Simulation never passes the stop time (a step ending within the tolerance after it
     // ends on it), nor does an instance before initialization. (Model Exchange may: the
@@ -192,13 +184,97 @@ fn check_consistent(
     );
     let after_stop = |t: f64| stop.is_some_and(|s| t - s > time_tolerance(0.0, t, s));
     if before_the_end && (after_stop(time) || after_stop(last_successful_time)) {
-        return bad("time after the stop time");
+        return Err(Inconsistency::AfterStop);
     }
     let initialized = !matches!(mode, Mode::Instantiated | Mode::InitializationMode);
     if initialized && !has_model {
-        return bad(&format!("state {} without a model", mode.name()));
+        return Err(Inconsistency::NoModel { mode: mode.name() });
     }
     Ok(())
+}
+
+/// The body ends before a field it must hold.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[error("serialized FMU state is truncated")]
+pub struct Truncated;
+
+/// Why a serialized FMU state is refused ([`FmuState::from_bytes`]); `E` is the model's
+/// [`FmuModel::Error`], which a refused model snapshot carries.
+#[derive(Debug, thiserror::Error)]
+pub enum StateError<E> {
+    /// The magic is not `FMI2STAT`.
+    #[error("the bytes are not a serialized FMU state")]
+    NotAState,
+    /// The frame's length field disagrees with the number of bytes.
+    #[error("serialized FMU state is truncated or has trailing bytes ({len} bytes)")]
+    BadLength {
+        /// The number of bytes given.
+        len: usize,
+    },
+    /// A state of another format version.
+    #[error("serialized FMU state has format version {found}, this FMU reads {expected}")]
+    Version {
+        /// The version in the bytes.
+        found: u32,
+        /// The version this FMU writes and reads.
+        expected: u32,
+    },
+    /// The checksum does not match the bytes.
+    #[error("serialized FMU state is corrupted (checksum mismatch)")]
+    Checksum,
+    /// The state was saved by another FMU (its GUID hash differs).
+    #[error("serialized FMU state belongs to another FMU (GUID differs)")]
+    OtherFmu,
+    /// The body ends early.
+    #[error(transparent)]
+    Truncated(#[from] Truncated),
+    /// The mode byte names no state of the state machine.
+    #[error("serialized FMU state has an invalid mode")]
+    InvalidMode,
+    /// The count of parameter values is not this model's.
+    #[error("serialized FMU state has a different number of parameters")]
+    ParameterCount,
+    /// A parameter value its variable refuses.
+    #[error(transparent)]
+    Parameter(#[from] ValueError),
+    /// The model snapshot's length does not fit in memory.
+    #[error("model snapshot too large")]
+    SnapshotTooLarge,
+    /// The model refused its snapshot.
+    #[error(transparent)]
+    Model(E),
+    /// Bytes are left after the model snapshot.
+    #[error("serialized FMU state has unread bytes")]
+    UnreadBytes,
+    /// The fields parse but no instance of this layer could have saved them.
+    #[error("serialized FMU state is inconsistent: {0}")]
+    Inconsistent(#[from] Inconsistency),
+}
+
+/// What is inconsistent in a parsed FMU state ([`StateError::Inconsistent`]).
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+pub enum Inconsistency {
+    /// A state `fmi2GetFMUstate` cannot be called in.
+    #[error("state {mode} cannot be saved")]
+    Unsaveable {
+        /// The state's name.
+        mode: &'static str,
+    },
+    /// Start time, stop time or tolerance not finite or out of order.
+    #[error("invalid experiment settings (start time, stop time, tolerance)")]
+    Experiment,
+    /// The time is not finite or before the start time.
+    #[error("time is not finite or before the start time")]
+    Time,
+    /// A Co-Simulation time after the stop time.
+    #[error("time after the stop time")]
+    AfterStop,
+    /// An initialized state without a model.
+    #[error("state {mode} without a model")]
+    NoModel {
+        /// The state's name.
+        mode: &'static str,
+    },
 }
 
 fn put_f64(out: &mut Vec<u8>, v: f64) {
@@ -216,30 +292,29 @@ struct Reader<'a> {
 }
 
 impl<'a> Reader<'a> {
-    fn take(&mut self, n: usize) -> Result<&'a [u8], String> {
+    fn take(&mut self, n: usize) -> Result<&'a [u8], Truncated> {
         let end = self.pos.checked_add(n).filter(|&e| e <= self.bytes.len());
-        let end = end.ok_or("serialized FMU state is truncated")?;
+        let end = end.ok_or(Truncated)?;
         let s = &self.bytes[self.pos..end];
         self.pos = end;
         Ok(s)
     }
-    fn u8(&mut self) -> Result<u8, String> {
+    fn array<const N: usize>(&mut self) -> Result<[u8; N], Truncated> {
+        self.take(N)?.try_into().map_err(|_| Truncated)
+    }
+    fn u8(&mut self) -> Result<u8, Truncated> {
         Ok(self.take(1)?[0])
     }
-    fn u32(&mut self) -> Result<u32, String> {
-        Ok(u32::from_le_bytes(
-            self.take(4)?.try_into().map_err(|_| "truncated")?,
-        ))
+    fn u32(&mut self) -> Result<u32, Truncated> {
+        Ok(u32::from_le_bytes(self.array()?))
     }
-    fn u64(&mut self) -> Result<u64, String> {
-        Ok(u64::from_le_bytes(
-            self.take(8)?.try_into().map_err(|_| "truncated")?,
-        ))
+    fn u64(&mut self) -> Result<u64, Truncated> {
+        Ok(u64::from_le_bytes(self.array()?))
     }
-    fn f64(&mut self) -> Result<f64, String> {
+    fn f64(&mut self) -> Result<f64, Truncated> {
         Ok(f64::from_bits(self.u64()?))
     }
-    fn opt(&mut self) -> Result<Option<f64>, String> {
+    fn opt(&mut self) -> Result<Option<f64>, Truncated> {
         let flag = self.u8()?;
         let v = self.f64()?;
         Ok((flag != 0).then_some(v))

@@ -48,19 +48,19 @@ pub struct Failure {
 }
 
 impl Failure {
-    /// An `fmi2Error` with this message.
-    pub fn error(message: impl Into<String>) -> Self {
+    /// An `fmi2Error` with this message (a text or an error, by its `Display`).
+    pub fn error(message: impl std::fmt::Display) -> Self {
         Self {
             status: Status::Error,
-            message: message.into(),
+            message: message.to_string(),
         }
     }
 
-    /// An `fmi2Discard` with this message.
-    pub fn discard(message: impl Into<String>) -> Self {
+    /// An `fmi2Discard` with this message (a text or an error, by its `Display`).
+    pub fn discard(message: impl std::fmt::Display) -> Self {
         Self {
             status: Status::Discard,
-            message: message.into(),
+            message: message.to_string(),
         }
     }
 }
