@@ -20,8 +20,14 @@ use pyo3::types::{PyDict, PyList};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
-fn value_error(e: String) -> PyErr {
-    PyValueError::new_err(e)
+/// A `ValueError` with the message of `e` (a typed error of the library, or a text): bad input.
+fn value_error(e: impl std::fmt::Display) -> PyErr {
+    PyValueError::new_err(e.to_string())
+}
+
+/// A `RuntimeError` with the message of `e`: a run that failed (the solver, the file system).
+fn runtime_error(e: impl std::fmt::Display) -> PyErr {
+    PyRuntimeError::new_err(e.to_string())
 }
 
 fn params_of(json: &str) -> PyResult<Params> {
@@ -75,13 +81,13 @@ enum Given {
 
 /// Sets one parameter from Python: an unknown name gets the command line's "did you mean", a
 /// bad number the FMU's own message (`drive.torque = NaN: must be finite, allowed [..]`).
-fn set_given(p: &mut Params, name: &str, value: &Given) -> Result<(), String> {
-    let var = values::parameter(name)?;
+fn set_given(p: &mut Params, name: &str, value: &Given) -> PyResult<()> {
+    let var = values::parameter(name).map_err(value_error)?;
     let v = match value {
         Given::Number(x) => *x,
-        Given::Text(t) => values::parse_value(var, t)?,
+        Given::Text(t) => values::parse_value(var, t).map_err(value_error)?,
     };
-    set_by_name(p, var.name, v).map_err(|e| e.to_string())
+    set_by_name(p, var.name, v).map_err(value_error)
 }
 
 /// Loads parameters: the defaults, then the parameter file at `params_file` (TOML or JSON) if
@@ -101,12 +107,12 @@ fn load_params(
         values::apply_file(&mut p, &table, &path.display().to_string()).map_err(value_error)?;
     }
     for (name, value) in &entries {
-        set_given(&mut p, name, value).map_err(value_error)?;
+        set_given(&mut p, name, value)?;
     }
     for a in &assignments {
         values::apply_assignment(&mut p, a).map_err(value_error)?;
     }
-    validate(&p).map_err(|e| value_error(e.to_string()))?;
+    validate(&p).map_err(value_error)?;
     serde_json::to_string(&p).map_err(|e| PyRuntimeError::new_err(e.to_string()))
 }
 
@@ -170,7 +176,7 @@ fn simulate<'py>(
         .map_err(|e| PyValueError::new_err(e.to_string()))?;
     let s = py
         .detach(|| study::simulate(&p, &run, samples_per_period))
-        .map_err(PyRuntimeError::new_err)?;
+        .map_err(runtime_error)?;
     let out = PyDict::new(py);
     out.set_item(
         "time_series",
@@ -214,7 +220,7 @@ fn classify(
         .map_err(|e| PyValueError::new_err(e.to_string()))?;
     let (json, _) = py
         .detach(|| study::classify_report(&p, &run, lyapunov, d0))
-        .map_err(PyRuntimeError::new_err)?;
+        .map_err(runtime_error)?;
     serde_json::to_string_pretty(&json).map_err(|e| PyRuntimeError::new_err(e.to_string()))
 }
 
@@ -236,7 +242,7 @@ fn axis_of_values(names: &str, values: Vec<String>) -> PyResult<PyAxis> {
     let parsed = values
         .iter()
         .map(|v| beveloid::analysis::values::parse_value(var, v))
-        .collect::<Result<Vec<f64>, String>>()
+        .collect::<Result<Vec<f64>, _>>()
         .map_err(value_error)?;
     let a = study::axis_of_values(names, parsed).map_err(value_error)?;
     Ok((a.names, a.values))
@@ -281,7 +287,7 @@ fn manifest(
 #[pyfunction]
 fn parse_seeds(text: &str) -> PyResult<Vec<u64>> {
     ensemble::parse_seeds(text, limits::POINTS as usize)
-        .map_err(|e| value_error(e.replace("--seeds ", "seeds ")))
+        .map_err(|e| value_error(e.to_string().replace("--seeds ", "seeds ")))
 }
 
 /// `regime_probability.csv` of an ensemble from its point records in order (JSON texts), `per`
@@ -526,7 +532,8 @@ impl Checkpoint {
         // The command line's flags as this function's keywords.
         let (ck, done) = RustCheckpoint::open(&out, manifest, existing).map_err(|e| {
             value_error(
-                e.replace("--resume", "resume=True")
+                e.to_string()
+                    .replace("--resume", "resume=True")
                     .replace("--restart", "restart=True")
                     .replace("--out", "out"),
             )

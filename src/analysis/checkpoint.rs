@@ -57,18 +57,56 @@ pub enum Existing {
 
 impl Existing {
     /// The choice of the two flags `resume` and `restart`; both at once is an error.
-    pub fn from_flags(resume: bool, restart: bool) -> Result<Self, String> {
+    pub fn from_flags(resume: bool, restart: bool) -> Result<Self, CheckpointError> {
         match (resume, restart) {
-            (true, true) => Err(
-                "resume and restart exclude each other: resume continues the \
-                                 kept sweep, restart discards it"
-                    .into(),
-            ),
+            (true, true) => Err(CheckpointError::ResumeAndRestart),
             (true, false) => Ok(Self::Resume),
             (false, true) => Ok(Self::Restart),
             (false, false) => Ok(Self::Refuse),
         }
     }
+}
+
+/// Why a sweep's checkpoint cannot be opened ([`Existing::from_flags`], [`Checkpoint::open`]).
+#[derive(Debug, thiserror::Error)]
+pub enum CheckpointError {
+    /// Both `--resume` and `--restart`.
+    #[error(
+        "resume and restart exclude each other: resume continues the kept sweep, restart \
+         discards it"
+    )]
+    ResumeAndRestart,
+    /// The output directory holds another run's checkpoint and neither flag was given.
+    #[error("{}", refusal(.out, .kept))]
+    Occupied {
+        /// The output directory.
+        out: PathBuf,
+        /// What it holds.
+        kept: Kept,
+    },
+    /// `--resume` of a checkpoint written with other settings.
+    #[error(
+        "{} holds an unfinished sweep with other settings (command, axes, parameters or \
+         sampling differ; {} kept); run it again with its own settings and --resume to \
+         continue it, or with --restart to discard it",
+        .out.display(),
+        points(.kept.points)
+    )]
+    OtherSettings {
+        /// The output directory.
+        out: PathBuf,
+        /// What it holds.
+        kept: Kept,
+    },
+    /// The checkpoint cannot be read, removed or written.
+    #[error("{}: {error}", .path.display())]
+    Io {
+        /// The file or folder.
+        path: PathBuf,
+        /// The system's error.
+        #[source]
+        error: io::Error,
+    },
 }
 
 /// What an output directory holds of an earlier sweep.
@@ -154,24 +192,28 @@ impl Checkpoint {
         out: &Path,
         manifest: &str,
         existing: Existing,
-    ) -> Result<(Self, BTreeMap<usize, String>), String> {
+    ) -> Result<(Self, BTreeMap<usize, String>), CheckpointError> {
         let dir = out.join(".sweep");
-        let err = |p: &Path, e: io::Error| format!("{}: {e}", p.display());
+        let err = |p: &Path, error: io::Error| CheckpointError::Io {
+            path: p.to_path_buf(),
+            error,
+        };
         let me = Self { dir: dir.clone() };
         let manifest_path = dir.join("manifest");
         let mut done = BTreeMap::new();
         if let Some(k) = kept(out, manifest) {
             match existing {
-                Existing::Refuse => return Err(refusal(out, &k)),
+                Existing::Refuse => {
+                    return Err(CheckpointError::Occupied {
+                        out: out.to_path_buf(),
+                        kept: k,
+                    })
+                }
                 Existing::Resume if !k.same_settings && manifest_path.exists() => {
-                    return Err(format!(
-                        "{} holds an unfinished sweep with other settings (command, axes, \
-                         parameters or sampling differ; {} kept); run it again with its \
-                         own settings and --resume to continue it, or with --restart to \
-                         discard it",
-                        out.display(),
-                        points(k.points)
-                    ));
+                    return Err(CheckpointError::OtherSettings {
+                        out: out.to_path_buf(),
+                        kept: k,
+                    });
                 }
                 Existing::Resume if manifest_path.exists() => {
                     let points = me.points_dir();
@@ -234,20 +276,21 @@ pub enum RunEnd {
 /// (0: one per core), handing each result to `keep` as it completes (from the worker thread).
 /// No new point starts once `stop` is set. Returns every record (`done` plus the new ones) by
 /// index, and how the run ended; the first error of `keep` stops the run and is returned.
-pub fn run_pending<W, K>(
+pub fn run_pending<W, K, E>(
     n: usize,
     mut done: BTreeMap<usize, String>,
     threads: usize,
     stop: &AtomicBool,
     work: W,
     keep: K,
-) -> Result<(BTreeMap<usize, String>, RunEnd), String>
+) -> Result<(BTreeMap<usize, String>, RunEnd), E>
 where
     W: Fn(usize) -> String + Sync,
-    K: Fn(usize, &str) -> Result<(), String> + Sync,
+    K: Fn(usize, &str) -> Result<(), E> + Sync,
+    E: Send,
 {
     let pending: Vec<usize> = (0..n).filter(|i| !done.contains_key(i)).collect();
-    let failure: Mutex<Option<String>> = Mutex::new(None);
+    let failure: Mutex<Option<E>> = Mutex::new(None);
     let run = || {
         pending
             .par_iter()
@@ -308,11 +351,11 @@ mod tests {
             &stop,
             |i| format!("point {i}"),
             |i, t| {
-                ck.record(i, t).map_err(|e| e.to_string())?;
+                ck.record(i, t)?;
                 if count.fetch_add(1, Ordering::SeqCst) + 1 == 4 {
                     stop.store(true, Ordering::SeqCst);
                 }
-                Ok(())
+                Ok::<(), io::Error>(())
             },
         )
         .unwrap();
@@ -326,12 +369,22 @@ mod tests {
         // Without a choice a kept sweep is refused, and left as it was.
         for m in ["m1", "m2"] {
             let e = Checkpoint::open(&dir, m, Existing::Refuse).unwrap_err();
+            let CheckpointError::Occupied { out, kept } = &e else {
+                panic!("not a refusal: {e:?}");
+            };
+            assert_eq!((out, kept.points, kept.same_settings), (&dir, 4, m == "m1"));
+            let e = e.to_string();
             assert!(e.contains("--resume") && e.contains("--restart"), "{e}");
             assert!(e.contains("(4 points finished"), "{e}");
             assert_eq!(points(&dir), 4);
         }
         // Other settings cannot resume these points.
         let e = Checkpoint::open(&dir, "m2", Existing::Resume).unwrap_err();
+        assert!(
+            matches!(&e, CheckpointError::OtherSettings { kept, .. } if kept.points == 4),
+            "{e:?}"
+        );
+        let e = e.to_string();
         assert!(
             e.contains("other settings") && e.contains("--restart"),
             "{e}"
@@ -346,7 +399,7 @@ mod tests {
             2,
             &stop,
             |i| format!("point {i}"),
-            |i, t| ck.record(i, t).map_err(|e| e.to_string()),
+            |i, t| ck.record(i, t),
         )
         .unwrap();
         assert_eq!(end, RunEnd::Complete);
@@ -373,10 +426,25 @@ mod choice_tests {
 
     #[test]
     fn the_flags_choose_one_way_and_not_both() {
-        assert_eq!(Existing::from_flags(false, false), Ok(Existing::Refuse));
-        assert_eq!(Existing::from_flags(true, false), Ok(Existing::Resume));
-        assert_eq!(Existing::from_flags(false, true), Ok(Existing::Restart));
-        assert!(Existing::from_flags(true, true).is_err());
+        assert_eq!(
+            Existing::from_flags(false, false).ok(),
+            Some(Existing::Refuse)
+        );
+        assert_eq!(
+            Existing::from_flags(true, false).ok(),
+            Some(Existing::Resume)
+        );
+        assert_eq!(
+            Existing::from_flags(false, true).ok(),
+            Some(Existing::Restart)
+        );
+        let e = Existing::from_flags(true, true).unwrap_err();
+        assert!(matches!(e, CheckpointError::ResumeAndRestart), "{e:?}");
+        assert_eq!(
+            e.to_string(),
+            "resume and restart exclude each other: resume continues the kept sweep, restart \
+             discards it"
+        );
     }
 
     #[test]

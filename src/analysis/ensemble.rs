@@ -15,44 +15,93 @@ pub const SEED_VARIABLE: &str = "surface.seed";
 /// The largest seed (`surface.seed` is an FMI Integer, at most 2³¹ − 1).
 pub const MAX_SEED: u64 = 2_147_483_647;
 
+/// Why a `--seeds` text is refused ([`parse_seeds`]); the message quotes the text and says
+/// what is accepted.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("--seeds {text}: {problem}; give A..B (both included) or a list 0,3,7")]
+pub struct SeedsError {
+    /// The text given.
+    pub text: String,
+    /// What is wrong with it.
+    pub problem: SeedsProblem,
+}
+
+/// What is wrong with a `--seeds` text.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum SeedsProblem {
+    /// A part that is not a non-negative integer.
+    #[error("{0:?} is not a non-negative integer")]
+    NotAnInteger(String),
+    /// A seed above [`MAX_SEED`].
+    #[error("{0} is above {MAX_SEED}")]
+    TooLarge(u64),
+    /// A range `A..B` with B below A.
+    #[error("{to} is below {from}")]
+    Reversed {
+        /// A.
+        from: u64,
+        /// B.
+        to: u64,
+    },
+    /// A seed listed twice.
+    #[error("seed {0} is given twice")]
+    Twice(u64),
+    /// More seeds than allowed.
+    #[error("{count} seeds: at most {max}")]
+    TooMany {
+        /// How many were given.
+        count: u64,
+        /// The most allowed.
+        max: usize,
+    },
+}
+
 /// The seeds of `--seeds`: `A..B` (every seed from A to B, both included) or a comma-separated
 /// list (`0,3,7`); each at most [`MAX_SEED`], none twice, at most `max_count` of them.
-pub fn parse_seeds(text: &str, max_count: usize) -> Result<Vec<u64>, String> {
-    let bad =
-        |what: &str| format!("--seeds {text}: {what}; give A..B (both included) or a list 0,3,7");
-    let one = |s: &str| -> Result<u64, String> {
+pub fn parse_seeds(text: &str, max_count: usize) -> Result<Vec<u64>, SeedsError> {
+    let bad = |problem: SeedsProblem| SeedsError {
+        text: text.to_string(),
+        problem,
+    };
+    let one = |s: &str| -> Result<u64, SeedsError> {
         let v: u64 = s
             .trim()
             .parse()
-            .map_err(|_| bad(&format!("{:?} is not a non-negative integer", s.trim())))?;
+            .map_err(|_| bad(SeedsProblem::NotAnInteger(s.trim().to_string())))?;
         if v > MAX_SEED {
-            return Err(bad(&format!("{v} is above {MAX_SEED}")));
+            return Err(bad(SeedsProblem::TooLarge(v)));
         }
         Ok(v)
+    };
+    let too_many = |count: u64| {
+        bad(SeedsProblem::TooMany {
+            count,
+            max: max_count,
+        })
     };
     let seeds: Vec<u64> = if let Some((a, b)) = text.split_once("..") {
         let (a, b) = (one(a)?, one(b)?);
         if b < a {
-            return Err(bad(&format!("{b} is below {a}")));
+            return Err(bad(SeedsProblem::Reversed { from: a, to: b }));
         }
         if b - a >= max_count as u64 {
-            return Err(bad(&format!("{} seeds: at most {max_count}", b - a + 1)));
+            return Err(too_many(b - a + 1));
         }
         (a..=b).collect()
     } else {
         let v = text
             .split(',')
             .map(one)
-            .collect::<Result<Vec<u64>, String>>()?;
+            .collect::<Result<Vec<u64>, SeedsError>>()?;
         let mut sorted = v.clone();
         sorted.sort_unstable();
         if let Some(w) = sorted.windows(2).find(|w| w[0] == w[1]) {
-            return Err(bad(&format!("seed {} is given twice", w[0])));
+            return Err(bad(SeedsProblem::Twice(w[0])));
         }
         v
     };
     if seeds.len() > max_count {
-        return Err(bad(&format!("{} seeds: at most {max_count}", seeds.len())));
+        return Err(too_many(seeds.len() as u64));
     }
     Ok(seeds)
 }

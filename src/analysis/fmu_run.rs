@@ -10,13 +10,77 @@
 
 use super::checkpoint::temporary_name;
 use crate::params::Params;
-use crate::simulation::fmu::GearFmu;
+use crate::simulation::fmu::{GearFmu, GearFmuError};
 use crate::simulation::variables::{by_name, variables, Variable};
 use crate::variables::{Access, Causality};
 use beveloid_fmi::fmi::model_description::format_real;
-use beveloid_fmi::fmi::FmuModel;
+use beveloid_fmi::fmi::{FmuModel, StepError};
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
+
+/// Why a recording is refused or fails ([`recorded`], [`communication_points`],
+/// [`record_csv`]).
+#[derive(Debug, thiserror::Error)]
+pub enum RecordError {
+    /// A variable the model keeps to itself (a state, derivative, event indicator).
+    #[error(
+        "{name}: a local variable of the model (states, derivatives, event indicators) is \
+         not recorded; record outputs or parameters"
+    )]
+    LocalVariable {
+        /// The name given.
+        name: String,
+    },
+    /// No variable has this name (the message suggests the nearest names).
+    #[error("{name}: no such variable{}", super::values::did_you_mean_any(.name))]
+    Unknown {
+        /// The name given.
+        name: String,
+    },
+    /// A stop time that is not above 0 and finite.
+    #[error("--stop-time {stop}: must be above 0 and finite")]
+    StopTime {
+        /// The stop time (s).
+        stop: f64,
+    },
+    /// An output interval that is not above 0 and finite.
+    #[error("--output-interval {interval}: must be above 0 and finite")]
+    OutputInterval {
+        /// The interval (s).
+        interval: f64,
+    },
+    /// More rows than [`MAX_ROWS`].
+    #[error("--stop-time {stop} / --output-interval {interval}: more than {MAX_ROWS:e} rows")]
+    TooManyRows {
+        /// The stop time (s).
+        stop: f64,
+        /// The interval (s).
+        interval: f64,
+    },
+    /// The parameters give no model.
+    #[error(transparent)]
+    Model(#[from] GearFmuError),
+    /// A step of the model failed.
+    #[error("the step from t = {time} s to {t_end} s failed: {error}")]
+    Step {
+        /// Where the step started (s).
+        time: f64,
+        /// Where it was to end (s).
+        t_end: f64,
+        /// The model's error.
+        #[source]
+        error: StepError,
+    },
+    /// The file or its folder cannot be written.
+    #[error("{}: {error}", .path.display())]
+    Io {
+        /// The file or folder.
+        path: PathBuf,
+        /// The system's error.
+        #[source]
+        error: std::io::Error,
+    },
+}
 
 /// Most rows of one recording (communication points): beyond them the file would take
 /// gigabytes.
@@ -29,7 +93,7 @@ fn is_close(a: f64, b: f64) -> bool {
 
 /// The variables a recording can hold (outputs by default): any output or parameter of the
 /// table by name; an unknown name gets the nearest names.
-pub fn recorded(names: &[String]) -> Result<Vec<&'static Variable>, String> {
+pub fn recorded(names: &[String]) -> Result<Vec<&'static Variable>, RecordError> {
     if names.is_empty() {
         return Ok(variables()
             .iter()
@@ -42,33 +106,23 @@ pub fn recorded(names: &[String]) -> Result<Vec<&'static Variable>, String> {
             Some((_, v)) if matches!(v.access, Access::Output { .. } | Access::Param { .. }) => {
                 Ok(v)
             }
-            Some(_) => Err(format!(
-                "{n}: a local variable of the model (states, derivatives, event indicators) is \
-                 not recorded; record outputs or parameters"
-            )),
-            None => Err(format!(
-                "{n}: no such variable{}",
-                super::values::did_you_mean_any(n)
-            )),
+            Some(_) => Err(RecordError::LocalVariable { name: n.clone() }),
+            None => Err(RecordError::Unknown { name: n.clone() }),
         })
         .collect()
 }
 
 /// The communication points 0, H, 2H, ... up to `stop` (the last clipped to it), as fmpy
 /// computes them.
-pub fn communication_points(stop: f64, interval: f64) -> Result<Vec<f64>, String> {
+pub fn communication_points(stop: f64, interval: f64) -> Result<Vec<f64>, RecordError> {
     if !(stop.is_finite() && stop > 0.0) {
-        return Err(format!("--stop-time {stop}: must be above 0 and finite"));
+        return Err(RecordError::StopTime { stop });
     }
     if !(interval.is_finite() && interval > 0.0) {
-        return Err(format!(
-            "--output-interval {interval}: must be above 0 and finite"
-        ));
+        return Err(RecordError::OutputInterval { interval });
     }
     if stop / interval > MAX_ROWS {
-        return Err(format!(
-            "--stop-time {stop} / --output-interval {interval}: more than {MAX_ROWS:e} rows"
-        ));
+        return Err(RecordError::TooManyRows { stop, interval });
     }
     let mut points = vec![0.0];
     let (mut time, mut n) = (0.0, 0u64);
@@ -108,20 +162,25 @@ pub fn record_csv(
     interval: f64,
     vars: &[&'static Variable],
     path: &Path,
-) -> Result<usize, String> {
+) -> Result<usize, RecordError> {
     let points = communication_points(stop, interval)?;
-    let mut fmu =
-        GearFmu::exit_initialization(params, 0.0, Some(stop)).map_err(|e| e.to_string())?;
+    let mut fmu = GearFmu::exit_initialization(params, 0.0, Some(stop))?;
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        std::fs::create_dir_all(dir).map_err(|error| RecordError::Io {
+            path: dir.to_path_buf(),
+            error,
+        })?;
     }
     let tmp = temporary_name(path);
-    let io = |e: std::io::Error| format!("{}: {e}", path.display());
+    let io = |error: std::io::Error| RecordError::Io {
+        path: path.to_path_buf(),
+        error,
+    };
     let result = (|| {
         let mut w = std::io::BufWriter::new(std::fs::File::create(&tmp).map_err(io)?);
         let names: Vec<&str> = vars.iter().map(|v| v.name).collect();
         writeln!(w, "time,{}", names.join(",")).map_err(io)?;
-        let mut row = |t: f64, fmu: &GearFmu| -> Result<(), String> {
+        let mut row = |t: f64, fmu: &GearFmu| -> Result<(), RecordError> {
             let o = fmu.outputs();
             let cells: Vec<String> = vars
                 .iter()
@@ -135,7 +194,7 @@ pub fn record_csv(
             // fmi2DoStep(time, next - time): the FMU steps to time + h, clamped to stopTime.
             let t_end = (time + (next - time)).min(stop);
             fmu.do_step(t_end)
-                .map_err(|e| format!("the step from t = {time} s to {t_end} s failed: {e}"))?;
+                .map_err(|error| RecordError::Step { time, t_end, error })?;
             row(next, &fmu)?;
         }
         w.into_inner()
@@ -179,6 +238,24 @@ mod tests {
         let two = recorded(&["mesh.dte".into(), "pinion.Ra".into()]).unwrap();
         assert_eq!(two.len(), 2);
         let e = recorded(&["mesh.dtee".into()]).unwrap_err();
-        assert!(e.contains("did you mean mesh.dte"), "{e}");
+        assert!(
+            matches!(&e, RecordError::Unknown { name } if name == "mesh.dtee"),
+            "{e:?}"
+        );
+        assert!(e.to_string().contains("did you mean mesh.dte"), "{e}");
+        let e = recorded(&["mesh.dtee".into()]).unwrap_err();
+        assert!(
+            matches!(&e, RecordError::Unknown { name } if name == "mesh.dtee"),
+            "{e:?}"
+        );
+        let e = communication_points(1e3, 1e-6).unwrap_err();
+        assert!(
+            matches!(e, RecordError::TooManyRows { stop, interval } if (stop, interval) == (1e3, 1e-6)),
+            "{e:?}"
+        );
+        assert_eq!(
+            e.to_string(),
+            "--stop-time 1000 / --output-interval 0.000001: more than 1e7 rows"
+        );
     }
 }

@@ -14,10 +14,98 @@ use super::export;
 use super::poincare::SampleSpec;
 use super::sweep::{linspace, run_point, Axis, SweepOptions, SweepPoint};
 use super::values::parse_value;
+use super::values::AssignmentError;
 use super::values::{apply_assignment, apply_file, display_unit, linked_names, parameter};
 use super::{Classification, ClassifyOptions};
 use crate::params::Params;
-use std::path::Path;
+use crate::simulation::SimError;
+use crate::variables::ValueError;
+use std::path::{Path, PathBuf};
+
+/// Why a parameter file cannot be read ([`read_params_file`]); the message starts with the
+/// file's path.
+#[derive(Debug, thiserror::Error)]
+pub enum ParamsFileError {
+    /// The file cannot be read.
+    #[error("{}: {error}", .path.display())]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// The system's error.
+        #[source]
+        error: std::io::Error,
+    },
+    /// A `.json` file that is not JSON.
+    #[error("{}: {error}", .path.display())]
+    Json {
+        /// The file.
+        path: PathBuf,
+        /// The parser's error.
+        #[source]
+        error: serde_json::Error,
+    },
+    /// A TOML file that is not TOML, or holds what JSON cannot (a date).
+    #[error("{}: {error}", .path.display())]
+    Toml {
+        /// The file.
+        path: PathBuf,
+        /// The parser's error.
+        #[source]
+        error: toml::de::Error,
+    },
+    /// A TOML value JSON cannot hold.
+    #[error("{}: {error}", .path.display())]
+    TomlValue {
+        /// The file.
+        path: PathBuf,
+        /// The conversion's error.
+        #[source]
+        error: serde_json::Error,
+    },
+}
+
+/// Why a parameter set from tables and overrides is refused ([`load_params`]).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum LoadError {
+    /// An entry of a table or an override is refused on its own.
+    #[error(transparent)]
+    Assignment(#[from] AssignmentError),
+    /// The values together make no valid parameter set (the FMU's validation).
+    #[error(transparent)]
+    Invalid(#[from] ValueError),
+}
+
+/// Why a sweep axis is refused ([`axis`], [`axis_of_values`]).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum AxisError {
+    /// A name of the axis, or a value text, is refused.
+    #[error(transparent)]
+    Assignment(#[from] AssignmentError),
+    /// The `from` or `to` value is not finite.
+    #[error("{name}: the {end} value {value} is not finite")]
+    EndNotFinite {
+        /// The axis's first variable.
+        name: &'static str,
+        /// "from" or "to".
+        end: &'static str,
+        /// The value (SI).
+        value: f64,
+    },
+    /// A given value is not finite.
+    #[error("{name}: the value {value} is not finite")]
+    NotFinite {
+        /// The axis's first variable.
+        name: &'static str,
+        /// The value (SI).
+        value: f64,
+    },
+    /// No values were given.
+    #[error("{name}: no values to sweep")]
+    NoValues {
+        /// The axis's first variable.
+        name: &'static str,
+    },
+}
 
 /// The sampling and classifier settings every study takes (the command line's common options
 /// other than the parameters and the output directory).
@@ -78,14 +166,26 @@ impl RunOptions {
 
 /// Reads a parameter file (TOML, or JSON by the `.json` extension) into a table for
 /// [`load_params`].
-pub fn read_params_file(path: &Path) -> Result<serde_json::Value, String> {
-    let source = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{source}: {e}"))?;
+pub fn read_params_file(path: &Path) -> Result<serde_json::Value, ParamsFileError> {
+    let path_buf = || path.to_path_buf();
+    let text = std::fs::read_to_string(path).map_err(|error| ParamsFileError::Read {
+        path: path_buf(),
+        error,
+    })?;
     if path.extension().is_some_and(|e| e == "json") {
-        serde_json::from_str(&text).map_err(|e| format!("{source}: {e}"))
+        serde_json::from_str(&text).map_err(|error| ParamsFileError::Json {
+            path: path_buf(),
+            error,
+        })
     } else {
-        let t: toml::Value = toml::from_str(&text).map_err(|e| format!("{source}: {e}"))?;
-        serde_json::to_value(t).map_err(|e| format!("{source}: {e}"))
+        let t: toml::Value = toml::from_str(&text).map_err(|error| ParamsFileError::Toml {
+            path: path_buf(),
+            error,
+        })?;
+        serde_json::to_value(t).map_err(|error| ParamsFileError::TomlValue {
+            path: path_buf(),
+            error,
+        })
     }
 }
 
@@ -95,7 +195,7 @@ pub fn read_params_file(path: &Path) -> Result<serde_json::Value, String> {
 pub fn load_params(
     tables: &[(&serde_json::Value, &str)],
     assignments: &[String],
-) -> Result<Params, String> {
+) -> Result<Params, LoadError> {
     let mut p = Params::default();
     for (table, source) in tables {
         apply_file(&mut p, table, source)?;
@@ -103,19 +203,23 @@ pub fn load_params(
     for a in assignments {
         apply_assignment(&mut p, a)?;
     }
-    crate::simulation::variables::validate(&p).map_err(|e| e.to_string())?;
+    crate::simulation::variables::validate(&p)?;
     Ok(p)
 }
 
 /// A sweep axis: the linked variable names (`pinion.Ra,gear.Ra`) and `steps` values from `from`
 /// to `to` (SI, or with a display unit: `0.2um`, `1000rpm`).
-pub fn axis(names: &str, from: &str, to: &str, steps: usize) -> Result<Axis, String> {
+pub fn axis(names: &str, from: &str, to: &str, steps: usize) -> Result<Axis, AxisError> {
     let names = linked_names(names)?;
     let var = parameter(&names[0])?;
     let (a, b) = (parse_value(var, from)?, parse_value(var, to)?);
-    for (what, v) in [("from", a), ("to", b)] {
-        if !v.is_finite() {
-            return Err(format!("{}: the {what} value {v} is not finite", var.name));
+    for (end, value) in [("from", a), ("to", b)] {
+        if !value.is_finite() {
+            return Err(AxisError::EndNotFinite {
+                name: var.name,
+                end,
+                value,
+            });
         }
     }
     Ok(Axis {
@@ -125,14 +229,17 @@ pub fn axis(names: &str, from: &str, to: &str, steps: usize) -> Result<Axis, Str
 }
 
 /// A sweep axis over given values (SI).
-pub fn axis_of_values(names: &str, values: Vec<f64>) -> Result<Axis, String> {
+pub fn axis_of_values(names: &str, values: Vec<f64>) -> Result<Axis, AxisError> {
     let names = linked_names(names)?;
     let var = parameter(&names[0])?;
     if values.is_empty() {
-        return Err(format!("{}: no values to sweep", var.name));
+        return Err(AxisError::NoValues { name: var.name });
     }
-    if let Some(v) = values.iter().find(|v| !v.is_finite()) {
-        return Err(format!("{}: the value {v} is not finite", var.name));
+    if let Some(&value) = values.iter().find(|v| !v.is_finite()) {
+        return Err(AxisError::NotFinite {
+            name: var.name,
+            value,
+        });
     }
     Ok(Axis { names, values })
 }
@@ -434,14 +541,13 @@ pub fn classify_report(
     run: &RunOptions,
     lyapunov: bool,
     d0: f64,
-) -> Result<(serde_json::Value, Classification), String> {
+) -> Result<(serde_json::Value, Classification), SimError> {
     let (rec, cls, lambda) = super::sweep::classify_gear(
         p,
         &run.spec(8),
         &run.classify_options(),
         lyapunov.then_some(d0),
-    )
-    .map_err(|e| e.to_string())?;
+    )?;
     let json = serde_json::json!({
         "motion": cls.motion.label(),
         "code": cls.motion.code(),
@@ -480,14 +586,13 @@ pub fn simulate(
     p: &Params,
     run: &RunOptions,
     samples_per_period: usize,
-) -> Result<Simulated, String> {
+) -> Result<Simulated, SimError> {
     let (record, classification, _) = super::sweep::classify_gear(
         p,
         &run.spec(samples_per_period),
         &run.classify_options(),
         None,
-    )
-    .map_err(|e| e.to_string())?;
+    )?;
     let poincare = record.poincare();
     let spectrum = super::amplitude_spectrum(&record.dte, record.sample_rate());
     Ok(Simulated {

@@ -162,7 +162,7 @@ pub fn run_point(base: &Params, settings: &[(&[String], f64)], opts: &SweepOptio
     let mut p = base.clone();
     for (names, value) in settings {
         if let Err(e) = set_linked(&mut p, names, *value) {
-            return failed(e);
+            return failed(e.to_string());
         }
     }
     let (rec, c, lyapunov) = match classify_gear(&p, &opts.sample, &opts.classify, opts.lyapunov_d0)

@@ -6,18 +6,123 @@
 use super::units;
 use crate::params::Params;
 use crate::simulation::variables::{by_name, set_by_name, variables, Variable};
-use crate::variables::{Access, VarType};
+use crate::variables::{Access, ValueError, VarType};
+
+/// Why a parameter given by name and value text (an override, a linked list of names, an entry
+/// of a parameter file) is refused; the message names the variable, the text and what is
+/// allowed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum AssignmentError {
+    /// The name is a variable the model computes (an output, a local).
+    #[error("{name} is an output and cannot be set{}", did_you_mean(.name))]
+    NotSettable {
+        /// The name given.
+        name: String,
+    },
+    /// No variable has this name (the message suggests the nearest settable names).
+    #[error("{name}: no such variable{}", did_you_mean(.name))]
+    Unknown {
+        /// The name given.
+        name: String,
+    },
+    /// The value text is not a number (or, for a Boolean, true/false).
+    #[error("{name}: cannot read {text:?} as {expected}")]
+    Unreadable {
+        /// The variable.
+        name: &'static str,
+        /// The text given.
+        text: String,
+        /// What was expected: "a number" or "a number or true/false".
+        expected: &'static str,
+    },
+    /// The unit after the number is not one of the variable's.
+    #[error("{name}: unknown unit {unit:?}, allowed {}", .allowed.join(", "))]
+    UnknownUnit {
+        /// The variable.
+        name: &'static str,
+        /// The unit given.
+        unit: String,
+        /// Its SI unit and display units.
+        allowed: Vec<&'static str>,
+    },
+    /// The value is refused by its variable; `message` tells it in the unit the user wrote,
+    /// with the unit they probably meant ([`units::range_message`]).
+    #[error("{message}")]
+    Refused {
+        /// The variable's own refusal (name, value in SI, allowed range).
+        #[source]
+        error: ValueError,
+        /// The message as the user reads it.
+        message: String,
+    },
+    /// An override without `=`.
+    #[error("{assignment:?}: expected name=value")]
+    NotAnAssignment {
+        /// The text given.
+        assignment: String,
+    },
+    /// Linked names of different units (one value is set to all of them).
+    #[error(
+        "cannot link {first} ({first_unit}) with {name} ({unit}): linked parameters take one \
+         value and must share a unit"
+    )]
+    UnitMismatch {
+        /// The first name of the list.
+        first: &'static str,
+        /// Its unit.
+        first_unit: &'static str,
+        /// The name of another unit.
+        name: &'static str,
+        /// Its unit.
+        unit: &'static str,
+    },
+    /// A name given twice in a list of linked names.
+    #[error("{name} is listed twice in {list:?}")]
+    ListedTwice {
+        /// The name.
+        name: String,
+        /// The list as given.
+        list: String,
+    },
+    /// A parameter file's entry that is no number, Boolean or string.
+    #[error(
+        "{file}: {key}: expected a number, a boolean or a string with a unit, found \
+         {found}{}",
+        did_you_mean(.key)
+    )]
+    FileEntry {
+        /// The file (or table) the entry is in.
+        file: String,
+        /// The entry's dotted name.
+        key: String,
+        /// The value found, as JSON.
+        found: String,
+    },
+    /// A parameter file that is not a table.
+    #[error("{file}: expected a table of variable names")]
+    NotATable {
+        /// The file (or table).
+        file: String,
+    },
+    /// An entry of a parameter file refused.
+    #[error("{file}: {error}")]
+    InFile {
+        /// The file (or table) the entry is in.
+        file: String,
+        /// Why the entry is refused.
+        #[source]
+        error: Box<AssignmentError>,
+    },
+}
 
 /// Looks up a settable parameter or input by name; an unknown name is answered with the nearest
 /// settable names ("did you mean").
-pub fn parameter(name: &str) -> Result<&'static Variable, String> {
-    match by_name(name) {
+pub fn parameter(name: &str) -> Result<&'static Variable, AssignmentError> {
+    let name = name.to_string();
+    match by_name(&name) {
         Some((_, v)) if matches!(v.access, Access::Param { .. }) => Ok(v),
-        Some(_) => Err(format!(
-            "{name} is an output and cannot be set{}",
-            did_you_mean(name)
-        )),
-        None => Err(format!("{name}: no such variable{}", did_you_mean(name))),
+        Some(_) => Err(AssignmentError::NotSettable { name }),
+        None => Err(AssignmentError::Unknown { name }),
     }
 }
 
@@ -131,7 +236,7 @@ fn split_value(text: &str) -> (&str, String) {
 /// Parses a value for `var`: a number in SI units, or a number followed by one of the variable's
 /// display units (e.g. "0.8um" or "0.8µm", "2500rpm", "20deg"); a boolean also reads `true` and
 /// `false`.
-pub fn parse_value(var: &Variable, text: &str) -> Result<f64, String> {
+pub fn parse_value(var: &Variable, text: &str) -> Result<f64, AssignmentError> {
     let text = text.trim();
     if var.ty == VarType::Boolean {
         match text.to_ascii_lowercase().as_str() {
@@ -141,72 +246,78 @@ pub fn parse_value(var: &Variable, text: &str) -> Result<f64, String> {
         }
     }
     let (num, unit) = split_value(text);
-    let unreadable = || {
-        let expected = if var.ty == VarType::Boolean {
+    let unreadable = || AssignmentError::Unreadable {
+        name: var.name,
+        text: text.to_string(),
+        expected: if var.ty == VarType::Boolean {
             "a number or true/false"
         } else {
             "a number"
-        };
-        format!("{}: cannot read {text:?} as {expected}", var.name)
+        },
     };
     let x: f64 = num.parse().map_err(|_| unreadable())?;
     if unit.is_empty() || unit == var.unit.name() {
         return Ok(x);
     }
     let units = var.unit.display_units();
-    let d = units.iter().find(|d| d.name == unit).ok_or_else(|| {
-        let names: Vec<&str> = std::iter::once(var.unit.name())
-            .chain(units.iter().map(|d| d.name))
-            .collect();
-        format!(
-            "{}: unknown unit {unit:?}, allowed {}",
-            var.name,
-            names.join(", ")
-        )
-    })?;
+    let d = units
+        .iter()
+        .find(|d| d.name == unit)
+        .ok_or_else(|| AssignmentError::UnknownUnit {
+            name: var.name,
+            unit: unit.clone(),
+            allowed: std::iter::once(var.unit.name())
+                .chain(units.iter().map(|d| d.name))
+                .collect(),
+        })?;
     units::to_si(num, d).map_err(|_| unreadable())
 }
 
 /// Sets `var` to the value written as `text`; a value out of range is answered in the
 /// variable's display unit, with the unit the user probably meant
 /// ([`units::range_message`]).
-pub fn set_text(params: &mut Params, var: &Variable, text: &str) -> Result<(), String> {
+pub fn set_text(params: &mut Params, var: &Variable, text: &str) -> Result<(), AssignmentError> {
     let v = parse_value(var, text)?;
-    set_by_name(params, var.name, v).map_err(|e| {
+    set_by_name(params, var.name, v).map_err(|error| {
         let (num, unit) = split_value(text);
         let unit = (!unit.is_empty() && unit != var.unit.name()).then_some(unit.as_str());
-        units::range_message(var, num, unit, v, e.to_string())
+        let message = units::range_message(var, num, unit, v, error.to_string());
+        AssignmentError::Refused { error, message }
     })
 }
 
 /// Applies one `name=value` override, reporting the variable, value and allowed range on error.
-pub fn apply_assignment(params: &mut Params, assignment: &str) -> Result<(), String> {
-    let (name, value) = assignment
-        .split_once('=')
-        .ok_or_else(|| format!("{assignment:?}: expected name=value"))?;
+pub fn apply_assignment(params: &mut Params, assignment: &str) -> Result<(), AssignmentError> {
+    let (name, value) =
+        assignment
+            .split_once('=')
+            .ok_or_else(|| AssignmentError::NotAnAssignment {
+                assignment: assignment.to_string(),
+            })?;
     let var = parameter(name.trim())?;
     set_text(params, var, value)
 }
 
 /// Parses a comma-separated list of linked parameter names: all must be settable, distinct and
 /// in the same unit (one value is set to all of them).
-pub fn linked_names(list: &str) -> Result<Vec<String>, String> {
+pub fn linked_names(list: &str) -> Result<Vec<String>, AssignmentError> {
     let names: Vec<String> = list.split(',').map(|s| s.trim().to_string()).collect();
     let first = parameter(&names[0])?;
     for (i, n) in names.iter().enumerate() {
         let var = parameter(n)?;
         if var.unit != first.unit {
-            return Err(format!(
-                "cannot link {} ({}) with {} ({}): linked parameters take one value and must \
-                 share a unit",
-                first.name,
-                first.unit.name(),
-                var.name,
-                var.unit.name()
-            ));
+            return Err(AssignmentError::UnitMismatch {
+                first: first.name,
+                first_unit: first.unit.name(),
+                name: var.name,
+                unit: var.unit.name(),
+            });
         }
         if names[..i].contains(n) {
-            return Err(format!("{n} is listed twice in {list:?}"));
+            return Err(AssignmentError::ListedTwice {
+                name: n.clone(),
+                list: list.to_string(),
+            });
         }
     }
     Ok(names)
@@ -220,13 +331,13 @@ pub fn apply_file(
     params: &mut Params,
     table: &serde_json::Value,
     source: &str,
-) -> Result<(), String> {
+) -> Result<(), AssignmentError> {
     fn walk(
         params: &mut Params,
         prefix: &str,
         value: &serde_json::Value,
         source: &str,
-    ) -> Result<(), String> {
+    ) -> Result<(), AssignmentError> {
         use serde_json::Value;
         let text = match value {
             Value::Object(map) => {
@@ -244,32 +355,45 @@ pub fn apply_file(
             Value::Number(n) => n.to_string(),
             Value::String(s) => s.clone(),
             other => {
-                return Err(format!(
-                    "{source}: {prefix}: expected a number, a boolean or a string with a unit, \
-                     found {other}{}",
-                    did_you_mean(prefix)
-                ))
+                return Err(AssignmentError::FileEntry {
+                    file: source.to_string(),
+                    key: prefix.to_string(),
+                    found: other.to_string(),
+                })
             }
         };
-        let var = parameter(prefix).map_err(|e| format!("{source}: {e}"))?;
-        set_text(params, var, &text).map_err(|e| format!("{source}: {e}"))
+        let in_file = |e| AssignmentError::InFile {
+            file: source.to_string(),
+            error: Box::new(e),
+        };
+        let var = parameter(prefix).map_err(in_file)?;
+        set_text(params, var, &text).map_err(in_file)
     }
     if !table.is_object() {
-        return Err(format!("{source}: expected a table of variable names"));
+        return Err(AssignmentError::NotATable {
+            file: source.to_string(),
+        });
     }
     walk(params, "", table, source)
 }
 
 /// Sets every linked parameter to `value` (SI); a value out of range is answered as by
 /// [`set_text`].
-pub fn set_linked(params: &mut Params, names: &[String], value: f64) -> Result<(), String> {
+pub fn set_linked(
+    params: &mut Params,
+    names: &[String],
+    value: f64,
+) -> Result<(), AssignmentError> {
     for n in names {
-        set_by_name(params, n, value).map_err(|e| match by_name(n) {
-            Some((_, var)) => {
-                let num = beveloid_fmi::fmi::model_description::format_real(value);
-                units::range_message(var, &num, None, value, e.to_string())
-            }
-            None => e.to_string(),
+        set_by_name(params, n, value).map_err(|error| {
+            let message = match by_name(n) {
+                Some((_, var)) => {
+                    let num = beveloid_fmi::fmi::model_description::format_real(value);
+                    units::range_message(var, &num, None, value, error.to_string())
+                }
+                None => error.to_string(),
+            };
+            AssignmentError::Refused { error, message }
         })?;
     }
     Ok(())
@@ -304,14 +428,30 @@ mod tests {
         apply_assignment(&mut p, "mesh.backlash0=1e-4").unwrap();
         assert_eq!(p.mesh.backlash0, 1e-4);
         let e = apply_assignment(&mut p, "pinion.Ra=-1").unwrap_err();
+        let AssignmentError::Refused { error, .. } = &e else {
+            panic!("not a refused value: {e:?}");
+        };
+        assert_eq!((error.name.as_str(), error.value), ("pinion.Ra", -1.0));
+        let e = e.to_string();
         assert!(
             e.contains("pinion.Ra") && e.contains("-1") && e.contains("[0.01, 50] um"),
             "{e}"
         );
-        assert!(apply_assignment(&mut p, "pinion.Ra=1furlong").is_err());
-        assert!(apply_assignment(&mut p, "nope=1")
-            .unwrap_err()
-            .contains("nope"));
+        let e = apply_assignment(&mut p, "pinion.Ra=1furlong").unwrap_err();
+        assert!(
+            matches!(&e, AssignmentError::UnknownUnit { name: "pinion.Ra", unit, .. } if unit == "furlong"),
+            "{e:?}"
+        );
+        let e = apply_assignment(&mut p, "nope=1").unwrap_err();
+        assert_eq!(
+            e,
+            AssignmentError::Unknown {
+                name: "nope".into()
+            }
+        );
+        assert!(e.to_string().contains("nope"));
+        let e = apply_assignment(&mut p, "pinion.Ra").unwrap_err();
+        assert_eq!(e.to_string(), "\"pinion.Ra\": expected name=value");
         assert!(linked_names("pinion.Ra,gear.Ra").is_ok());
         assert!(linked_names("pinion.Ra,mesh.dte").is_err());
     }
@@ -329,9 +469,23 @@ mod tests {
         assert!(p.model.friction);
         assert!(apply_assignment(&mut p, "mesh.backlash0=true").is_err());
         let e = apply_assignment(&mut p, "pinion.ra=1e-6").unwrap_err();
-        assert!(e.contains("did you mean pinion.Ra"), "{e}");
+        assert!(e.to_string().contains("did you mean pinion.Ra"), "{e}");
         let e = linked_names("pinion.Ra,operating.speed").unwrap_err();
-        assert!(e.contains("unit"), "{e}");
+        assert!(
+            matches!(
+                e,
+                AssignmentError::UnitMismatch {
+                    first: "pinion.Ra",
+                    first_unit: "m",
+                    name: "operating.speed",
+                    unit: "rad/s"
+                }
+            ),
+            "{e:?}"
+        );
+        assert!(e.to_string().contains("unit"), "{e}");
+        let e = linked_names("pinion.Ra,pinion.Ra").unwrap_err();
+        assert!(matches!(&e, AssignmentError::ListedTwice { name, .. } if name == "pinion.Ra"));
     }
 
     /// A parameter file that names a few variables of one gear changes those and nothing else:

@@ -5,7 +5,7 @@
 
 use beveloid::analysis::checkpoint::{run_pending, write_atomic, Checkpoint, Existing, RunEnd};
 use beveloid::analysis::plot::{
-    self, Bifurcation, FourPanel, ProbabilityMaps, ProbabilityPlot, RegimePlot,
+    self, Bifurcation, FourPanel, PlotError, ProbabilityMaps, ProbabilityPlot, RegimePlot,
 };
 use beveloid::analysis::study::{
     self, axis, axis_label, csv_unit, ensemble_regime_record, ensemble_sweep_record, load_params,
@@ -234,10 +234,8 @@ struct Common {
 }
 
 impl Common {
-    fn load(&self) -> Result<Params, String> {
-        limits::REL_TOL
-            .check("--rel-tol", self.rel_tol)
-            .map_err(|e| e.to_string())?;
+    fn load(&self) -> Result<Params, Failure> {
+        limits::REL_TOL.check("--rel-tol", self.rel_tol)?;
         let p = self.params()?;
         for warning in beveloid::simulation::variables::initialization_warnings(&p) {
             eprintln!("warning: {warning}");
@@ -247,14 +245,14 @@ impl Common {
     }
 
     /// The parameters of --params and --set.
-    fn params(&self) -> Result<Params, String> {
+    fn params(&self) -> Result<Params, Failure> {
         let file = match &self.params {
             Some(path) => Some((read_params_file(path)?, path.display().to_string())),
             None => None,
         };
         let tables: Vec<(&serde_json::Value, &str)> =
             file.iter().map(|(t, s)| (t, s.as_str())).collect();
-        load_params(&tables, &self.set)
+        Ok(load_params(&tables, &self.set)?)
     }
 
     /// The sampling and classifier settings.
@@ -405,7 +403,7 @@ fn written(paths: &[PathBuf]) {
     }
 }
 
-fn simulate(c: &Common, spp: usize, shown: usize, harmonics: usize) -> Result<(), String> {
+fn simulate(c: &Common, spp: usize, shown: usize, harmonics: usize) -> Result<(), Failure> {
     let p = c.load()?;
     let study::Simulated {
         record: rec,
@@ -415,9 +413,9 @@ fn simulate(c: &Common, spp: usize, shown: usize, harmonics: usize) -> Result<()
     } = study::simulate(&p, &c.run(), spp)?;
     let fm = rec.mesh_frequency();
     let csv = |name: &str| c.out.join(name);
-    export::time_series(&csv("simulate.csv"), &rec).map_err(|e| e.to_string())?;
-    export::poincare(&csv("poincare.csv"), &set.points).map_err(|e| e.to_string())?;
-    export::spectrum(&csv("spectrum.csv"), &spectrum).map_err(|e| e.to_string())?;
+    export::time_series(&csv("simulate.csv"), &rec)?;
+    export::poincare(&csv("poincare.csv"), &set.points)?;
+    export::spectrum(&csv("spectrum.csv"), &spectrum)?;
     say!("{}", operating_point(&p, &[]).replace('\n', "; "));
     say!(
         "mesh frequency f_m = {fm:.2} Hz, motion: {}",
@@ -463,7 +461,7 @@ fn record(
     path: &std::path::Path,
     (stop, interval): (f64, f64),
     names: &[String],
-) -> Result<(), String> {
+) -> Result<(), Failure> {
     let p = c.params()?;
     let vars = fmu_run::recorded(names)?;
     let rows = fmu_run::record_csv(p, stop, interval, &vars, path)?;
@@ -476,7 +474,7 @@ fn record(
 }
 
 /// `variables`: every variable of the table, as `fmpy info` lists them.
-fn variables_cmd(causality: Option<&str>) -> Result<(), String> {
+fn variables_cmd(causality: Option<&str>) -> Result<(), Failure> {
     let (header, rows) =
         beveloid_fmi::fmi::docs::rows::<GearFmu>(beveloid_fmi::fmi::Standard::Fmi2);
     let col = |name: &str| header.iter().position(|h| *h == name);
@@ -498,7 +496,8 @@ fn variables_cmd(causality: Option<&str>) -> Result<(), String> {
             return Err(format!(
                 "--causality {c}: none, the causalities are {}",
                 known.into_iter().collect::<Vec<_>>().join(", ")
-            ));
+            )
+            .into());
         }
     }
     let rows: Vec<&Vec<String>> = rows
@@ -541,7 +540,7 @@ fn variables_cmd(causality: Option<&str>) -> Result<(), String> {
     Ok(())
 }
 
-fn classify_cmd(c: &Common, lyapunov: bool, d0: f64) -> Result<(), String> {
+fn classify_cmd(c: &Common, lyapunov: bool, d0: f64) -> Result<(), Failure> {
     let p = c.load()?;
     let (json, cls) = study::classify_report(&p, &c.run(), lyapunov, d0)?;
     say!(
@@ -549,10 +548,10 @@ fn classify_cmd(c: &Common, lyapunov: bool, d0: f64) -> Result<(), String> {
         operating_point(&p, &[]).replace('\n', "; "),
         cls.describe()
     );
-    let text = serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?;
+    let text = serde_json::to_string_pretty(&json)?;
     say!("{text}");
     let path = c.out.join("classify.json");
-    std::fs::write(&path, text + "\n").map_err(|e| e.to_string())?;
+    std::fs::write(&path, text + "\n")?;
     written(&[path]);
     Ok(())
 }
@@ -565,7 +564,7 @@ struct DirLock {
 }
 
 impl DirLock {
-    fn acquire(out: &std::path::Path) -> Result<Self, String> {
+    fn acquire(out: &std::path::Path) -> Result<Self, Failure> {
         let path = out.join(".sweep.lock");
         let file = std::fs::OpenOptions::new()
             .create(true)
@@ -589,7 +588,8 @@ impl DirLock {
                     )
                 } else {
                     format!("{}: cannot lock: {e}", path.display())
-                });
+                }
+                .into());
             }
         }
         Ok(Self { _file: file })
@@ -605,7 +605,7 @@ struct Interrupt {
 }
 
 impl Interrupt {
-    fn install() -> Result<Self, String> {
+    fn install() -> Result<Self, Failure> {
         use signal_hook::consts::{SIGINT, SIGTERM};
         let stop = Arc::new(AtomicBool::new(false));
         let which = Arc::new(AtomicUsize::new(0));
@@ -639,24 +639,30 @@ impl Interrupt {
         };
         Failure {
             code,
-            message: format!(
+            error: format!(
                 "{why}: {done} of {total} points finished and kept in {}; run the same command \
                  with --resume to finish the sweep",
                 out.join(".sweep").display()
-            ),
+            )
+            .into(),
         }
     }
 }
 
-/// An error message and the exit status it ends the process with.
+/// What ends a command: the error (the library's typed errors as they are, or the command
+/// line's own message) and the exit status it ends the process with.
 struct Failure {
     code: u8,
-    message: String,
+    error: Box<dyn std::error::Error>,
 }
 
-impl From<String> for Failure {
-    fn from(message: String) -> Self {
-        Self { code: 1, message }
+/// Any error (or message) ends the process with status 1.
+impl<E: Into<Box<dyn std::error::Error>>> From<E> for Failure {
+    fn from(error: E) -> Self {
+        Self {
+            code: 1,
+            error: error.into(),
+        }
     }
 }
 
@@ -710,7 +716,7 @@ where
                     std::thread::sleep(std::time::Duration::from_millis(10));
                 }
             }
-            Ok(())
+            Ok::<(), String>(())
         },
     )?;
     progress.finish();
@@ -735,8 +741,8 @@ where
 fn figure(
     out: &std::path::Path,
     stem: &str,
-    draw: impl FnOnce(&std::path::Path) -> Result<Vec<PathBuf>, String>,
-) -> Result<Vec<PathBuf>, String> {
+    draw: impl FnOnce(&std::path::Path) -> Result<Vec<PathBuf>, PlotError>,
+) -> Result<Vec<PathBuf>, Failure> {
     let tmp = out.join(format!(".{stem}.partial-{}", std::process::id()));
     let mut paths = Vec::new();
     for p in draw(&tmp)? {
@@ -748,8 +754,8 @@ fn figure(
     Ok(paths)
 }
 
-fn write_final(path: &std::path::Path, text: &str) -> Result<(), String> {
-    write_atomic(path, text.as_bytes()).map_err(|e| format!("{}: {e}", path.display()))
+fn write_final(path: &std::path::Path, text: &str) -> Result<(), Failure> {
+    write_atomic(path, text.as_bytes()).map_err(|e| format!("{}: {e}", path.display()).into())
 }
 
 /// The motion of a record's code (n, 0 quasi-periodic, −1 chaotic, −2 undetermined), none for a
@@ -779,7 +785,7 @@ fn most_frequent(records: &[serde_json::Value], per: usize) -> Vec<Option<Motion
 
 /// The seeds of `--seeds`, checked against the grid (`points` grid points; `names` the swept
 /// variables, of which `surface.seed` must not be one).
-fn seeds_of(run: &SweepRun, points: usize, names: &[&String]) -> Result<Option<Vec<u64>>, String> {
+fn seeds_of(run: &SweepRun, points: usize, names: &[&String]) -> Result<Option<Vec<u64>>, Failure> {
     let Some(text) = &run.seeds else {
         return Ok(None);
     };
@@ -787,7 +793,8 @@ fn seeds_of(run: &SweepRun, points: usize, names: &[&String]) -> Result<Option<V
         return Err(format!(
             "--seeds sets {}, which is also swept; sweep it or give --seeds, not both",
             ensemble::SEED_VARIABLE
-        ));
+        )
+        .into());
     }
     let seeds = ensemble::parse_seeds(text, limits::POINTS as usize)?;
     let total = points.saturating_mul(seeds.len());
@@ -796,7 +803,8 @@ fn seeds_of(run: &SweepRun, points: usize, names: &[&String]) -> Result<Option<V
             "{points} grid points × {} seeds = {total} runs: at most {}",
             seeds.len(),
             limits::POINTS
-        ));
+        )
+        .into());
     }
     Ok(Some(seeds))
 }
@@ -969,7 +977,7 @@ fn sweep2d_cmd(
     }
     let (nx, cells) = (ax.values.len(), ax.values.len() * ay.values.len());
     let what = format!("{nx} × {} = {cells} cells", ay.values.len());
-    limits::points(what, cells as u64, "map").map_err(|e| Failure::from(e.to_string()))?;
+    limits::points(what, cells as u64, "map")?;
     let seeds = seeds_of(
         run,
         cells,
@@ -1089,8 +1097,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             harmonics,
             ..
         } => {
-            limits::samples(common.periods as u64, *samples_per_period as u64)
-                .map_err(|e| Failure::from(e.to_string()))?;
+            limits::samples(common.periods as u64, *samples_per_period as u64)?;
             Ok(simulate(common, *samples_per_period, *shown, *harmonics)?)
         }
         Command::Variables { causality } => Ok(variables_cmd(causality.as_deref())?),
@@ -1099,9 +1106,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             lyapunov,
             d0,
         } => {
-            limits::D0
-                .check("--d0", *d0)
-                .map_err(|e| Failure::from(e.to_string()))?;
+            limits::D0.check("--d0", *d0)?;
             Ok(classify_cmd(common, *lyapunov, *d0)?)
         }
         Command::Sweep {
@@ -1137,7 +1142,7 @@ fn main() -> ExitCode {
     match run(Cli::parse()) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {}", e.message);
+            eprintln!("error: {}", e.error);
             ExitCode::from(e.code)
         }
     }

@@ -21,7 +21,7 @@ pub struct Bifurcation {
 }
 
 /// Draws the bifurcation diagram with colour bands for the motion type to `<stem>.png/.svg`.
-pub fn bifurcation(stem: &Path, b: &Bifurcation) -> Result<Vec<PathBuf>, String> {
+pub fn bifurcation(stem: &Path, b: &Bifurcation) -> Result<Vec<PathBuf>, PlotError> {
     render!(stem, (1400, 800), |root| draw_bifurcation(root, b))
 }
 
@@ -132,7 +132,7 @@ pub struct RegimePlot {
 }
 
 /// Draws the regime map (a heat map of the motion type) to `<stem>.png/.svg`.
-pub fn regime_map(stem: &Path, r: &RegimePlot) -> Result<Vec<PathBuf>, String> {
+pub fn regime_map(stem: &Path, r: &RegimePlot) -> Result<Vec<PathBuf>, PlotError> {
     render!(stem, (1200, 900), |root| draw_regime(root, r))
 }
 

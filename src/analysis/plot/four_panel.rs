@@ -35,7 +35,7 @@ pub struct FourPanel {
 
 /// Draws the four-panel figure (phase plane, Poincaré map, time response, spectrum) to
 /// `<stem>.png` and `<stem>.svg`.
-pub fn four_panel(stem: &Path, f: &FourPanel) -> Result<Vec<PathBuf>, String> {
+pub fn four_panel(stem: &Path, f: &FourPanel) -> Result<Vec<PathBuf>, PlotError> {
     render!(stem, (1400, 1000), |root| draw_four_panel(root, f))
 }
 

@@ -21,7 +21,7 @@ fn fonts() {
     });
 }
 
-type DrawResult = Result<(), String>;
+type DrawResult = Result<(), PlotError>;
 
 /// Draws a title of one or more lines (separated by '\n') centred at the top of `root`, the first
 /// in bold, and returns the area below it.
@@ -29,7 +29,7 @@ fn title_block<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     title: &str,
     size: u32,
-) -> Result<DrawingArea<DB, Shift>, String>
+) -> Result<DrawingArea<DB, Shift>, PlotError>
 where
     DB::ErrorType: 'static,
 {
@@ -55,8 +55,13 @@ where
     Ok(rest)
 }
 
-fn err<E: std::fmt::Display>(e: E) -> String {
-    e.to_string()
+/// Why a figure cannot be drawn or written: the drawing backend's error (bitmap or SVG).
+#[derive(Debug, thiserror::Error)]
+#[error(transparent)]
+pub struct PlotError(Box<dyn std::error::Error + Send + Sync>);
+
+fn err<E: std::error::Error + Send + Sync + 'static>(e: E) -> PlotError {
+    PlotError(Box::new(e))
 }
 
 /// Renders `draw` into `<stem>.png` and `<stem>.svg`, returning both paths.

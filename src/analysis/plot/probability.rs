@@ -49,7 +49,7 @@ fn class_colour(c: Class) -> RGBColor {
 }
 
 /// Draws the probability of each class stacked over the swept value to `<stem>.png/.svg`.
-pub fn probability_stack(stem: &Path, p: &ProbabilityPlot) -> Result<Vec<PathBuf>, String> {
+pub fn probability_stack(stem: &Path, p: &ProbabilityPlot) -> Result<Vec<PathBuf>, PlotError> {
     render!(stem, (1400, 800), |root| draw_stack(root, p))
 }
 
@@ -115,7 +115,7 @@ where
 }
 
 /// Draws the maps of P(chaotic) and P(not period-1) side by side to `<stem>.png/.svg`.
-pub fn probability_maps(stem: &Path, m: &ProbabilityMaps) -> Result<Vec<PathBuf>, String> {
+pub fn probability_maps(stem: &Path, m: &ProbabilityMaps) -> Result<Vec<PathBuf>, PlotError> {
     render!(stem, (1800, 850), |root| draw_maps(root, m))
 }
 
