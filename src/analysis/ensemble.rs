@@ -246,6 +246,28 @@ mod tests {
         }
     }
 
+    #[test]
+    fn a_refused_seed_text_says_what_is_wrong_with_it() {
+        let problem = |text: &str| parse_seeds(text, 100).unwrap_err().problem;
+        assert_eq!(problem("3..1"), SeedsProblem::Reversed { from: 3, to: 1 });
+        assert_eq!(problem("a..2"), SeedsProblem::NotAnInteger("a".into()));
+        assert_eq!(problem("1,2,1"), SeedsProblem::Twice(1));
+        assert_eq!(
+            problem("0..200"),
+            SeedsProblem::TooMany {
+                count: 201,
+                max: 100
+            }
+        );
+        assert_eq!(problem("2147483648"), SeedsProblem::TooLarge(2_147_483_648));
+        let e = parse_seeds("3..1", 100).unwrap_err();
+        assert_eq!(e.text, "3..1");
+        assert_eq!(
+            e.to_string(),
+            "--seeds 3..1: 1 is below 3; give A..B (both included) or a list 0,3,7"
+        );
+    }
+
     /// Wilson's interval against the closed form evaluated by hand (z = 1.959964): 0 of 20 gives
     /// (0, 2·0.080563), 10 of 20 gives 0.5 ± 0.200702, 20 of 20 mirrors 0 of 20.
     #[test]

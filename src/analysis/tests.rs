@@ -420,3 +420,42 @@ fn gear_labels_say_when_they_are_uncertain() {
     assert_eq!(c.motion, Motion::QuasiPeriodic, "{c:?}");
     assert_eq!(c.doubt, Some(Doubt::NearPeriod(1)), "{c:?}");
 }
+
+/// The study functions' errors name what they refuse: an axis of a variable that does not
+/// exist or of values that are not finite, and a parameter set the FMU's validation refuses.
+#[test]
+fn study_errors_carry_what_they_refuse() {
+    use super::study::{axis, axis_of_values, load_params, AxisError, LoadError};
+    use super::values::AssignmentError;
+    let e = axis("pinion.Rb", "1um", "2um", 3).unwrap_err();
+    assert!(
+        matches!(&e, AxisError::Assignment(AssignmentError::Unknown { name }) if name == "pinion.Rb"),
+        "{e:?}"
+    );
+    assert!(
+        e.to_string().starts_with("pinion.Rb: no such variable"),
+        "{e}"
+    );
+    let e = axis("pinion.Ra", "1um", "1e400", 3).unwrap_err();
+    assert!(
+        matches!(e, AxisError::EndNotFinite { name: "pinion.Ra", end: "to", value } if value == f64::INFINITY),
+        "{e:?}"
+    );
+    let e = axis_of_values("pinion.Ra", vec![]).unwrap_err();
+    assert_eq!(e, AxisError::NoValues { name: "pinion.Ra" });
+    assert_eq!(e.to_string(), "pinion.Ra: no values to sweep");
+    let e = load_params(&[], &["pinion.teeth=3".into()]).unwrap_err();
+    let LoadError::Assignment(AssignmentError::Refused { error, .. }) = &e else {
+        panic!("not a refused value: {e:?}");
+    };
+    assert_eq!((error.name.as_str(), error.value), ("pinion.teeth", 3.0));
+    let e = load_params(
+        &[],
+        &["operating.speed=0".into(), "model.drive_mode=1".into()],
+    )
+    .unwrap_err();
+    assert!(
+        matches!(&e, LoadError::Invalid(v) if v.name == "operating.speed"),
+        "{e:?}"
+    );
+}

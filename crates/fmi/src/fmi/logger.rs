@@ -305,3 +305,25 @@ impl Logger {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_unknown_category_is_named_with_the_known_ones() {
+        let mut logger = Logger::new(None, std::ptr::null_mut(), "test", false);
+        assert_eq!(logger.set_debug_logging(true, &["logEvents"]), Ok(()));
+        assert!(logger.enabled(Category::Events));
+        let e = logger
+            .set_debug_logging(true, &["logEvents", "logNothing"])
+            .unwrap_err();
+        assert_eq!(e.name, "logNothing");
+        assert_eq!(e.known, CATEGORIES.map(|(_, n)| n).to_vec());
+        assert_eq!(
+            e.to_string(),
+            "unknown log category \"logNothing\" (known: logEvents, logStatusWarning, \
+             logStatusDiscard, logStatusError, logStatusFatal, logAll)"
+        );
+    }
+}

@@ -1,0 +1,142 @@
+//! The models' errors are typed: a refused parameter, snapshot or FMU state gives the variant
+//! that carries what was refused (the parameter's name, value and range; the part of the bytes
+//! that is wrong), and its message is the one the FMI layer logs.
+
+use beveloid::drivetrain::motor::{MotorFmu, MotorFmuParams};
+use beveloid::drivetrain::DrivetrainFmuError;
+use beveloid::framing::FrameError;
+use beveloid::mesh::MeshError;
+use beveloid::params::Params;
+use beveloid::simulation::fmu::{GearFmu, GearFmuError};
+use beveloid::simulation::{SimError, SnapshotError};
+use beveloid_fmi::fmi::mode::Mode;
+use beveloid_fmi::fmi::plain_state::PlainStateError;
+use beveloid_fmi::fmi::session::Session;
+use beveloid_fmi::fmi::state::{FmuState, Inconsistency, StateError};
+use beveloid_fmi::fmi::FmuModel;
+
+#[test]
+fn a_parameter_out_of_its_range_names_the_parameter_value_and_range() {
+    let mut p = Params::default();
+    p.pinion.teeth = 3;
+    let e = GearFmu::exit_initialization(p, 0.0, None).err().unwrap();
+    let GearFmuError::Simulation(SimError::Invalid(v)) = &e else {
+        panic!("not a refused value: {e:?}");
+    };
+    assert_eq!((v.name.as_str(), v.value), ("pinion.teeth", 3.0));
+    assert_eq!(
+        e.to_string(),
+        "pinion.teeth = 3: out of range, allowed [5, 500]"
+    );
+}
+
+#[test]
+fn a_tolerance_the_solver_refuses_is_the_value_error_of_solver_rel_tol() {
+    let mut p = Params::default();
+    let e = GearFmu::apply_tolerance(&mut p, 2.0, &|_| false).unwrap_err();
+    let GearFmuError::Value(v) = &e else {
+        panic!("not a refused value: {e:?}");
+    };
+    assert_eq!((v.name.as_str(), v.value), ("solver.rel_tol", 2.0));
+    assert_eq!(
+        e.to_string(),
+        "solver.rel_tol = 2: out of range, allowed (0, 1)"
+    );
+    assert_eq!(p, Params::default(), "a refused tolerance changes nothing");
+}
+
+#[test]
+fn a_pair_that_does_not_mesh_is_the_geometry_error_of_the_mesh() {
+    let mut p = Params::default();
+    p.pinion.profile_shift = -1.0;
+    let e = GearFmu::exit_initialization(p, 0.0, None).err().unwrap();
+    assert!(
+        matches!(
+            e,
+            GearFmuError::Simulation(SimError::Mesh(MeshError::Geometry(_)))
+        ),
+        "{e:?}"
+    );
+    assert!(e.to_string().contains("pinion.profile_shift"), "{e}");
+}
+
+#[test]
+fn snapshot_bytes_that_are_not_a_snapshot_give_the_frame_error() {
+    let e = GearFmu::snapshot_from_bytes(b"not a snapshot").unwrap_err();
+    assert_eq!(
+        e,
+        GearFmuError::Snapshot(SnapshotError::Frame(FrameError::Truncated))
+    );
+    let e = MotorFmu::snapshot_from_bytes(b"not a snapshot").unwrap_err();
+    assert!(
+        matches!(
+            e,
+            DrivetrainFmuError::State(PlainStateError::Frame(FrameError::Truncated))
+        ),
+        "{e:?}"
+    );
+}
+
+#[test]
+fn a_drivetrain_parameter_out_of_range_is_the_value_error() {
+    let p = MotorFmuParams {
+        initial_torque: f64::NAN,
+        ..MotorFmuParams::default()
+    };
+    let e = MotorFmu::exit_initialization(p, 0.0, None).err().unwrap();
+    let DrivetrainFmuError::Value(v) = &e else {
+        panic!("not a refused value: {e:?}");
+    };
+    assert!(v.value.is_nan(), "{v:?}");
+    assert!(e.to_string().contains("must be finite"), "{e}");
+}
+
+/// A saved FMU state's bytes, taken apart: each kind of damage gives its own variant.
+#[test]
+fn fmu_state_bytes_give_the_variant_of_what_is_wrong() {
+    let state = FmuState::<GearFmu>::new(Session::default(), Params::default(), None);
+    let bytes = state.to_bytes().to_vec();
+    assert!(FmuState::<GearFmu>::from_bytes(&bytes).is_ok());
+    let parse = |b: &[u8]| FmuState::<GearFmu>::from_bytes(b).err().unwrap();
+
+    let e = parse(&bytes[..bytes.len() - 1]);
+    assert!(
+        matches!(e, StateError::BadLength { len } if len == bytes.len() - 1),
+        "{e:?}"
+    );
+    let mut magic = bytes.clone();
+    magic[0] ^= 1;
+    assert!(matches!(parse(&magic), StateError::NotAState));
+    let mut sum = bytes.clone();
+    sum[30] ^= 1;
+    let e = parse(&sum);
+    assert!(matches!(e, StateError::Checksum), "{e:?}");
+    assert_eq!(
+        e.to_string(),
+        "serialized FMU state is corrupted (checksum mismatch)"
+    );
+    // A state of another FMU (the motor's) is refused by its GUID.
+    let motor = FmuState::<MotorFmu>::new(Session::default(), MotorFmuParams::default(), None);
+    let e = parse(motor.to_bytes());
+    assert!(matches!(e, StateError::OtherFmu), "{e:?}");
+    // A state no instance could have saved: initialized without a model.
+    let session = Session {
+        mode: Mode::StepComplete,
+        ..Session::default()
+    };
+    let orphan = FmuState::<GearFmu>::new(session, Params::default(), None);
+    let e = parse(orphan.to_bytes());
+    assert!(
+        matches!(
+            e,
+            StateError::Inconsistent(Inconsistency::NoModel {
+                mode: "stepComplete"
+            })
+        ),
+        "{e:?}"
+    );
+    assert_eq!(
+        e.to_string(),
+        "serialized FMU state is inconsistent: state stepComplete without a model"
+    );
+}
