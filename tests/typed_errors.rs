@@ -6,9 +6,10 @@ use beveloid::drivetrain::motor::{MotorFmu, MotorFmuParams};
 use beveloid::drivetrain::DrivetrainFmuError;
 use beveloid::framing::FrameError;
 use beveloid::mesh::MeshError;
-use beveloid::params::Params;
+use beveloid::params::{ranges, Params};
 use beveloid::simulation::fmu::{GearFmu, GearFmuError};
 use beveloid::simulation::{SimError, SnapshotError};
+use beveloid::variables::{Rejection, Unit};
 use beveloid_fmi::fmi::mode::Mode;
 use beveloid_fmi::fmi::plain_state::PlainStateError;
 use beveloid_fmi::fmi::session::Session;
@@ -24,6 +25,13 @@ fn a_parameter_out_of_its_range_names_the_parameter_value_and_range() {
         panic!("not a refused value: {e:?}");
     };
     assert_eq!((v.name.as_str(), v.value), ("pinion.teeth", 3.0));
+    assert_eq!(
+        v.reason,
+        Rejection::OutOfRange {
+            bounds: ranges::TEETH.bounds(),
+            unit: Unit::One
+        }
+    );
     assert_eq!(
         e.to_string(),
         "pinion.teeth = 3: out of range, allowed [5, 500]"
@@ -61,6 +69,21 @@ fn a_pair_that_does_not_mesh_is_the_geometry_error_of_the_mesh() {
 }
 
 #[test]
+fn a_combination_the_model_refuses_is_a_combination_rejection() {
+    let mut p = Params::default();
+    p.operating.speed = 0.0;
+    let e = GearFmu::exit_initialization(p, 0.0, None).err().unwrap();
+    let GearFmuError::Simulation(SimError::Invalid(v)) = &e else {
+        panic!("not a refused value: {e:?}");
+    };
+    assert_eq!((v.name.as_str(), v.value), ("operating.speed", 0.0));
+    let Rejection::Combination(why) = &v.reason else {
+        panic!("not a combination: {v:?}");
+    };
+    assert!(why.contains("model.drive_mode"), "{why}");
+}
+
+#[test]
 fn snapshot_bytes_that_are_not_a_snapshot_give_the_frame_error() {
     let e = GearFmu::snapshot_from_bytes(b"not a snapshot").unwrap_err();
     assert_eq!(
@@ -88,6 +111,16 @@ fn a_drivetrain_parameter_out_of_range_is_the_value_error() {
         panic!("not a refused value: {e:?}");
     };
     assert!(v.value.is_nan(), "{v:?}");
+    assert!(
+        matches!(
+            v.reason,
+            Rejection::NotFinite {
+                unit: Unit::NewtonMetre,
+                ..
+            }
+        ),
+        "{v:?}"
+    );
     assert!(e.to_string().contains("must be finite"), "{e}");
 }
 

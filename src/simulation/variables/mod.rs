@@ -12,7 +12,7 @@ pub use table::variables;
 use crate::dynamics::Outputs;
 use crate::params::{DriveMode, GearParams, MeshParams, Params, StiffnessModel, TOLERANCE_LENGTH};
 use crate::text::Number;
-use crate::variables::{self as generic, ValueError};
+use crate::variables::{self as generic, Rejection, ValueError};
 
 /// One variable of the gear pair.
 pub type Variable = generic::Variable<Params, Outputs>;
@@ -36,7 +36,9 @@ pub fn validate(params: &Params) -> Result<(), ValueError> {
         return Err(ValueError {
             name: "mesh.k_amp1 + mesh.k_amp2 + mesh.k_amp3".into(),
             value: k_sum,
-            reason: "the sum of |k_j| must stay below 1 so that k(t) > 0, allowed [0, 1)".into(),
+            reason: Rejection::Combination(
+                "the sum of |k_j| must stay below 1 so that k(t) > 0, allowed [0, 1)".into(),
+            ),
         });
     }
     for (name, gear) in [("pinion", &params.pinion), ("gear", &params.gear)] {
@@ -48,9 +50,11 @@ pub fn validate(params: &Params) -> Result<(), ValueError> {
         return Err(ValueError {
             name: "operating.speed".into(),
             value: 0.0,
-            reason: "the nominal-speed mode (model.drive_mode = 1) needs a speed above 0; to \
-                     start from rest use the drivetrain mode (model.drive_mode = 2)"
-                .into(),
+            reason: Rejection::Combination(
+                "the nominal-speed mode (model.drive_mode = 1) needs a speed above 0; to start \
+                 from rest use the drivetrain mode (model.drive_mode = 2)"
+                    .into(),
+            ),
         });
     }
     Ok(())
@@ -63,12 +67,12 @@ fn check_body(name: &str, gear: &GearParams, mesh: &MeshParams) -> Result<(), Va
         return Err(ValueError {
             name: format!("{name}.bore_radius"),
             value: gear.bore_radius,
-            reason: format!(
+            reason: Rejection::Combination(format!(
                 "the bore must lie inside the reference radius m_n N / (2 cos beta) = {} m \
                  for the body from the geometry ({name}.mass or {name}.inertia = 0); give \
                  {name}.mass and {name}.inertia, or a smaller bore",
                 Number(radius)
-            ),
+            )),
         });
     }
     Ok(())

@@ -4,10 +4,12 @@
 //! parameter validation and its documented variable list. Generic over the model's parameter set
 //! `P` and outputs `O`; nothing here knows a model.
 
+mod error;
 mod real_vars;
 mod units;
 
 pub use crate::{local_var, real_output, real_param};
+pub use error::{Rejection, ValueError};
 pub use units::{DisplayUnit, Unit};
 
 /// FMI base type of a variable.
@@ -325,63 +327,26 @@ impl<P, O> std::fmt::Debug for Variable<P, O> {
     }
 }
 
-/// A rejected value: which variable, what value, and what range is allowed.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ValueError {
-    /// Variable name.
-    pub name: String,
-    /// Rejected value.
-    pub value: f64,
-    /// Human-readable reason including the allowed range.
-    pub reason: String,
-}
-
-impl std::fmt::Display for ValueError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{} = {}: {}", self.name, self.value, self.reason)
-    }
-}
-
-impl std::error::Error for ValueError {}
-
 impl<P, O> Variable<P, O> {
     /// Checks a candidate value for this parameter or input against its type and bounds.
     pub fn check(&self, value: f64) -> Result<(), ValueError> {
         let Access::Param { bounds, .. } = self.access else {
-            let what = match self.causality {
-                Causality::Local => "is computed by the model (a local variable)",
-                Causality::CalculatedParameter => {
-                    "is calculated from the parameters (a calculated parameter)"
-                }
-                _ => "is an output",
-            };
-            return Err(self.reject(value, format!("{what} and cannot be set")));
+            return Err(self.reject(value, Rejection::NotSettable(self.causality)));
         };
-        // The range with its unit, as the physics' range errors write it
-        // (the models' `params::RangeError`): "[5, 500]", "(0, 0.00005] m".
-        let unit = match self.unit {
-            Unit::One => String::new(),
-            u => format!(" {}", u.name()),
-        };
+        let unit = self.unit;
         if !value.is_finite() {
-            return Err(self.reject(
-                value,
-                format!("must be finite, allowed {}{unit}", bounds.describe()),
-            ));
+            return Err(self.reject(value, Rejection::NotFinite { bounds, unit }));
         }
         if self.ty != VarType::Real && value.fract() != 0.0 {
-            return Err(self.reject(value, "must be a whole number".into()));
+            return Err(self.reject(value, Rejection::NotWhole));
         }
         if !bounds.contains(value) {
-            return Err(self.reject(
-                value,
-                format!("out of range, allowed {}{unit}", bounds.describe()),
-            ));
+            return Err(self.reject(value, Rejection::OutOfRange { bounds, unit }));
         }
         Ok(())
     }
 
-    fn reject(&self, value: f64, reason: String) -> ValueError {
+    fn reject(&self, value: f64, reason: Rejection) -> ValueError {
         ValueError {
             name: self.name.to_string(),
             value,
@@ -409,7 +374,7 @@ pub fn set_by_name<P, O>(
         return Err(ValueError {
             name: name.to_string(),
             value,
-            reason: "no such variable".into(),
+            reason: Rejection::NoSuchVariable,
         });
     };
     var.check(value)?;
