@@ -6,9 +6,9 @@ use beveloid::drivetrain::motor::{MotorFmu, MotorFmuParams};
 use beveloid::drivetrain::DrivetrainFmuError;
 use beveloid::framing::FrameError;
 use beveloid::mesh::MeshError;
-use beveloid::params::{ranges, Params};
+use beveloid::params::{ranges, Params, SolverMethod};
 use beveloid::simulation::fmu::{GearFmu, GearFmuError};
-use beveloid::simulation::{SimError, SnapshotError};
+use beveloid::simulation::{PayloadError, SimError, SnapshotError};
 use beveloid::variables::{Rejection, Unit};
 use beveloid_fmi::fmi::mode::Mode;
 use beveloid_fmi::fmi::plain_state::PlainStateError;
@@ -122,6 +122,38 @@ fn a_drivetrain_parameter_out_of_range_is_the_value_error() {
         "{v:?}"
     );
     assert!(e.to_string().contains("must be finite"), "{e}");
+}
+
+/// A snapshot that does not fit the model it is restored into names what does not fit.
+#[test]
+fn an_inconsistent_gear_snapshot_gives_the_payload_variant() {
+    let mut p = Params::default();
+    p.model.translational_dofs = false; // the cheap build
+    let fmu = GearFmu::exit_initialization(p, 0.0, None).unwrap();
+    let snap = fmu.snapshot();
+    let mut short = snap.clone();
+    short.state.pop();
+    let e = GearFmu::snapshot_from_bytes(&short.to_bytes()).unwrap_err();
+    assert_eq!(
+        e,
+        GearFmuError::Snapshot(SnapshotError::Payload(PayloadError::StateLength {
+            found: 15
+        }))
+    );
+    assert_eq!(
+        e.to_string(),
+        "serialized state is inconsistent: state vector has the wrong length"
+    );
+    // A DOPRI5 state restored as RK4 (solver.method changed in the snapshot).
+    let mut other = snap;
+    other.params.solver.method = SolverMethod::Rk4;
+    let e = GearFmu::from_snapshot(&other).err().unwrap();
+    assert_eq!(
+        e,
+        GearFmuError::Simulation(SimError::Snapshot(SnapshotError::Payload(
+            PayloadError::MethodMismatch
+        )))
+    );
 }
 
 /// A saved FMU state's bytes, taken apart: each kind of damage gives its own variant.

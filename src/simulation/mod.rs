@@ -12,7 +12,7 @@ mod snapshot;
 pub mod variables;
 
 pub use crate::framing::{fnv1a, frame, unframe};
-pub use snapshot::{Snapshot, SnapshotError};
+pub use snapshot::{PayloadError, Snapshot, SnapshotError};
 
 use crate::dynamics::{
     FrictionLaw, GearPair, Inputs, Outputs, State, TorsionalPair, NDOF, NSTATE, THETA_G, THETA_P,

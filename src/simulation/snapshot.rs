@@ -12,31 +12,62 @@ const MAGIC: &[u8; 8] = b"BVGEARS\0";
 /// Version of the byte format; bumped whenever the layout changes (2: the CRC-64 frame checksum).
 pub const FORMAT_VERSION: u32 = 2;
 
-/// Why bytes could not be turned back into a snapshot.
-#[derive(Debug, Clone, PartialEq)]
+/// Why bytes could not be turned back into a snapshot, or a snapshot into a simulation.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SnapshotError {
     /// The frame is wrong: truncated, another kind of state, another format version, or altered
     /// bytes.
-    Frame(FrameError),
+    #[error(transparent)]
+    Frame(#[from] FrameError),
     /// The payload does not decode into a consistent snapshot.
-    Payload(String),
+    #[error("serialized state is inconsistent: {0}")]
+    Payload(#[from] PayloadError),
 }
 
-impl std::fmt::Display for SnapshotError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            SnapshotError::Frame(e) => e.fmt(f),
-            SnapshotError::Payload(e) => write!(f, "serialized state is inconsistent: {e}"),
-        }
-    }
-}
-
-impl std::error::Error for SnapshotError {}
-
-impl From<FrameError> for SnapshotError {
-    fn from(e: FrameError) -> Self {
-        SnapshotError::Frame(e)
-    }
+/// What is inconsistent in a snapshot's payload ([`SnapshotError::Payload`]).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PayloadError {
+    /// The payload is not a snapshot's JSON: the parser's message (its error is neither
+    /// `Clone` nor `PartialEq`).
+    #[error("{0}")]
+    Json(String),
+    /// The state vector is not [`NSTATE`] long.
+    #[error("state vector has the wrong length")]
+    StateLength {
+        /// Its length.
+        found: usize,
+    },
+    /// An integrator vector of the wrong length.
+    #[error("vector of length {found} instead of {expected}")]
+    VectorLength {
+        /// Its length.
+        found: usize,
+        /// The integrator's.
+        expected: usize,
+    },
+    /// The saved integrator is not the one `solver.method` selects.
+    #[error("integrator state does not match the solver.method parameter")]
+    MethodMismatch,
+    /// An RK4 state saved with another step than `solver.fixed_step`.
+    #[error("RK4 step {saved} s differs from solver.fixed_step = {fixed} s")]
+    Rk4Step {
+        /// The saved step (s).
+        saved: f64,
+        /// `solver.fixed_step` (s).
+        fixed: f64,
+    },
+    /// A time or state value that is not finite.
+    #[error("non-finite time or state")]
+    NonFiniteState,
+    /// An integrator value that is not finite.
+    #[error("non-finite integrator state")]
+    NonFiniteIntegrator,
+    /// Integrator scalars of another integrator kind (or no error memory for DOPRI5).
+    #[error("integrator scalars do not match the integrator kind")]
+    KindMismatch,
+    /// A non-positive step, or the snapshot time outside the last step.
+    #[error("integrator step or times are inconsistent with the snapshot time")]
+    StepTimes,
 }
 
 /// The integrator's state as plain numbers.
@@ -72,8 +103,12 @@ fn vec_of<const N: usize>(a: &[f64; N]) -> Vec<f64> {
 }
 
 fn arr_of<const N: usize>(v: &[f64]) -> Result<[f64; N], SnapshotError> {
-    v.try_into()
-        .map_err(|_| SnapshotError::Payload(format!("vector of length {} instead of {N}", v.len())))
+    v.try_into().map_err(|_| {
+        SnapshotError::from(PayloadError::VectorLength {
+            found: v.len(),
+            expected: N,
+        })
+    })
 }
 
 /// DOPRI5's state: kind 1, its vectors as long as the states it integrates (16, or 4 for the
@@ -105,7 +140,7 @@ fn rk4_state<const N: usize>(r: &Rk4<N>) -> IntegratorState {
 }
 
 fn mismatch() -> SnapshotError {
-    SnapshotError::Payload("integrator state does not match the solver.method parameter".into())
+    PayloadError::MethodMismatch.into()
 }
 
 fn apply_dopri5<const N: usize>(
@@ -131,10 +166,11 @@ fn apply_rk4<const N: usize>(s: &IntegratorState, r: &mut Rk4<N>) -> Result<(), 
         return Err(mismatch());
     }
     if s.scalars[0] != r.h {
-        return Err(SnapshotError::Payload(format!(
-            "RK4 step {} s differs from solver.fixed_step = {} s",
-            s.scalars[0], r.h
-        )));
+        return Err(PayloadError::Rk4Step {
+            saved: s.scalars[0],
+            fixed: r.h,
+        }
+        .into());
     }
     (r.h, r.t, r.t_prev) = (s.scalars[0], s.scalars[1], s.scalars[2]);
     r.nfev = s.counters[0];
@@ -204,22 +240,22 @@ impl Snapshot {
     /// for DOPRI5), and the current time inside the last step [t_prev, t] of the dense output.
     fn check_consistent(&self) -> Result<(), SnapshotError> {
         let s = &self.integrator;
-        let bad = |what: &str| Err(SnapshotError::Payload(what.to_string()));
+        let bad = |what: PayloadError| Err(what.into());
         let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
         if !finite(&[self.time, self.t_limit]) || !finite(&self.state) {
-            return bad("non-finite time or state");
+            return bad(PayloadError::NonFiniteState);
         }
         if !finite(&s.scalars) || !s.vectors.iter().all(|v| finite(v)) {
-            return bad("non-finite integrator state");
+            return bad(PayloadError::NonFiniteIntegrator);
         }
         // DOPRI5 scalars: t, h, t_prev, err_old; RK4: h, t, t_prev.
         let (t, h, t_prev) = match (s.kind, s.scalars.as_slice()) {
             (1, &[t, h, t_prev, err_old]) if err_old > 0.0 => (t, h, t_prev),
             (2, &[h, t, t_prev]) => (t, h, t_prev),
-            _ => return bad("integrator scalars do not match the integrator kind"),
+            _ => return bad(PayloadError::KindMismatch),
         };
         if !(h > 0.0 && t_prev <= self.time && self.time <= t) {
-            return bad("integrator step or times are inconsistent with the snapshot time");
+            return bad(PayloadError::StepTimes);
         }
         Ok(())
     }
@@ -237,11 +273,12 @@ impl Snapshot {
     pub fn from_bytes(bytes: &[u8]) -> Result<Self, SnapshotError> {
         let payload = unframe(MAGIC, FORMAT_VERSION, bytes)?;
         let snap: Snapshot =
-            serde_json::from_slice(payload).map_err(|e| SnapshotError::Payload(e.to_string()))?;
+            serde_json::from_slice(payload).map_err(|e| PayloadError::Json(e.to_string()))?;
         if snap.state.len() != NSTATE {
-            return Err(SnapshotError::Payload(
-                "state vector has the wrong length".into(),
-            ));
+            return Err(PayloadError::StateLength {
+                found: snap.state.len(),
+            }
+            .into());
         }
         Ok(snap)
     }
