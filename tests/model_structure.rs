@@ -139,18 +139,21 @@ fn unknowns(xml: &str, list: &str) -> Vec<(usize, Vec<usize>)> {
     xml[start..end]
         .split("<Unknown ")
         .skip(1)
-        .map(|e| {
-            let attr = |name: &str| {
-                let at = e.find(&format!("{name}=\"")).expect(name) + name.len() + 2;
-                e[at..at + e[at..].find('"').unwrap()].to_string()
-            };
-            let deps = attr("dependencies")
-                .split_whitespace()
-                .map(|d| d.parse().unwrap())
-                .collect();
-            (attr("index").parse().unwrap(), deps)
-        })
+        .map(|e| unknown(e, "index"))
         .collect()
+}
+
+/// One unknown's element text as (its `key` attribute, its dependencies).
+fn unknown(element: &str, key: &str) -> (usize, Vec<usize>) {
+    let attr = |name: &str| {
+        let at = element.find(&format!("{name}=\"")).expect(name) + name.len() + 2;
+        element[at..at + element[at..].find('"').unwrap()].to_string()
+    };
+    let deps = attr("dependencies")
+        .split_whitespace()
+        .map(|d| d.parse().unwrap())
+        .collect();
+    (attr(key).parse().unwrap(), deps)
 }
 
 /// The generated XML says what the table declares.
@@ -310,17 +313,7 @@ fn check_exchange_dependencies<M: FmuModel>(configure: fn(&mut M::Params), warm_
 fn unknowns3(xml: &str, element: &str) -> Vec<(usize, Vec<usize>)> {
     xml.split(&format!("<{element} "))
         .skip(1)
-        .map(|e| {
-            let attr = |name: &str| {
-                let at = e.find(&format!("{name}=\"")).expect(name) + name.len() + 2;
-                e[at..at + e[at..].find('"').unwrap()].to_string()
-            };
-            let deps = attr("dependencies")
-                .split_whitespace()
-                .map(|d| d.parse().unwrap())
-                .collect();
-            (attr("valueReference").parse().unwrap(), deps)
-        })
+        .map(|e| unknown(e, "valueReference"))
         .collect()
 }
 
