@@ -21,7 +21,7 @@
 
 #![allow(clippy::missing_safety_doc, clippy::too_many_arguments)]
 
-use super::args::guarded;
+use super::args::{guarded, ArgError};
 use super::fpenv::FpGuard;
 use super::instance::{kind, report_other_standard, Instance};
 use super::logger::{Category, Logger};
@@ -73,15 +73,71 @@ pub unsafe fn refuse<M: FmuModel>(
     })
 }
 
+/// Why an `fmi2Instantiate` or `fmi3Instantiate...` call is refused (logged as
+/// "fmi2Instantiate: reason"; the call returns NULL).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum InstantiateError {
+    /// The instance name is NULL, not UTF-8, or empty (FMI 2.0) or blank (FMI 3.0).
+    #[error("instanceName is NULL, {} or not UTF-8", match .0 {
+        Standard::Fmi2 => "empty",
+        Standard::Fmi3 => "blank",
+    })]
+    InstanceName(Standard),
+    /// FMI 2.0's `fmuType` is neither interface.
+    #[error(
+        "fmuType = {value} is neither fmi2ModelExchange ({me}) nor fmi2CoSimulation ({cs})",
+        me = super::types::fmi2ModelExchange,
+        cs = super::types::fmi2CoSimulation
+    )]
+    FmuType {
+        /// The `fmuType` given.
+        value: c_int,
+    },
+    /// The instantiation token cannot be read.
+    #[error(transparent)]
+    Token(#[from] ArgError),
+    /// The instantiation token is not the model's GUID.
+    #[error("{what} {token} does not match this FMU's {guid}")]
+    OtherToken {
+        /// The argument (`fmuGUID`, `instantiationToken`).
+        what: &'static str,
+        /// The token given.
+        token: String,
+        /// The model's GUID.
+        guid: &'static str,
+    },
+    /// `fmi3InstantiateScheduledExecution`.
+    #[error("this FMU has no Scheduled Execution interface: use fmi3InstantiateCoSimulation")]
+    ScheduledExecution,
+    /// `fmi3InstantiateCoSimulation` with `eventModeUsed`.
+    #[error(
+        "eventModeUsed = true: this FMU has no Event Mode in Co-Simulation \
+         (hasEventMode=\"false\")"
+    )]
+    EventModeUsed,
+    /// `fmi3InstantiateCoSimulation` asking for intermediate variables.
+    #[error(
+        "nRequiredIntermediateVariables = {n}{}: this FMU provides no intermediate update \
+         (providesIntermediateUpdate=\"false\")",
+        if *.null { " with requiredIntermediateVariables NULL" } else { "" }
+    )]
+    IntermediateVariables {
+        /// `nRequiredIntermediateVariables`.
+        n: usize,
+        /// `requiredIntermediateVariables` is NULL.
+        null: bool,
+    },
+}
+
 /// The instantiation both standards share once the arguments are read: `checked` (the
-/// standard's own checks, an error message) or a new instance of `interface` registered for
-/// `standard`; NULL on any error (logged through `logger`).
+/// standard's own checks) or a new instance of `interface` registered for `standard`; NULL on
+/// any error (logged through `logger`).
 pub unsafe fn instantiate<M: FmuModel>(
     standard: Standard,
     function: &'static str,
     name: &str,
     logger: Logger,
-    checked: impl FnOnce() -> Result<Interface, String>,
+    checked: impl FnOnce() -> Result<Interface, InstantiateError>,
 ) -> *mut c_void {
     let _fp = FpGuard::enter();
     let result = catch_unwind(AssertUnwindSafe(|| {
@@ -114,14 +170,18 @@ pub unsafe fn instantiate<M: FmuModel>(
 
 /// The instantiation token (FMI 2.0's `fmuGUID`, FMI 3.0's `instantiationToken`) must be the
 /// model's GUID.
-pub unsafe fn check_token<M: FmuModel>(token: *const c_char, what: &str) -> Result<(), String> {
-    let token = string(token, what).map_err(|f| f.message)?;
+pub unsafe fn check_token<M: FmuModel>(
+    token: *const c_char,
+    what: &'static str,
+) -> Result<(), InstantiateError> {
+    let token = string(token, what)?;
     match token == M::guid() {
         true => Ok(()),
-        false => Err(format!(
-            "{what} {token} does not match this FMU's {}",
-            M::guid()
-        )),
+        false => Err(InstantiateError::OtherToken {
+            what,
+            token: token.to_string(),
+            guid: M::guid(),
+        }),
     }
 }
 
@@ -156,7 +216,7 @@ pub unsafe fn set_debug_logging<M: FmuModel>(
         let names = slice(categories, n, "categories[]")?
             .iter()
             .map(|&p| string(p, "a category"))
-            .collect::<FmiResult<Vec<&str>>>()?;
+            .collect::<Result<Vec<&str>, _>>()?;
         inst.logger
             .set_debug_logging(logging_on, &names)
             .map_err(Failure::error)?;

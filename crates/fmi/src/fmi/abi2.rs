@@ -7,7 +7,7 @@
 
 #![allow(clippy::missing_safety_doc)]
 
-use super::abi::{self, check_token, out, slice, string};
+use super::abi::{self, check_token, out, slice, string, InstantiateError};
 use super::logger::Logger;
 use super::mode::{self, Interface, Mode};
 use super::status::{Failure, Status};
@@ -44,17 +44,12 @@ pub unsafe fn instantiate<M: FmuModel>(
     let logger = Logger::new(functions.logger, env, name, logging_on != 0);
     abi::instantiate::<M>(Standard::Fmi2, "fmi2Instantiate", name, logger, || {
         if name.is_empty() {
-            return Err("instanceName is NULL, empty or not UTF-8".to_string());
+            return Err(InstantiateError::InstanceName(STANDARD));
         }
         let interface = match fmu_type {
             t if t == fmi2CoSimulation => Interface::CoSimulation,
             t if t == fmi2ModelExchange => Interface::ModelExchange,
-            _ => {
-                return Err(format!(
-                    "fmuType = {fmu_type} is neither fmi2ModelExchange ({fmi2ModelExchange}) \
-                     nor fmi2CoSimulation ({fmi2CoSimulation})"
-                ))
-            }
+            _ => return Err(InstantiateError::FmuType { value: fmu_type }),
         };
         check_token::<M>(guid, "fmuGUID")?;
         Ok(interface)

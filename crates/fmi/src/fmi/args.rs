@@ -11,58 +11,89 @@ use super::FmuModel;
 use std::ffi::{c_char, c_int, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
+/// A pointer argument the importer passed that cannot be read: the argument's name (as the
+/// standard names it, e.g. `vr[]`, `instanceName`) and what is wrong with it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+pub enum ArgError {
+    /// An array pointer is NULL although its length is not 0.
+    #[error("{what} is NULL although its length is {n}")]
+    NullArray {
+        /// The argument.
+        what: &'static str,
+        /// Its length.
+        n: usize,
+    },
+    /// An output or string pointer is NULL.
+    #[error("{what} is NULL")]
+    Null {
+        /// The argument.
+        what: &'static str,
+    },
+    /// A string that is not UTF-8.
+    #[error("{what} is not UTF-8")]
+    NotUtf8 {
+        /// The argument.
+        what: &'static str,
+    },
+}
+
+impl From<ArgError> for Failure {
+    fn from(e: ArgError) -> Self {
+        Failure::error(e)
+    }
+}
+
 /// The array behind `ptr` (`n` elements; NULL allowed only when `n` is 0).
 ///
 /// # Safety
 /// `ptr` must be NULL or valid for `n` reads.
-pub unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> FmiResult<&'a [T]> {
-    if n == 0 {
-        return Ok(&[]);
+pub unsafe fn slice<'a, T>(
+    ptr: *const T,
+    n: usize,
+    what: &'static str,
+) -> Result<&'a [T], ArgError> {
+    match (n, ptr.is_null()) {
+        (0, _) => Ok(&[]),
+        (_, true) => Err(ArgError::NullArray { what, n }),
+        _ => Ok(std::slice::from_raw_parts(ptr, n)),
     }
-    if ptr.is_null() {
-        return Err(Failure::error(format!(
-            "{what} is NULL although its length is {n}"
-        )));
-    }
-    Ok(std::slice::from_raw_parts(ptr, n))
 }
 
 /// As [`slice()`], writable.
 ///
 /// # Safety
 /// `ptr` must be NULL or valid for `n` writes.
-pub unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> FmiResult<&'a mut [T]> {
-    if n == 0 {
-        return Ok(&mut []);
+pub unsafe fn slice_mut<'a, T>(
+    ptr: *mut T,
+    n: usize,
+    what: &'static str,
+) -> Result<&'a mut [T], ArgError> {
+    match (n, ptr.is_null()) {
+        (0, _) => Ok(&mut []),
+        (_, true) => Err(ArgError::NullArray { what, n }),
+        _ => Ok(std::slice::from_raw_parts_mut(ptr, n)),
     }
-    if ptr.is_null() {
-        return Err(Failure::error(format!(
-            "{what} is NULL although its length is {n}"
-        )));
-    }
-    Ok(std::slice::from_raw_parts_mut(ptr, n))
 }
 
 /// A non-NULL output pointer.
 ///
 /// # Safety
 /// `ptr` must be NULL or valid for a write.
-pub unsafe fn out<'a, T>(ptr: *mut T, what: &str) -> FmiResult<&'a mut T> {
-    ptr.as_mut()
-        .ok_or_else(|| Failure::error(format!("{what} is NULL")))
+pub unsafe fn out<'a, T>(ptr: *mut T, what: &'static str) -> Result<&'a mut T, ArgError> {
+    ptr.as_mut().ok_or(ArgError::Null { what })
 }
 
 /// A non-NULL, NUL-terminated UTF-8 string.
 ///
 /// # Safety
 /// `ptr` must be NULL or point at a NUL-terminated string.
-pub unsafe fn string<'a>(ptr: *const c_char, what: &str) -> FmiResult<&'a str> {
+pub unsafe fn string<'a>(ptr: *const c_char, what: &'static str) -> Result<&'a str, ArgError> {
     if ptr.is_null() {
-        return Err(Failure::error(format!("{what} is NULL")));
+        return Err(ArgError::Null { what });
     }
     CStr::from_ptr(ptr)
         .to_str()
-        .map_err(|_| Failure::error(format!("{what} is not UTF-8")))
+        .map_err(|_| ArgError::NotUtf8 { what })
 }
 
 fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {

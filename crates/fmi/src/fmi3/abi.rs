@@ -17,7 +17,7 @@
 
 use super::types::*;
 pub use crate::fmi::abi::time_vr;
-use crate::fmi::abi::{self, check_token};
+use crate::fmi::abi::{self, check_token, InstantiateError};
 use crate::fmi::args::{out, slice, string};
 use crate::fmi::logger::Logger;
 use crate::fmi::mode::{self, Interface as Kind};
@@ -78,30 +78,21 @@ pub unsafe fn instantiate<M: FmuModel>(
     };
     abi::instantiate::<M>(Standard::Fmi3, function, name, logger, || {
         if name.trim().is_empty() {
-            return Err("instanceName is NULL, blank or not UTF-8".to_string());
+            return Err(InstantiateError::InstanceName(STANDARD));
         }
         if interface == Interface::ScheduledExecution {
-            return Err("this FMU has no Scheduled Execution interface: use \
-                        fmi3InstantiateCoSimulation"
-                .into());
+            return Err(InstantiateError::ScheduledExecution);
         }
         check_token::<M>(token, "instantiationToken")?;
         if let Some(cs) = cs {
             if cs.event_mode_used {
-                return Err("eventModeUsed = true: this FMU has no Event Mode in \
-                            Co-Simulation (hasEventMode=\"false\")"
-                    .into());
+                return Err(InstantiateError::EventModeUsed);
             }
             if cs.n_required_intermediate > 0 {
-                return Err(format!(
-                    "nRequiredIntermediateVariables = {}{}: this FMU provides no \
-                     intermediate update (providesIntermediateUpdate=\"false\")",
-                    cs.n_required_intermediate,
-                    match cs.required_intermediate_is_null {
-                        true => " with requiredIntermediateVariables NULL",
-                        false => "",
-                    }
-                ));
+                return Err(InstantiateError::IntermediateVariables {
+                    n: cs.n_required_intermediate,
+                    null: cs.required_intermediate_is_null,
+                });
             }
         }
         Ok(match interface {
