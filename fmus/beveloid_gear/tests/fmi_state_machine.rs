@@ -434,7 +434,7 @@ fn rows() -> Vec<Row> {
         // SAFETY: the instance is a live instance of the loaded FMU; each pointer argument is a live
         // local, NULL or a handle the instance does not own, and the FMI layer must refuse the last
         // two (what the row tests).
-        (Instantiated, |i| unsafe { (i.fmu.f.fmi2SetupExperiment)(i.c, fmi2True, 0.0, 0.0, 0, 0.0) }, Error, Same, "fmi2SetupExperiment", &["tolerance = 0 must be positive and finite, allowed (0, inf)"]),
+        (Instantiated, |i| unsafe { (i.fmu.f.fmi2SetupExperiment)(i.c, fmi2True, 0.0, 0.0, 0, 0.0) }, Error, Same, "fmi2SetupExperiment", &["tolerance = 0: out of range, allowed (0, inf)"]),
         (Instantiated, |i| unsafe { (i.fmu.f.fmi2SetupExperiment)(i.c, fmi2True, f64::NAN, 0.0, 0, 0.0) }, Error, Same, "fmi2SetupExperiment", &["tolerance = NaN"]),
         (Instantiated, |i| unsafe { (i.fmu.f.fmi2SetupExperiment)(i.c, fmi2True, 1.5, 0.0, 0, 0.0) }, Error, Same, "fmi2SetupExperiment", &["solver.rel_tol = 1.5: out of range, allowed (0, 1)"]),
         (Instantiated, |i| unsafe { (i.fmu.f.fmi2SetupExperiment)(i.c, 0, 0.0, f64::NAN, 0, 0.0) }, Error, Same, "fmi2SetupExperiment", &["startTime = NaN must be finite"]),

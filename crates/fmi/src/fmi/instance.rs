@@ -11,7 +11,9 @@ use super::state::FmuState;
 use super::status::{Failure, FmiResult, Status};
 use super::types::fmi2FMUstate;
 use super::{FmuModel, Standard};
-use crate::fmi::variables::{self, Access, Causality, VarType, Variable};
+use crate::fmi::variables::{
+    self, Access, Bounds, Causality, Rejection, Unit, ValueError, VarType, Variable,
+};
 use std::sync::atomic::{AtomicU64, Ordering};
 
 /// The tag of model `M`'s instances and FMU states: FNV-1a-64 of its GUID (never 0), so each
@@ -105,6 +107,28 @@ pub fn time_tolerance(h: f64, t: f64, now: f64) -> f64 {
     (TIME_TOLERANCE * h)
         .max(TIME_TOLERANCE_FLOOR)
         .max(8.0 * ulp(t.abs().max(now.abs())))
+}
+
+/// The tolerance of `fmi2SetupExperiment` (`fmi3EnterInitializationMode`) must be in
+/// (0, ∞); refused as a variable's value is ("tolerance = 0: out of range, allowed (0, inf)").
+pub fn check_tolerance(tolerance: f64) -> Result<(), ValueError> {
+    let bounds = Bounds {
+        min: 0.0,
+        max: f64::INFINITY,
+        min_open: true,
+        max_open: true,
+    };
+    let unit = Unit::One;
+    let reason = match tolerance.is_finite() {
+        false => Rejection::NotFinite { bounds, unit },
+        true if !bounds.contains(tolerance) => Rejection::OutOfRange { bounds, unit },
+        true => return Ok(()),
+    };
+    Err(ValueError {
+        name: "tolerance".into(),
+        value: tolerance,
+        reason,
+    })
 }
 
 /// The words of one standard in the shared instance's messages ([`Standard::words`]): each
@@ -278,12 +302,7 @@ impl<M: FmuModel> Instance<M> {
             }
         }
         if let Some(tol) = tolerance {
-            if !(tol > 0.0 && tol.is_finite()) {
-                return Err(Failure::error(format!(
-                    "tolerance = {} must be positive and finite, allowed (0, inf)",
-                    Number(tol)
-                )));
-            }
+            check_tolerance(tol).map_err(Failure::error)?;
             let set = &self.explicitly_set;
             let explicit = |name: &str| {
                 set.iter().any(|&vr| {
