@@ -92,11 +92,12 @@ fn the_gear_fmu_reports_the_budget_and_lets_a_shorter_step_retry() {
     let mut fmu = GearFmu::exit_initialization(params(), 0.0, None).unwrap();
     fmu.set_evaluation_budget(needed / 2);
     let e = fmu.do_step(T_END).unwrap_err();
+    let message = e.to_string();
     assert!(
-        e.message.contains(&format!(
+        message.contains(&format!(
             "the work budget of one fmi2DoStep ({} evaluations",
             needed / 2
-        )) && e.message.contains("too many solver steps"),
+        )) && message.contains("too many solver steps"),
         "{e}"
     );
     assert!(e.retryable, "a shorter step can get past the budget");
@@ -131,7 +132,7 @@ fn the_motor_refuses_a_step_beyond_its_sub_step_budget_at_once() {
     let mut fmu = MotorFmu::exit_initialization(p.clone(), 0.0, None).unwrap();
     let e = fmu.do_step(1.0).unwrap_err();
     assert!(
-        e.message
+        e.to_string()
             .contains("more than the work budget of one fmi2DoStep"),
         "{e}"
     );

@@ -14,4 +14,27 @@ pub enum DrivetrainFmuError {
     /// Serialized state bytes that are not a state of this model.
     #[error(transparent)]
     State(#[from] PlainStateError),
+    /// A step that needs more sub-steps than one call may take (the drive motor's sub-steps of
+    /// `motor.time_constant`/20): a shorter one can get past it.
+    #[error(
+        "the step of {h} s needs {n:e} sub-steps of motor.time_constant/20 = {sub_step:e} s, \
+         more than the work budget of one fmi2DoStep ({budget} sub-steps); take shorter \
+         communication steps"
+    )]
+    SubStepBudget {
+        /// The communication step (s).
+        h: f64,
+        /// The sub-steps it needs.
+        n: f64,
+        /// The longest sub-step (s).
+        sub_step: f64,
+        /// The most sub-steps one call takes.
+        budget: u64,
+    },
+    /// A state left the finite numbers (the shaft's twist or speed).
+    #[error("the {what} is not finite")]
+    NotFinite {
+        /// What is not finite ("shaft twist", "shaft state").
+        what: &'static str,
+    },
 }

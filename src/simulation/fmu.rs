@@ -25,6 +25,18 @@ pub enum GearFmuError {
     /// Bytes that are not a snapshot of the gear pair.
     #[error(transparent)]
     Snapshot(#[from] SnapshotError),
+    /// A step ran out of the work budget of one call: a shorter one can get past it.
+    #[error(
+        "the work budget of one fmi2DoStep ({evaluations} evaluations of the equations of \
+         motion, about 10 s of CPU) is not enough: {error}"
+    )]
+    WorkBudget {
+        /// The budget ([`GearFmu::set_evaluation_budget`]).
+        evaluations: u64,
+        /// The solver's error.
+        #[source]
+        error: SimError,
+    },
     /// Continuous states of another length than [`NSTATE`].
     #[error("the gear pair has {NSTATE} states")]
     StateCount {
@@ -266,12 +278,13 @@ impl FmuModel for GearFmu {
     /// divergence, non-finite values and step-size underflow are final.
     fn do_step(&mut self, t_end: f64) -> Result<(), StepError> {
         self.sim.advance_to(t_end).map_err(|e| match e {
-            SimError::Solver(SolverError::TooManySteps { .. }) => StepError::retryable(format!(
-                "the work budget of one fmi2DoStep ({} evaluations of the equations of motion, \
-                 about 10 s of CPU) is not enough: {e}",
-                self.sim.evaluation_budget()
-            )),
-            e => StepError::fatal(e.to_string()),
+            SimError::Solver(SolverError::TooManySteps { .. }) => {
+                StepError::retryable(GearFmuError::WorkBudget {
+                    evaluations: self.sim.evaluation_budget(),
+                    error: e,
+                })
+            }
+            e => StepError::fatal(GearFmuError::Simulation(e)),
         })
     }
 

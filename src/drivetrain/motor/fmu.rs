@@ -168,11 +168,12 @@ impl FmuModel for MotorFmu {
             let max_sub = self.params.motor.time_constant / 20.0;
             let n = (h / max_sub * (1.0 - 1e-9)).ceil().max(1.0);
             if n.is_nan() || n > MAX_SUBSTEPS_PER_CALL as f64 {
-                return Err(StepError::retryable(format!(
-                    "the step of {h} s needs {n:e} sub-steps of motor.time_constant/20 = \
-                     {max_sub:e} s, more than the work budget of one fmi2DoStep \
-                     ({MAX_SUBSTEPS_PER_CALL} sub-steps); take shorter communication steps"
-                )));
+                return Err(StepError::retryable(DrivetrainFmuError::SubStepBudget {
+                    h,
+                    n,
+                    sub_step: max_sub,
+                    budget: MAX_SUBSTEPS_PER_CALL,
+                }));
             }
             let (motor, omega) = (&self.params.motor, self.params.shaft_speed);
             for _ in 0..n as u64 {

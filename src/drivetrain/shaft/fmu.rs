@@ -207,7 +207,9 @@ impl FmuModel for ShaftFmu {
             // Both flange speeds are inputs, held over the step: the twist grows linearly.
             self.twist += (self.params.speed_a - self.speed_b) * h;
             if !self.twist.is_finite() {
-                return Err(StepError::fatal("the shaft twist is not finite"));
+                return Err(StepError::fatal(DrivetrainFmuError::NotFinite {
+                    what: "shaft twist",
+                }));
             }
         } else if h > 0.0 {
             let p = &self.params;
@@ -217,7 +219,9 @@ impl FmuModel for ShaftFmu {
             self.twist = phi_eq + e[0][0] * d0 + e[0][1] * d1;
             self.speed_b = w_eq + e[1][0] * d0 + e[1][1] * d1;
             if !(self.twist.is_finite() && self.speed_b.is_finite()) {
-                return Err(StepError::fatal("the shaft state is not finite"));
+                return Err(StepError::fatal(DrivetrainFmuError::NotFinite {
+                    what: "shaft state",
+                }));
             }
         }
         self.time = t_end;

@@ -652,7 +652,7 @@ impl<M: FmuModel> Instance<M> {
                     ),
                 };
                 // The model names the FMI 2.0 step function in its own messages.
-                let reason = e.message.replace("fmi2DoStep", w.do_step);
+                let reason = e.to_string().replace("fmi2DoStep", w.do_step);
                 Err(Failure::discard(format!(
                     "the step from {} s to {} s failed at t = {} s: {reason}; {next}",
                     Number(t),

@@ -128,11 +128,12 @@ pub struct ModelInfo {
     pub user_guide: &'static [(&'static str, &'static [&'static str])],
 }
 
-/// Why [`FmuModel::do_step`] failed, and whether retrying can get past it.
-#[derive(Debug, Clone, PartialEq, Eq)]
+/// Why [`FmuModel::do_step`] failed: the model's typed error (its `Display` is the message the
+/// layer logs, after the step's context) and whether retrying can get past it.
+#[derive(Debug)]
 pub struct StepError {
-    /// The reason, for the importer's log.
-    pub message: String,
+    /// The model's error.
+    pub error: Box<dyn std::error::Error + Send + Sync + 'static>,
     /// The step, rolled back with `fmi2SetFMUstate` and retried with a shorter communication
     /// step, can succeed (a work budget of one call was reached): `fmi2Terminated` stays false.
     /// Otherwise the failure is final (divergence, non-finite values, step-size underflow) and
@@ -142,29 +143,34 @@ pub struct StepError {
 
 impl StepError {
     /// A failure that retrying cannot get past.
-    pub fn fatal(message: impl Into<String>) -> Self {
+    pub fn fatal(error: impl std::error::Error + Send + Sync + 'static) -> Self {
         Self {
-            message: message.into(),
+            error: Box::new(error),
             retryable: false,
         }
     }
 
     /// A failure a shorter step can get past.
-    pub fn retryable(message: impl Into<String>) -> Self {
+    pub fn retryable(error: impl std::error::Error + Send + Sync + 'static) -> Self {
         Self {
-            message: message.into(),
+            error: Box::new(error),
             retryable: true,
         }
     }
 }
 
+/// As the model's error: its message and its source.
 impl std::fmt::Display for StepError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.message)
+        self.error.fmt(f)
     }
 }
 
-impl std::error::Error for StepError {}
+impl std::error::Error for StepError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        self.error.source()
+    }
+}
 
 /// A model the FMI layer can export as a Co-Simulation and Model Exchange FMU.
 ///
