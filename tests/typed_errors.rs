@@ -205,3 +205,32 @@ fn fmu_state_bytes_give_the_variant_of_what_is_wrong() {
         "serialized FMU state is inconsistent: state stepComplete without a model"
     );
 }
+
+#[test]
+fn a_failed_step_carries_the_models_error_with_its_numbers() {
+    use beveloid::drivetrain::motor::MAX_SUBSTEPS_PER_CALL;
+    let mut p = MotorFmuParams::default();
+    p.motor.time_constant = 1e-300;
+    let mut fmu = MotorFmu::exit_initialization(p, 0.0, None).unwrap();
+    let e = fmu.do_step(1.0).unwrap_err();
+    assert!(e.retryable);
+    let Some(DrivetrainFmuError::SubStepBudget { h, budget, .. }) = e.error.downcast_ref() else {
+        panic!("not the sub-step budget: {e:?}");
+    };
+    assert_eq!((*h, *budget), (1.0, MAX_SUBSTEPS_PER_CALL));
+}
+
+#[test]
+fn the_experiments_tolerance_is_refused_as_a_value_error() {
+    use beveloid_fmi::fmi::instance::check_tolerance;
+    let e = check_tolerance(0.0).unwrap_err();
+    assert_eq!((e.name.as_str(), e.value), ("tolerance", 0.0));
+    assert!(matches!(e.reason, Rejection::OutOfRange { .. }), "{e:?}");
+    assert_eq!(
+        e.to_string(),
+        "tolerance = 0: out of range, allowed (0, inf)"
+    );
+    let e = check_tolerance(f64::NAN).unwrap_err();
+    assert!(matches!(e.reason, Rejection::NotFinite { .. }), "{e:?}");
+    assert_eq!(check_tolerance(1e-6), Ok(()));
+}
