@@ -845,89 +845,68 @@ fn kind_list(kinds: &[DependencyKind]) -> String {
 /// `<ModelStructure>` of `graph`: FMI 2.0's `<Outputs>`, `<Derivatives>`, `<InitialUnknowns>`
 /// of `<Unknown index dependencies>` (1-based indices; an empty list is left out), or FMI
 /// 3.0's `<Output>`, `<ContinuousStateDerivative>`, `<InitialUnknown>`, `<EventIndicator>` by
-/// value reference.
+/// value reference; the declared kinds of the outputs' and derivatives' dependencies.
 fn write_structure(
     w: &mut Writer<Vec<u8>>,
     standard: Standard,
     graph: &ModelStructure,
 ) -> io::Result<()> {
-    let list = |vrs: &[usize]| {
-        vrs.iter()
-            .map(|&vr| reference(standard, vr))
-            .collect::<Vec<_>>()
-            .join(" ")
-    };
+    let fmi2 = standard == Standard::Fmi2;
     let indicators: Vec<(usize, Vec<usize>)> =
         graph.indicators.iter().map(|&vr| (vr, vec![])).collect();
+    // (FMI 2.0 section, FMI 3.0 element, unknowns, with kinds): FMI 2.0 only counts the event
+    // indicators, FMI 3.0 lists them without dependencies.
+    let sections = [
+        ("Outputs", "Output", &graph.outputs, true),
+        (
+            "Derivatives",
+            "ContinuousStateDerivative",
+            &graph.derivatives,
+            true,
+        ),
+        ("InitialUnknowns", "InitialUnknown", &graph.initial, false),
+        ("", "EventIndicator", &indicators, false),
+    ];
+    // One unknown; FMI 2.0 leaves out `time`, which is no ScalarVariable, and its kind.
+    let unknown = |w: &mut Writer<Vec<u8>>, element, vr: usize, knowns: &[usize], kinds| {
+        let keep: Vec<bool> = knowns.iter().map(|&k| !fmi2 || k != graph.time).collect();
+        let kept = |(x, &keep): (&usize, &bool)| keep.then(|| reference(standard, *x));
+        let list: Vec<String> = knowns.iter().zip(&keep).filter_map(kept).collect();
+        let (key, element) = match fmi2 {
+            true => ("index", "Unknown"),
+            false => ("valueReference", element),
+        };
+        let mut el = w
+            .create_element(element)
+            .with_attribute((key, reference(standard, vr).as_str()));
+        if element != "EventIndicator" {
+            el = el.with_attribute(("dependencies", list.join(" ").as_str()));
+        }
+        if let (true, Some(k)) = (kinds, graph.kinds_of(vr)) {
+            let k: Vec<DependencyKind> = k
+                .iter()
+                .zip(&keep)
+                .filter(|(_, &keep)| keep)
+                .map(|(k, _)| *k)
+                .collect();
+            el = el.with_attribute(("dependenciesKind", kind_list(&k).as_str()));
+        }
+        el.write_empty().map(|_| ())
+    };
     w.create_element("ModelStructure")
         .write_inner_content(|w| {
-            match standard {
-                Standard::Fmi2 => {
-                    let sections = [
-                        ("Outputs", &graph.outputs),
-                        ("Derivatives", &graph.derivatives),
-                        ("InitialUnknowns", &graph.initial),
-                    ];
-                    for (element, unknowns) in sections {
-                        if unknowns.is_empty() {
-                            continue;
-                        }
-                        let with_kinds = element != "InitialUnknowns";
-                        w.create_element(element).write_inner_content(|w| {
-                            for (vr, knowns) in unknowns.iter() {
-                                // Without `time`, which is no ScalarVariable (nor its kind).
-                                let kept: Vec<bool> =
-                                    knowns.iter().map(|&k| k != graph.time).collect();
-                                let knowns: Vec<usize> = knowns
-                                    .iter()
-                                    .copied()
-                                    .filter(|&k| k != graph.time)
-                                    .collect();
-                                let mut el = w.create_element("Unknown").with_attributes([
-                                    ("index", reference(standard, *vr).as_str()),
-                                    ("dependencies", list(&knowns).as_str()),
-                                ]);
-                                if let (true, Some(k)) = (with_kinds, graph.kinds_of(*vr)) {
-                                    let k: Vec<DependencyKind> = k
-                                        .iter()
-                                        .zip(&kept)
-                                        .filter(|(_, &keep)| keep)
-                                        .map(|(k, _)| *k)
-                                        .collect();
-                                    el = el.with_attribute((
-                                        "dependenciesKind",
-                                        kind_list(&k).as_str(),
-                                    ));
-                                }
-                                el.write_empty()?;
-                            }
-                            Ok(())
-                        })?;
+            for (section, element, unknowns, kinds) in sections {
+                let all = |w: &mut Writer<Vec<u8>>| -> io::Result<()> {
+                    for (vr, knowns) in unknowns {
+                        unknown(w, element, *vr, knowns, kinds)?;
                     }
-                }
-                Standard::Fmi3 => {
-                    let sections = [
-                        ("Output", &graph.outputs, true),
-                        ("ContinuousStateDerivative", &graph.derivatives, true),
-                        ("InitialUnknown", &graph.initial, true),
-                        ("EventIndicator", &indicators, false),
-                    ];
-                    for (element, unknowns, dependencies) in sections {
-                        let initial = element == "InitialUnknown";
-                        for (unknown, knowns) in unknowns.iter() {
-                            let vr = reference(standard, *unknown);
-                            let mut el = w
-                                .create_element(element)
-                                .with_attribute(("valueReference", vr.as_str()));
-                            if dependencies {
-                                el = el.with_attribute(("dependencies", list(knowns).as_str()));
-                                if let (false, Some(k)) = (initial, graph.kinds_of(*unknown)) {
-                                    let kinds = kind_list(k);
-                                    el = el.with_attribute(("dependenciesKind", kinds.as_str()));
-                                }
-                            }
-                            el.write_empty()?;
-                        }
+                    Ok(())
+                };
+                match fmi2 {
+                    false => all(w)?,
+                    true if section.is_empty() || unknowns.is_empty() => {}
+                    true => {
+                        w.create_element(section).write_inner_content(all)?;
                     }
                 }
             }
