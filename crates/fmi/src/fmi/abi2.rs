@@ -101,7 +101,7 @@ pub unsafe fn cancel_step<M: FmuModel>(c: fmi2Component) -> fmi2Status {
             "illegal call sequence in state {}: steps are synchronous (fmi2DoStep never returns \
              fmi2Pending), so there is no step to cancel (allowed in: {})",
             inst.mode().name(),
-            Mode::describe(mode::CANCEL_STEP)
+            Mode::describe_in(mode::CANCEL_STEP, STANDARD)
         )))
         },
     )

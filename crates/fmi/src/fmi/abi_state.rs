@@ -62,27 +62,13 @@ unsafe fn store_state<M: FmuModel>(
     slot: &mut Handle,
     state: FmuState<M>,
 ) -> FmiResult {
-    let existing = *slot;
-    if existing.is_null() {
-        *slot = inst.register_state(state);
-    } else if let Some(old) = inst.state_mut(existing) {
-        *old = state;
-    } else {
-        return Err(Failure::error(format!(
-            "*FMUstate = {existing:p} is not an FMU state of this instance"
-        )));
+    match *slot {
+        existing if existing.is_null() => *slot = inst.register_state(state),
+        existing => inst.replace_state(existing, state)?,
     }
     inst.logger
         .event(|| format!("FMU state saved at t = {} s", Number(inst.time())));
     Ok(Status::Ok)
-}
-
-fn owned<M: FmuModel>(inst: &Instance<M>, state: Handle) -> FmiResult<&FmuState<M>> {
-    inst.state(state).ok_or_else(|| {
-        Failure::error(format!(
-            "FMUstate {state:p} is not an FMU state of this instance (NULL, foreign or freed)"
-        ))
-    })
 }
 
 /// `fmi2SetFMUstate`, `fmi3SetFMUState`.
@@ -104,12 +90,7 @@ unsafe fn free_state_at<M: FmuModel>(inst: &mut Instance<M>, state: *mut Handle)
     if slot.is_null() {
         return Ok(Status::Ok);
     }
-    if !inst.free_state(*slot) {
-        return Err(Failure::error(format!(
-            "*FMUstate = {:p} is not an FMU state of this instance",
-            *slot
-        )));
-    }
+    inst.free_state(*slot)?;
     *slot = std::ptr::null_mut();
     Ok(Status::Ok)
 }
@@ -124,7 +105,7 @@ pub unsafe fn serialized_size<M: FmuModel>(
 ) -> c_int {
     call::<M>(standard, c, function, mode::FREE_INSTANCE, |inst| {
         let size = out(size, "size")?;
-        *size = owned(inst, state)?.to_bytes().len();
+        *size = inst.state(state)?.to_bytes().len();
         Ok(Status::Ok)
     })
 }
@@ -140,7 +121,7 @@ pub unsafe fn serialize<M: FmuModel>(
     size: size_t,
 ) -> c_int {
     call::<M>(standard, c, function, mode::FREE_INSTANCE, |inst| {
-        let bytes = owned(inst, state)?.to_bytes();
+        let bytes = inst.state(state)?.to_bytes();
         if size < bytes.len() {
             return Err(Failure::error(format!(
                 "size = {size} is smaller than the serialized state ({} bytes)",

@@ -16,17 +16,11 @@ use crate::fmi::variables::{
 };
 use std::sync::atomic::{AtomicU64, Ordering};
 
-/// The tag of model `M`'s instances and FMU states: FNV-1a-64 of its GUID (never 0), so each
-/// FMU has its own; it is part of every handle the registry ([`super::registry`]) issues.
-pub fn model_tag<M: FmuModel>() -> u64 {
-    M::tag()
-}
-
 /// The registry's kind of an instance of model `M` made by `standard`'s functions.
 pub fn kind<M: FmuModel>(standard: Standard) -> registry::Kind {
     registry::Kind {
         standard: standard.number(),
-        tag: model_tag::<M>(),
+        tag: M::tag(),
     }
 }
 
@@ -78,7 +72,7 @@ const STATE_COUNTER_BITS: u32 = 40;
 /// counter's low bits remain, still unique for 2³² states.)
 fn new_state_handle<M: FmuModel>() -> usize {
     let n = NEXT_STATE.fetch_add(1, Ordering::Relaxed) & ((1 << STATE_COUNTER_BITS) - 1);
-    let tag = model_tag::<M>() >> STATE_COUNTER_BITS << STATE_COUNTER_BITS;
+    let tag = M::tag() >> STATE_COUNTER_BITS << STATE_COUNTER_BITS;
     (tag | n.max(1)) as usize
 }
 
@@ -740,46 +734,48 @@ impl<M: FmuModel> Instance<M> {
         handle as fmi2FMUstate
     }
 
-    /// The live state of this instance behind `handle`, if it is one.
-    pub fn state(&self, handle: fmi2FMUstate) -> Option<&FmuState<M>> {
+    /// Where the live state behind `handle` is in the instance's list, or the refusal: it is
+    /// no FMU state of this instance (`slot`: the handle was read from `*FMUstate`).
+    fn state_at(&self, handle: fmi2FMUstate, slot: bool) -> FmiResult<usize> {
         let h = handle as usize;
-        self.states.iter().find(|s| s.0 == h).map(|s| &*s.1)
+        let position = self.states.iter().position(|s| s.0 == h);
+        position.ok_or_else(|| {
+            Failure::error(match slot {
+                true => format!("*FMUstate = {handle:p} is not an FMU state of this instance"),
+                false => format!(
+                    "FMUstate {handle:p} is not an FMU state of this instance (NULL, foreign or \
+                     freed)"
+                ),
+            })
+        })
     }
 
-    /// As [`Instance::state`], writable.
-    pub fn state_mut(&mut self, handle: fmi2FMUstate) -> Option<&mut FmuState<M>> {
-        let h = handle as usize;
-        self.states.iter_mut().find(|s| s.0 == h).map(|s| &mut *s.1)
+    /// The live state of this instance behind `handle`.
+    pub fn state(&self, handle: fmi2FMUstate) -> FmiResult<&FmuState<M>> {
+        Ok(&self.states[self.state_at(handle, false)?].1)
     }
 
-    /// Restores the live state behind `handle` ([`Instance::restore_state`]); an error if it
-    /// is not one of this instance.
+    /// Overwrites the live state behind `*FMUstate` (`handle`) with `state`.
+    pub fn replace_state(&mut self, handle: fmi2FMUstate, state: FmuState<M>) -> FmiResult<()> {
+        let i = self.state_at(handle, true)?;
+        *self.states[i].1 = state;
+        Ok(())
+    }
+
+    /// Restores the live state behind `handle` ([`Instance::restore_state`]).
     pub fn restore_handle(&mut self, handle: fmi2FMUstate) -> FmiResult<()> {
-        let h = handle as usize;
+        let i = self.state_at(handle, false)?;
         let states = std::mem::take(&mut self.states);
-        let result = match states.iter().find(|s| s.0 == h) {
-            Some((_, state)) => self.restore_state(state),
-            None => Err(Failure::error(format!(
-                "FMUstate {handle:p} is not an FMU state of this instance (NULL, foreign or freed)"
-            ))),
-        };
+        let result = self.restore_state(&states[i].1);
         self.states = states;
         result
     }
 
-    /// Frees the state behind `handle`; false if it is not a live state of this instance.
-    pub fn free_state(&mut self, handle: fmi2FMUstate) -> bool {
-        let h = handle as usize;
-        let Some(i) = self.states.iter().position(|s| s.0 == h) else {
-            return false;
-        };
+    /// Frees the live state behind `*FMUstate` (`handle`).
+    pub fn free_state(&mut self, handle: fmi2FMUstate) -> FmiResult<()> {
+        let i = self.state_at(handle, true)?;
         self.states.swap_remove(i);
-        true
-    }
-
-    /// Number of FMU states this instance holds for the importer.
-    pub fn state_count(&self) -> usize {
-        self.states.len()
+        Ok(())
     }
 
     /// The built model, for the Model Exchange calls (built at `fmi2ExitInitializationMode`, or

@@ -148,12 +148,8 @@ impl Logger {
         instance_name: &str,
         logging_on: bool,
     ) -> Self {
-        Self {
-            callback: callback.map_or(Callback::None, Callback::Fmi2),
-            env,
-            instance_name: c_string(instance_name),
-            enabled: Self::at_instantiation(logging_on),
-        }
+        let callback = callback.map_or(Callback::None, Callback::Fmi2);
+        Self::with(callback, env, instance_name, logging_on)
     }
 
     /// A logger for one FMI 3.0 instance: `fmi3LogMessageCallback` (which takes no instance
@@ -165,8 +161,14 @@ impl Logger {
         instance_name: &str,
         logging_on: bool,
     ) -> Self {
+        let callback = callback.map_or(Callback::None, Callback::Fmi3);
+        Self::with(callback, env, instance_name, logging_on)
+    }
+
+    /// A logger of either standard's callback.
+    fn with(callback: Callback, env: *mut c_void, instance_name: &str, logging_on: bool) -> Self {
         Self {
-            callback: callback.map_or(Callback::None, Callback::Fmi3),
+            callback,
             env,
             instance_name: c_string(instance_name),
             enabled: Self::at_instantiation(logging_on),

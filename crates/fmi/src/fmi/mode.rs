@@ -127,13 +127,8 @@ impl Mode {
         }
     }
 
-    /// The names of the states in a mask in FMI 2.0's words, e.g. "instantiated,
+    /// The names of the states in a mask in `standard`'s words, e.g. "instantiated,
     /// initializationMode".
-    pub fn describe(mask: u16) -> String {
-        Self::describe_in(mask, Standard::Fmi2)
-    }
-
-    /// The names of the states in a mask in `standard`'s words.
     pub fn describe_in(mask: u16, standard: Standard) -> String {
         let names: Vec<&str> = Mode::ALL
             .iter()

@@ -107,11 +107,6 @@ pub fn remove(handle: *const c_void, kind: Kind) -> Option<*mut c_void> {
     Some(entry.address as *mut c_void)
 }
 
-/// The number of live instances of this library (all models and standards).
-pub fn live_count() -> usize {
-    registry().live.len()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

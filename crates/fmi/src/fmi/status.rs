@@ -24,18 +24,6 @@ impl Status {
     pub fn code(self) -> fmi2Status {
         self as fmi2Status
     }
-
-    /// The C value's name, e.g. `fmi2Error`.
-    pub fn name(self) -> &'static str {
-        match self {
-            Status::Ok => "fmi2OK",
-            Status::Warning => "fmi2Warning",
-            Status::Discard => "fmi2Discard",
-            Status::Error => "fmi2Error",
-            Status::Fatal => "fmi2Fatal",
-            Status::Pending => "fmi2Pending",
-        }
-    }
 }
 
 /// A call that did not succeed: the status to return and the message to log.
