@@ -393,6 +393,50 @@ pub unsafe fn set<M: FmuModel, T: Copy>(
     })
 }
 
+/// The getters and setters of the types this FMU has no variables of (FMI 2.0's String; FMI
+/// 3.0's Float32, the 8-, 16- and 64-bit and unsigned integers, String, Binary): arguments
+/// checked, then any value reference is refused naming the variable's real type; an empty
+/// request is OK.
+pub unsafe fn other_type<M: FmuModel>(
+    standard: Standard,
+    c: *mut c_void,
+    function: &'static str,
+    set: bool,
+    type_name: &'static str,
+    vr: *const u32,
+    nvr: size_t,
+    value_is_null: bool,
+) -> c_int {
+    let allowed = if set { mode::SET } else { mode::GET };
+    call::<M>(standard, c, function, allowed, |_| {
+        let (vr_name, value_name) = array_names(standard);
+        let vrs = slice(vr, nvr, vr_name)?;
+        if nvr > 0 && value_is_null {
+            return Err(Failure::error(match standard {
+                Standard::Fmi2 => format!("{value_name} is NULL although its length is {nvr}"),
+                Standard::Fmi3 => {
+                    format!("{value_name} is NULL although nValueReferences is {nvr}")
+                }
+            }));
+        }
+        let Some(&vr) = vrs.first() else {
+            return Ok(Status::Ok);
+        };
+        let none = format!("(this FMU has no {type_name} variables)");
+        Err(Failure::error(match M::variables().get(vr as usize) {
+            Some(var) => format!(
+                "value reference {vr} is {} of type {}, not {type_name} {none}",
+                var.name,
+                standard.type_name(var.ty)
+            ),
+            None if standard == Standard::Fmi3 && vr == time_vr::<M>() => {
+                format!("value reference {vr} is time of type Float64, not {type_name} {none}")
+            }
+            None => format!("unknown value reference {vr} {none}"),
+        }))
+    })
+}
+
 /// `fmi2SetRealInputDerivatives` (`outputs` false), `fmi2GetRealOutputDerivatives`,
 /// `fmi3GetOutputDerivatives`: the arguments are checked (Real inputs or outputs, orders at
 /// least 1, lengths); with `canInterpolateInputs="false"` and `maxOutputDerivativeOrder="0"` any

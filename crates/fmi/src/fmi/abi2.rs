@@ -1,5 +1,5 @@
 //! The bodies of the C functions only FMI 2.0 has, generic over the model, with the checks of
-//! [`super::abi`] (the functions both standards share): `fmi2Instantiate`, the String, status,
+//! [`super::abi`] (the functions both standards share): `fmi2Instantiate`, the status,
 //! input/output-derivative and Model Exchange event functions, `fmi2DoStep`, `fmi2CancelStep`.
 //!
 //! # Safety
@@ -7,7 +7,7 @@
 
 #![allow(clippy::missing_safety_doc)]
 
-use super::abi::{self, check_token, out, slice, string, InstantiateError};
+use super::abi::{self, check_token, out, string, InstantiateError};
 use super::logger::Logger;
 use super::mode::{self, Interface, Mode};
 use super::status::{Failure, Status};
@@ -53,31 +53,6 @@ pub unsafe fn instantiate<M: FmuModel>(
         };
         check_token::<M>(guid, "fmuGUID")?;
         Ok(interface)
-    })
-}
-
-/// `fmi2GetString` and `fmi2SetString` (`set` selects the state mask): the model has no String
-/// variables, so any value reference is refused.
-pub unsafe fn strings<M: FmuModel>(
-    c: fmi2Component,
-    set: bool,
-    vr: *const fmi2ValueReference,
-    nvr: size_t,
-    value_is_null: bool,
-) -> fmi2Status {
-    let (function, allowed) = match set {
-        true => ("fmi2SetString", mode::SET),
-        false => ("fmi2GetString", mode::GET),
-    };
-    abi::call::<M>(STANDARD, c, function, allowed, |inst| {
-        let vrs = slice(vr, nvr, "vr[]")?;
-        if nvr > 0 && value_is_null {
-            return Err(Failure::error(format!(
-                "value[] is NULL although its length is {nvr}"
-            )));
-        }
-        inst.no_strings(vrs)?;
-        Ok(Status::Ok)
     })
 }
 

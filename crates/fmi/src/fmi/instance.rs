@@ -434,22 +434,6 @@ impl<M: FmuModel> Instance<M> {
         Ok(var)
     }
 
-    /// Refuses String access: the model has no String variables.
-    pub fn no_strings(&self, vrs: &[u32]) -> FmiResult<()> {
-        let Some(&vr) = vrs.first() else {
-            return Ok(());
-        };
-        Err(Failure::error(match M::variables().get(vr as usize) {
-            Some(var) => format!(
-                "value reference {vr} is {} of type {}, not String (this FMU has no String \
-                 variables)",
-                var.name,
-                self.words.standard.type_name(var.ty)
-            ),
-            None => format!("unknown value reference {vr} (this FMU has no String variables)"),
-        }))
-    }
-
     /// Reads variables of type `ty`; `write(i, value)` receives the i-th value.
     pub fn get(
         &mut self,

@@ -3,10 +3,10 @@
 //! state table of [`crate::fmi::mode`] with FMI 3.0's state names, NULL arrays, `nValues` equal
 //! to `nValueReferences`, values). [`export_fmi3!`](crate::export_fmi3) exports both under the
 //! standard's names for one model, from `signatures_table.rs`. Refusals are logged as
-//! "fmi3Xxx: reason". Functions of features this FMU does not have (other variable types,
-//! Clocks, Event Mode in Co-Simulation, Configuration Mode, intermediate update, Scheduled
-//! Execution, partial and output derivatives) exist, log why ([`reasons`]), and return
-//! `fmi3Error`.
+//! "fmi3Xxx: reason". Functions of features this FMU does not have (Clocks, Event Mode in
+//! Co-Simulation, Configuration Mode, intermediate update, Scheduled Execution, per-element
+//! dependencies) exist, log why ([`reasons`]), and return `fmi3Error`; those of the variable
+//! types it has none of are [`crate::fmi::abi::other_type`].
 //!
 //! # Safety
 //! These functions are meant to be called from C through [`export_fmi3!`](crate::export_fmi3):
@@ -18,7 +18,7 @@
 use super::types::*;
 pub use crate::fmi::abi::time_vr;
 use crate::fmi::abi::{self, check_token, InstantiateError};
-use crate::fmi::args::{out, slice, string};
+use crate::fmi::args::{out, string};
 use crate::fmi::logger::Logger;
 use crate::fmi::mode::{self, Interface as Kind};
 use crate::fmi::status::{Failure, Status};
@@ -99,48 +99,6 @@ pub unsafe fn instantiate<M: FmuModel>(
             Interface::ModelExchange => Kind::ModelExchange,
             _ => Kind::CoSimulation,
         })
-    })
-}
-
-/// The getters and setters of the types this FMU has no variables of (Float32, the 8-, 16- and
-/// 64-bit and unsigned integers, String, Binary): arguments checked, then any value reference
-/// is refused naming the variable's real type; an empty request is `fmi3OK`.
-pub unsafe fn other_type<M: FmuModel>(
-    c: fmi3Instance,
-    function: &'static str,
-    set: bool,
-    type_name_3: &'static str,
-    vr: *const fmi3ValueReference,
-    nvr: size_t,
-    value_is_null: bool,
-) -> fmi3Status {
-    let allowed = if set { mode::SET } else { mode::GET };
-    abi::call::<M>(STANDARD, c, function, allowed, |_| {
-        let vrs = slice(vr, nvr, "valueReferences[]")?;
-        if nvr > 0 && value_is_null {
-            return Err(Failure::error(format!(
-                "values[] is NULL although nValueReferences is {nvr}"
-            )));
-        }
-        let Some(&vr) = vrs.first() else {
-            return Ok(Status::Ok);
-        };
-        let vars = M::variables();
-        Err(Failure::error(match vars.get(vr as usize) {
-            Some(var) => format!(
-                "value reference {vr} is {} of type {}, not {type_name_3} (this FMU has no \
-                 {type_name_3} variables)",
-                var.name,
-                Standard::Fmi3.type_name(var.ty)
-            ),
-            None if vr == time_vr::<M>() => format!(
-                "value reference {vr} is time of type Float64, not {type_name_3} (this FMU has \
-                 no {type_name_3} variables)"
-            ),
-            None => {
-                format!("unknown value reference {vr} (this FMU has no {type_name_3} variables)")
-            }
-        }))
     })
 }
 
