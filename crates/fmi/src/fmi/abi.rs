@@ -458,13 +458,12 @@ pub unsafe fn derivatives<M: FmuModel>(
     };
     call::<M>(standard, c, function, allowed, |inst| {
         inst.require(Interface::CoSimulation)?;
-        same_length(nvr, n_values)?;
-        let (vr_name, value_name) = array_names(standard);
-        let vrs = slice(vr, nvr, vr_name)?;
+        let (vrs, value_name) = value_references(standard, vr, nvr, n_values)?;
         let orders = match standard {
-            Standard::Fmi2 => slice(order, nvr, "order[]")?,
-            Standard::Fmi3 => slice(order, nvr, "orders[]")?,
+            Standard::Fmi2 => "order[]",
+            Standard::Fmi3 => "orders[]",
         };
+        let orders = slice(order, nvr, orders)?;
         if nvr > 0 && value_is_null {
             return Err(Failure::error(format!(
                 "{value_name} is NULL although its length is {nvr}"

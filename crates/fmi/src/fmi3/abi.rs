@@ -19,9 +19,10 @@ use super::types::*;
 pub use crate::fmi::abi::time_vr;
 use crate::fmi::abi::{self, check_token, InstantiateError};
 use crate::fmi::args::{out, string};
+use crate::fmi::instance::Instance;
 use crate::fmi::logger::Logger;
 use crate::fmi::mode::{self, Interface as Kind};
-use crate::fmi::status::{Failure, Status};
+use crate::fmi::status::{Failure, FmiResult, Status};
 use crate::fmi::variables;
 use crate::fmi::{FmuModel, Standard};
 use std::ffi::c_char;
@@ -152,22 +153,29 @@ pub mod reasons {
     pub const SCHEDULED_EXECUTION: &str = "this FMU has no Scheduled Execution interface";
 }
 
-/// `fmi3EnterEventMode`: Model Exchange (from Event or Continuous-Time Mode); a
-/// Co-Simulation instance has no Event Mode (`hasEventMode="false"`).
+/// A function of Event Mode, which only a Model Exchange instance has (`hasEventMode="false"`
+/// in Co-Simulation): refused for a Co-Simulation instance, then `body` in a state of
+/// `allowed`.
+unsafe fn event_mode<M: FmuModel>(
+    c: fmi3Instance,
+    function: &'static str,
+    allowed: u16,
+    body: impl FnOnce(&mut Instance<M>) -> FmiResult,
+) -> fmi3Status {
+    abi::call::<M>(STANDARD, c, function, mode::SET_DEBUG_LOGGING, |inst| {
+        if inst.interface() == Kind::CoSimulation {
+            return Err(Failure::error(reasons::EVENT_MODE));
+        }
+        inst.check_mode(allowed)?;
+        body(inst)
+    })
+}
+
+/// `fmi3EnterEventMode`: Model Exchange, from Event or Continuous-Time Mode.
 pub unsafe fn enter_event_mode<M: FmuModel>(c: fmi3Instance) -> fmi3Status {
-    abi::call::<M>(
-        STANDARD,
-        c,
-        "fmi3EnterEventMode",
-        mode::SET_DEBUG_LOGGING,
-        |inst| {
-            if inst.interface() == Kind::CoSimulation {
-                return Err(Failure::error(reasons::EVENT_MODE));
-            }
-            inst.check_mode(mode::EVENT_OR_CONTINUOUS)?;
-            inst.enter_event_mode()
-        },
-    )
+    event_mode::<M>(c, "fmi3EnterEventMode", mode::EVENT_OR_CONTINUOUS, |inst| {
+        inst.enter_event_mode()
+    })
 }
 
 /// `fmi3UpdateDiscreteStates`: Model Exchange in Event Mode; the model has no discrete states
@@ -181,39 +189,29 @@ pub unsafe fn update_discrete_states<M: FmuModel>(
     next_time_defined: *mut fmi3Boolean,
     next_time: *mut fmi3Float64,
 ) -> fmi3Status {
-    abi::call::<M>(
-        STANDARD,
-        c,
-        "fmi3UpdateDiscreteStates",
-        mode::SET_DEBUG_LOGGING,
-        |inst| {
-            if inst.interface() == Kind::CoSimulation {
-                return Err(Failure::error(reasons::EVENT_MODE));
-            }
-            inst.check_mode(mode::EVENT)?;
-            let flags = [
-                out(need_update, "discreteStatesNeedUpdate")?,
-                out(terminate_simulation, "terminateSimulation")?,
-                out(nominals_changed, "nominalsOfContinuousStatesChanged")?,
-                out(values_changed, "valuesOfContinuousStatesChanged")?,
-                out(next_time_defined, "nextEventTimeDefined")?,
-            ];
-            let next_time = out(next_time, "nextEventTime")?;
-            let e = inst.new_discrete_states()?;
-            let values = [
-                e.new_discrete_states_needed,
-                e.terminate_simulation,
-                e.nominals_changed,
-                e.values_changed,
-                e.next_event_time.is_some(),
-            ];
-            for (flag, v) in flags.into_iter().zip(values) {
-                *flag = v as fmi3Boolean;
-            }
-            *next_time = e.next_event_time.unwrap_or(0.0);
-            Ok(Status::Ok)
-        },
-    )
+    event_mode::<M>(c, "fmi3UpdateDiscreteStates", mode::EVENT, |inst| {
+        let flags = [
+            out(need_update, "discreteStatesNeedUpdate")?,
+            out(terminate_simulation, "terminateSimulation")?,
+            out(nominals_changed, "nominalsOfContinuousStatesChanged")?,
+            out(values_changed, "valuesOfContinuousStatesChanged")?,
+            out(next_time_defined, "nextEventTimeDefined")?,
+        ];
+        let next_time = out(next_time, "nextEventTime")?;
+        let e = inst.new_discrete_states()?;
+        let values = [
+            e.new_discrete_states_needed,
+            e.terminate_simulation,
+            e.nominals_changed,
+            e.values_changed,
+            e.next_event_time.is_some(),
+        ];
+        for (flag, v) in flags.into_iter().zip(values) {
+            *flag = v as fmi3Boolean;
+        }
+        *next_time = e.next_event_time.unwrap_or(0.0);
+        Ok(Status::Ok)
+    })
 }
 
 /// `fmi3GetNumberOfContinuousStates` (`states`) and `fmi3GetNumberOfEventIndicators`: the
