@@ -1,5 +1,5 @@
 //! The bodies of the C functions only FMI 2.0 has, generic over the model, with the checks of
-//! [`super::abi`] (the functions both standards share): `fmi2Instantiate`, the String, status,
+//! [`super::abi`] (the functions both standards share): `fmi2Instantiate`, the status,
 //! input/output-derivative and Model Exchange event functions, `fmi2DoStep`, `fmi2CancelStep`.
 //!
 //! # Safety
@@ -7,7 +7,7 @@
 
 #![allow(clippy::missing_safety_doc)]
 
-use super::abi::{self, check_token, out, slice, string};
+use super::abi::{self, check_token, out, string, InstantiateError};
 use super::logger::Logger;
 use super::mode::{self, Interface, Mode};
 use super::status::{Failure, Status};
@@ -44,45 +44,15 @@ pub unsafe fn instantiate<M: FmuModel>(
     let logger = Logger::new(functions.logger, env, name, logging_on != 0);
     abi::instantiate::<M>(Standard::Fmi2, "fmi2Instantiate", name, logger, || {
         if name.is_empty() {
-            return Err("instanceName is NULL, empty or not UTF-8".to_string());
+            return Err(InstantiateError::InstanceName(STANDARD));
         }
         let interface = match fmu_type {
             t if t == fmi2CoSimulation => Interface::CoSimulation,
             t if t == fmi2ModelExchange => Interface::ModelExchange,
-            _ => {
-                return Err(format!(
-                    "fmuType = {fmu_type} is neither fmi2ModelExchange ({fmi2ModelExchange}) \
-                     nor fmi2CoSimulation ({fmi2CoSimulation})"
-                ))
-            }
+            _ => return Err(InstantiateError::FmuType { value: fmu_type }),
         };
         check_token::<M>(guid, "fmuGUID")?;
         Ok(interface)
-    })
-}
-
-/// `fmi2GetString` and `fmi2SetString` (`set` selects the state mask): the model has no String
-/// variables, so any value reference is refused.
-pub unsafe fn strings<M: FmuModel>(
-    c: fmi2Component,
-    set: bool,
-    vr: *const fmi2ValueReference,
-    nvr: size_t,
-    value_is_null: bool,
-) -> fmi2Status {
-    let (function, allowed) = match set {
-        true => ("fmi2SetString", mode::SET),
-        false => ("fmi2GetString", mode::GET),
-    };
-    abi::call::<M>(STANDARD, c, function, allowed, |inst| {
-        let vrs = slice(vr, nvr, "vr[]")?;
-        if nvr > 0 && value_is_null {
-            return Err(Failure::error(format!(
-                "value[] is NULL although its length is {nvr}"
-            )));
-        }
-        inst.no_strings(vrs)?;
-        Ok(Status::Ok)
     })
 }
 
@@ -106,7 +76,7 @@ pub unsafe fn cancel_step<M: FmuModel>(c: fmi2Component) -> fmi2Status {
             "illegal call sequence in state {}: steps are synchronous (fmi2DoStep never returns \
              fmi2Pending), so there is no step to cancel (allowed in: {})",
             inst.mode().name(),
-            Mode::describe(mode::CANCEL_STEP)
+            Mode::describe_in(mode::CANCEL_STEP, STANDARD)
         )))
         },
     )

@@ -11,20 +11,16 @@ use super::state::FmuState;
 use super::status::{Failure, FmiResult, Status};
 use super::types::fmi2FMUstate;
 use super::{FmuModel, Standard};
-use crate::fmi::variables::{self, Access, Causality, VarType, Variable};
+use crate::fmi::variables::{
+    self, Access, Bounds, Causality, Rejection, Unit, ValueError, VarType, Variable,
+};
 use std::sync::atomic::{AtomicU64, Ordering};
-
-/// The tag of model `M`'s instances and FMU states: FNV-1a-64 of its GUID (never 0), so each
-/// FMU has its own; it is part of every handle the registry ([`super::registry`]) issues.
-pub fn model_tag<M: FmuModel>() -> u64 {
-    M::tag()
-}
 
 /// The registry's kind of an instance of model `M` made by `standard`'s functions.
 pub fn kind<M: FmuModel>(standard: Standard) -> registry::Kind {
     registry::Kind {
         standard: standard.number(),
-        tag: model_tag::<M>(),
+        tag: M::tag(),
     }
 }
 
@@ -76,7 +72,7 @@ const STATE_COUNTER_BITS: u32 = 40;
 /// counter's low bits remain, still unique for 2³² states.)
 fn new_state_handle<M: FmuModel>() -> usize {
     let n = NEXT_STATE.fetch_add(1, Ordering::Relaxed) & ((1 << STATE_COUNTER_BITS) - 1);
-    let tag = model_tag::<M>() >> STATE_COUNTER_BITS << STATE_COUNTER_BITS;
+    let tag = M::tag() >> STATE_COUNTER_BITS << STATE_COUNTER_BITS;
     (tag | n.max(1)) as usize
 }
 
@@ -105,6 +101,28 @@ pub fn time_tolerance(h: f64, t: f64, now: f64) -> f64 {
     (TIME_TOLERANCE * h)
         .max(TIME_TOLERANCE_FLOOR)
         .max(8.0 * ulp(t.abs().max(now.abs())))
+}
+
+/// The tolerance of `fmi2SetupExperiment` (`fmi3EnterInitializationMode`) must be in
+/// (0, ∞); refused as a variable's value is ("tolerance = 0: out of range, allowed (0, inf)").
+pub fn check_tolerance(tolerance: f64) -> Result<(), ValueError> {
+    let bounds = Bounds {
+        min: 0.0,
+        max: f64::INFINITY,
+        min_open: true,
+        max_open: true,
+    };
+    let unit = Unit::One;
+    let reason = match tolerance.is_finite() {
+        false => Rejection::NotFinite { bounds, unit },
+        true if !bounds.contains(tolerance) => Rejection::OutOfRange { bounds, unit },
+        true => return Ok(()),
+    };
+    Err(ValueError {
+        name: "tolerance".into(),
+        value: tolerance,
+        reason,
+    })
 }
 
 /// The words of one standard in the shared instance's messages ([`Standard::words`]): each
@@ -278,12 +296,7 @@ impl<M: FmuModel> Instance<M> {
             }
         }
         if let Some(tol) = tolerance {
-            if !(tol > 0.0 && tol.is_finite()) {
-                return Err(Failure::error(format!(
-                    "tolerance = {} must be positive and finite, allowed (0, inf)",
-                    Number(tol)
-                )));
-            }
+            check_tolerance(tol).map_err(Failure::error)?;
             let set = &self.explicitly_set;
             let explicit = |name: &str| {
                 set.iter().any(|&vr| {
@@ -419,22 +432,6 @@ impl<M: FmuModel> Instance<M> {
             )));
         }
         Ok(var)
-    }
-
-    /// Refuses String access: the model has no String variables.
-    pub fn no_strings(&self, vrs: &[u32]) -> FmiResult<()> {
-        let Some(&vr) = vrs.first() else {
-            return Ok(());
-        };
-        Err(Failure::error(match M::variables().get(vr as usize) {
-            Some(var) => format!(
-                "value reference {vr} is {} of type {}, not String (this FMU has no String \
-                 variables)",
-                var.name,
-                self.words.standard.type_name(var.ty)
-            ),
-            None => format!("unknown value reference {vr} (this FMU has no String variables)"),
-        }))
     }
 
     /// Reads variables of type `ty`; `write(i, value)` receives the i-th value.
@@ -633,7 +630,7 @@ impl<M: FmuModel> Instance<M> {
                     ),
                 };
                 // The model names the FMI 2.0 step function in its own messages.
-                let reason = e.message.replace("fmi2DoStep", w.do_step);
+                let reason = e.to_string().replace("fmi2DoStep", w.do_step);
                 Err(Failure::discard(format!(
                     "the step from {} s to {} s failed at t = {} s: {reason}; {next}",
                     Number(t),
@@ -721,46 +718,48 @@ impl<M: FmuModel> Instance<M> {
         handle as fmi2FMUstate
     }
 
-    /// The live state of this instance behind `handle`, if it is one.
-    pub fn state(&self, handle: fmi2FMUstate) -> Option<&FmuState<M>> {
+    /// Where the live state behind `handle` is in the instance's list, or the refusal: it is
+    /// no FMU state of this instance (`slot`: the handle was read from `*FMUstate`).
+    fn state_at(&self, handle: fmi2FMUstate, slot: bool) -> FmiResult<usize> {
         let h = handle as usize;
-        self.states.iter().find(|s| s.0 == h).map(|s| &*s.1)
+        let position = self.states.iter().position(|s| s.0 == h);
+        position.ok_or_else(|| {
+            Failure::error(match slot {
+                true => format!("*FMUstate = {handle:p} is not an FMU state of this instance"),
+                false => format!(
+                    "FMUstate {handle:p} is not an FMU state of this instance (NULL, foreign or \
+                     freed)"
+                ),
+            })
+        })
     }
 
-    /// As [`Instance::state`], writable.
-    pub fn state_mut(&mut self, handle: fmi2FMUstate) -> Option<&mut FmuState<M>> {
-        let h = handle as usize;
-        self.states.iter_mut().find(|s| s.0 == h).map(|s| &mut *s.1)
+    /// The live state of this instance behind `handle`.
+    pub fn state(&self, handle: fmi2FMUstate) -> FmiResult<&FmuState<M>> {
+        Ok(&self.states[self.state_at(handle, false)?].1)
     }
 
-    /// Restores the live state behind `handle` ([`Instance::restore_state`]); an error if it
-    /// is not one of this instance.
+    /// Overwrites the live state behind `*FMUstate` (`handle`) with `state`.
+    pub fn replace_state(&mut self, handle: fmi2FMUstate, state: FmuState<M>) -> FmiResult<()> {
+        let i = self.state_at(handle, true)?;
+        *self.states[i].1 = state;
+        Ok(())
+    }
+
+    /// Restores the live state behind `handle` ([`Instance::restore_state`]).
     pub fn restore_handle(&mut self, handle: fmi2FMUstate) -> FmiResult<()> {
-        let h = handle as usize;
+        let i = self.state_at(handle, false)?;
         let states = std::mem::take(&mut self.states);
-        let result = match states.iter().find(|s| s.0 == h) {
-            Some((_, state)) => self.restore_state(state),
-            None => Err(Failure::error(format!(
-                "FMUstate {handle:p} is not an FMU state of this instance (NULL, foreign or freed)"
-            ))),
-        };
+        let result = self.restore_state(&states[i].1);
         self.states = states;
         result
     }
 
-    /// Frees the state behind `handle`; false if it is not a live state of this instance.
-    pub fn free_state(&mut self, handle: fmi2FMUstate) -> bool {
-        let h = handle as usize;
-        let Some(i) = self.states.iter().position(|s| s.0 == h) else {
-            return false;
-        };
+    /// Frees the live state behind `*FMUstate` (`handle`).
+    pub fn free_state(&mut self, handle: fmi2FMUstate) -> FmiResult<()> {
+        let i = self.state_at(handle, true)?;
         self.states.swap_remove(i);
-        true
-    }
-
-    /// Number of FMU states this instance holds for the importer.
-    pub fn state_count(&self) -> usize {
-        self.states.len()
+        Ok(())
     }
 
     /// The built model, for the Model Exchange calls (built at `fmi2ExitInitializationMode`, or

@@ -3,10 +3,10 @@
 //! state table of [`crate::fmi::mode`] with FMI 3.0's state names, NULL arrays, `nValues` equal
 //! to `nValueReferences`, values). [`export_fmi3!`](crate::export_fmi3) exports both under the
 //! standard's names for one model, from `signatures_table.rs`. Refusals are logged as
-//! "fmi3Xxx: reason". Functions of features this FMU does not have (other variable types,
-//! Clocks, Event Mode in Co-Simulation, Configuration Mode, intermediate update, Scheduled
-//! Execution, partial and output derivatives) exist, log why ([`reasons`]), and return
-//! `fmi3Error`.
+//! "fmi3Xxx: reason". Functions of features this FMU does not have (Clocks, Event Mode in
+//! Co-Simulation, Configuration Mode, intermediate update, Scheduled Execution, per-element
+//! dependencies) exist, log why ([`reasons`]), and return `fmi3Error`; those of the variable
+//! types it has none of are [`crate::fmi::abi::other_type`].
 //!
 //! # Safety
 //! These functions are meant to be called from C through [`export_fmi3!`](crate::export_fmi3):
@@ -17,11 +17,12 @@
 
 use super::types::*;
 pub use crate::fmi::abi::time_vr;
-use crate::fmi::abi::{self, check_token};
-use crate::fmi::args::{out, slice, string};
+use crate::fmi::abi::{self, check_token, InstantiateError};
+use crate::fmi::args::{out, string};
+use crate::fmi::instance::Instance;
 use crate::fmi::logger::Logger;
 use crate::fmi::mode::{self, Interface as Kind};
-use crate::fmi::status::{Failure, Status};
+use crate::fmi::status::{Failure, FmiResult, Status};
 use crate::fmi::variables;
 use crate::fmi::{FmuModel, Standard};
 use std::ffi::c_char;
@@ -78,78 +79,27 @@ pub unsafe fn instantiate<M: FmuModel>(
     };
     abi::instantiate::<M>(Standard::Fmi3, function, name, logger, || {
         if name.trim().is_empty() {
-            return Err("instanceName is NULL, blank or not UTF-8".to_string());
+            return Err(InstantiateError::InstanceName(STANDARD));
         }
         if interface == Interface::ScheduledExecution {
-            return Err("this FMU has no Scheduled Execution interface: use \
-                        fmi3InstantiateCoSimulation"
-                .into());
+            return Err(InstantiateError::ScheduledExecution);
         }
         check_token::<M>(token, "instantiationToken")?;
         if let Some(cs) = cs {
             if cs.event_mode_used {
-                return Err("eventModeUsed = true: this FMU has no Event Mode in \
-                            Co-Simulation (hasEventMode=\"false\")"
-                    .into());
+                return Err(InstantiateError::EventModeUsed);
             }
             if cs.n_required_intermediate > 0 {
-                return Err(format!(
-                    "nRequiredIntermediateVariables = {}{}: this FMU provides no \
-                     intermediate update (providesIntermediateUpdate=\"false\")",
-                    cs.n_required_intermediate,
-                    match cs.required_intermediate_is_null {
-                        true => " with requiredIntermediateVariables NULL",
-                        false => "",
-                    }
-                ));
+                return Err(InstantiateError::IntermediateVariables {
+                    n: cs.n_required_intermediate,
+                    null: cs.required_intermediate_is_null,
+                });
             }
         }
         Ok(match interface {
             Interface::ModelExchange => Kind::ModelExchange,
             _ => Kind::CoSimulation,
         })
-    })
-}
-
-/// The getters and setters of the types this FMU has no variables of (Float32, the 8-, 16- and
-/// 64-bit and unsigned integers, String, Binary): arguments checked, then any value reference
-/// is refused naming the variable's real type; an empty request is `fmi3OK`.
-pub unsafe fn other_type<M: FmuModel>(
-    c: fmi3Instance,
-    function: &'static str,
-    set: bool,
-    type_name_3: &'static str,
-    vr: *const fmi3ValueReference,
-    nvr: size_t,
-    value_is_null: bool,
-) -> fmi3Status {
-    let allowed = if set { mode::SET } else { mode::GET };
-    abi::call::<M>(STANDARD, c, function, allowed, |_| {
-        let vrs = slice(vr, nvr, "valueReferences[]")?;
-        if nvr > 0 && value_is_null {
-            return Err(Failure::error(format!(
-                "values[] is NULL although nValueReferences is {nvr}"
-            )));
-        }
-        let Some(&vr) = vrs.first() else {
-            return Ok(Status::Ok);
-        };
-        let vars = M::variables();
-        Err(Failure::error(match vars.get(vr as usize) {
-            Some(var) => format!(
-                "value reference {vr} is {} of type {}, not {type_name_3} (this FMU has no \
-                 {type_name_3} variables)",
-                var.name,
-                Standard::Fmi3.type_name(var.ty)
-            ),
-            None if vr == time_vr::<M>() => format!(
-                "value reference {vr} is time of type Float64, not {type_name_3} (this FMU has \
-                 no {type_name_3} variables)"
-            ),
-            None => {
-                format!("unknown value reference {vr} (this FMU has no {type_name_3} variables)")
-            }
-        }))
     })
 }
 
@@ -203,22 +153,29 @@ pub mod reasons {
     pub const SCHEDULED_EXECUTION: &str = "this FMU has no Scheduled Execution interface";
 }
 
-/// `fmi3EnterEventMode`: Model Exchange (from Event or Continuous-Time Mode); a
-/// Co-Simulation instance has no Event Mode (`hasEventMode="false"`).
+/// A function of Event Mode, which only a Model Exchange instance has (`hasEventMode="false"`
+/// in Co-Simulation): refused for a Co-Simulation instance, then `body` in a state of
+/// `allowed`.
+unsafe fn event_mode<M: FmuModel>(
+    c: fmi3Instance,
+    function: &'static str,
+    allowed: u16,
+    body: impl FnOnce(&mut Instance<M>) -> FmiResult,
+) -> fmi3Status {
+    abi::call::<M>(STANDARD, c, function, mode::SET_DEBUG_LOGGING, |inst| {
+        if inst.interface() == Kind::CoSimulation {
+            return Err(Failure::error(reasons::EVENT_MODE));
+        }
+        inst.check_mode(allowed)?;
+        body(inst)
+    })
+}
+
+/// `fmi3EnterEventMode`: Model Exchange, from Event or Continuous-Time Mode.
 pub unsafe fn enter_event_mode<M: FmuModel>(c: fmi3Instance) -> fmi3Status {
-    abi::call::<M>(
-        STANDARD,
-        c,
-        "fmi3EnterEventMode",
-        mode::SET_DEBUG_LOGGING,
-        |inst| {
-            if inst.interface() == Kind::CoSimulation {
-                return Err(Failure::error(reasons::EVENT_MODE));
-            }
-            inst.check_mode(mode::EVENT_OR_CONTINUOUS)?;
-            inst.enter_event_mode()
-        },
-    )
+    event_mode::<M>(c, "fmi3EnterEventMode", mode::EVENT_OR_CONTINUOUS, |inst| {
+        inst.enter_event_mode()
+    })
 }
 
 /// `fmi3UpdateDiscreteStates`: Model Exchange in Event Mode; the model has no discrete states
@@ -232,39 +189,29 @@ pub unsafe fn update_discrete_states<M: FmuModel>(
     next_time_defined: *mut fmi3Boolean,
     next_time: *mut fmi3Float64,
 ) -> fmi3Status {
-    abi::call::<M>(
-        STANDARD,
-        c,
-        "fmi3UpdateDiscreteStates",
-        mode::SET_DEBUG_LOGGING,
-        |inst| {
-            if inst.interface() == Kind::CoSimulation {
-                return Err(Failure::error(reasons::EVENT_MODE));
-            }
-            inst.check_mode(mode::EVENT)?;
-            let flags = [
-                out(need_update, "discreteStatesNeedUpdate")?,
-                out(terminate_simulation, "terminateSimulation")?,
-                out(nominals_changed, "nominalsOfContinuousStatesChanged")?,
-                out(values_changed, "valuesOfContinuousStatesChanged")?,
-                out(next_time_defined, "nextEventTimeDefined")?,
-            ];
-            let next_time = out(next_time, "nextEventTime")?;
-            let e = inst.new_discrete_states()?;
-            let values = [
-                e.new_discrete_states_needed,
-                e.terminate_simulation,
-                e.nominals_changed,
-                e.values_changed,
-                e.next_event_time.is_some(),
-            ];
-            for (flag, v) in flags.into_iter().zip(values) {
-                *flag = v as fmi3Boolean;
-            }
-            *next_time = e.next_event_time.unwrap_or(0.0);
-            Ok(Status::Ok)
-        },
-    )
+    event_mode::<M>(c, "fmi3UpdateDiscreteStates", mode::EVENT, |inst| {
+        let flags = [
+            out(need_update, "discreteStatesNeedUpdate")?,
+            out(terminate_simulation, "terminateSimulation")?,
+            out(nominals_changed, "nominalsOfContinuousStatesChanged")?,
+            out(values_changed, "valuesOfContinuousStatesChanged")?,
+            out(next_time_defined, "nextEventTimeDefined")?,
+        ];
+        let next_time = out(next_time, "nextEventTime")?;
+        let e = inst.new_discrete_states()?;
+        let values = [
+            e.new_discrete_states_needed,
+            e.terminate_simulation,
+            e.nominals_changed,
+            e.values_changed,
+            e.next_event_time.is_some(),
+        ];
+        for (flag, v) in flags.into_iter().zip(values) {
+            *flag = v as fmi3Boolean;
+        }
+        *next_time = e.next_event_time.unwrap_or(0.0);
+        Ok(Status::Ok)
+    })
 }
 
 /// `fmi3GetNumberOfContinuousStates` (`states`) and `fmi3GetNumberOfEventIndicators`: the
