@@ -1090,7 +1090,10 @@ fn me_bad_rows() -> Vec<(MeState, Call, &'static [&'static str])> {
         (
             Continuous,
             |i| i.set_states(&[0.0; 3]),
-            &["fmi3SetContinuousStates: x[] has length 3, this FMU has 16"],
+            &[
+                "fmi3SetContinuousStates: continuousStates[] has length 3, this FMU has 16",
+                "(the <ContinuousStateDerivative> elements of the model description)",
+            ],
         ),
         (
             Continuous,
@@ -1104,14 +1107,28 @@ fn me_bad_rows() -> Vec<(MeState, Call, &'static [&'static str])> {
                 x[3] = f64::NAN;
                 i.set_states(&x)
             },
-            &["fmi3SetContinuousStates: x[3] = NaN", "is not finite"],
+            &[
+                "fmi3SetContinuousStates: continuousStates[3] = NaN",
+                "is not finite",
+            ],
         ),
         (
             Event,
             |i| unsafe {
                 (i.fmu.f.fmi3GetContinuousStateDerivatives)(i.c, [0.0; 2].as_mut_ptr(), 2)
             },
-            &["fmi3GetContinuousStateDerivatives: derivatives[] has length 2"],
+            &[
+                "fmi3GetContinuousStateDerivatives: derivatives[] has length 2",
+                "(the <ContinuousStateDerivative> elements of the model description)",
+            ],
+        ),
+        (
+            Event,
+            |i| unsafe { (i.fmu.f.fmi3GetEventIndicators)(i.c, [0.0; 3].as_mut_ptr(), 3) },
+            &[
+                "fmi3GetEventIndicators: eventIndicators[] has length 3, this FMU has 2",
+                "(the <EventIndicator> elements of the model description)",
+            ],
         ),
         (
             Event,

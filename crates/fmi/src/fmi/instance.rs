@@ -141,6 +141,14 @@ pub struct Words {
     pub set_state: &'static str,
     /// What tells the importer that retrying a discarded step cannot help.
     pub terminated: &'static str,
+    /// The continuous-state array argument, without brackets.
+    pub states: &'static str,
+    /// The nominals array argument of `…GetNominalsOfContinuousStates`.
+    pub nominals: &'static str,
+    /// Where the model description gives the number of continuous states.
+    pub state_count: &'static str,
+    /// Where the model description gives the number of event indicators.
+    pub indicator_count: &'static str,
 }
 
 impl Standard {
@@ -154,6 +162,10 @@ impl Standard {
                 do_step: "fmi2DoStep",
                 set_state: "fmi2SetFMUstate",
                 terminated: "fmi2Terminated",
+                states: "x",
+                nominals: "x_nominal[]",
+                state_count: "numberOfContinuousStates: the <Derivatives> of the model description",
+                indicator_count: "numberOfEventIndicators",
             },
             Standard::Fmi3 => &Words {
                 standard: Standard::Fmi3,
@@ -162,6 +174,10 @@ impl Standard {
                 do_step: "fmi3DoStep",
                 set_state: "fmi3SetFMUState",
                 terminated: "terminateSimulation",
+                states: "continuousStates",
+                nominals: "nominals[]",
+                state_count: "the <ContinuousStateDerivative> elements of the model description",
+                indicator_count: "the <EventIndicator> elements of the model description",
             },
         }
     }
@@ -770,17 +786,17 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// A state or event-indicator array's length must be the model's.
-    fn check_length(what: &str, n: usize, expected: usize) -> FmiResult<()> {
+    fn check_length(&self, what: &str, n: usize, expected: usize) -> FmiResult<()> {
         if n == expected {
             return Ok(());
         }
+        let source = if what.starts_with("eventIndicators") {
+            self.words.indicator_count
+        } else {
+            self.words.state_count
+        };
         Err(Failure::error(format!(
-            "{what} has length {n}, this FMU has {expected} (numberOf{})",
-            if what.starts_with("eventIndicators") {
-                "EventIndicators"
-            } else {
-                "ContinuousStates: the <Derivatives> of the model description"
-            }
+            "{what} has length {n}, this FMU has {expected} ({source})"
         )))
     }
 
@@ -837,16 +853,21 @@ impl<M: FmuModel> Instance<M> {
     /// The Model Exchange model, for the array `what` of `n` values, which must have one per
     /// continuous state.
     fn exchange_states(&mut self, what: &str, n: usize) -> FmiResult<&mut M> {
-        Self::check_length(what, n, variables::state_count(M::variables()))?;
+        self.check_length(what, n, variables::state_count(M::variables()))?;
         self.exchange_model()
     }
 
     /// `fmi2SetContinuousStates`: `x` must have the model's length and be finite.
     pub fn set_continuous_states(&mut self, x: &[f64]) -> FmiResult {
-        Self::check_length("x[]", x.len(), variables::state_count(M::variables()))?;
+        let states = self.words.states;
+        self.check_length(
+            &format!("{states}[]"),
+            x.len(),
+            variables::state_count(M::variables()),
+        )?;
         if let Some(i) = x.iter().position(|v| !v.is_finite()) {
             return Err(Failure::error(format!(
-                "x[{i}] = {} ({}) is not finite",
+                "{states}[{i}] = {} ({}) is not finite",
                 x[i],
                 state_name::<M>(i)
             )));
@@ -860,7 +881,8 @@ impl<M: FmuModel> Instance<M> {
 
     /// `fmi2GetContinuousStates`.
     pub fn continuous_states(&mut self, x: &mut [f64]) -> FmiResult {
-        self.exchange_states("x[]", x.len())?.continuous_states(x);
+        let states = format!("{}[]", self.words.states);
+        self.exchange_states(&states, x.len())?.continuous_states(x);
         Ok(Status::Ok)
     }
 
@@ -885,7 +907,7 @@ impl<M: FmuModel> Instance<M> {
     /// `fmi2GetEventIndicators`.
     pub fn event_indicators(&mut self, z: &mut [f64]) -> FmiResult {
         let n = variables::event_indicator_count(M::variables());
-        Self::check_length("eventIndicators[]", z.len(), n)?;
+        self.check_length("eventIndicators[]", z.len(), n)?;
         self.exchange_model()?.event_indicators(z);
         Ok(Status::Ok)
     }
@@ -895,7 +917,7 @@ impl<M: FmuModel> Instance<M> {
     pub fn nominals(&mut self, nominals: &mut [f64]) -> FmiResult {
         self.require(Interface::ModelExchange)?;
         let table = variables::state_nominals(M::variables());
-        Self::check_length("x_nominal[]", nominals.len(), table.len())?;
+        self.check_length(self.words.nominals, nominals.len(), table.len())?;
         nominals.copy_from_slice(&table);
         Ok(Status::Ok)
     }
