@@ -32,6 +32,15 @@ fn outputs_of<M: FmuModel>(model: &M) -> Vec<f64> {
         .collect()
 }
 
+/// The model's outputs followed by its `n` state derivatives.
+fn outputs_and_derivatives<M: FmuModel>(model: &M, n: usize) -> Vec<f64> {
+    let mut dx = vec![0.0; n];
+    model.derivatives(&mut dx);
+    let mut values = outputs_of(model);
+    values.extend(dx);
+    values
+}
+
 fn output_names<M: FmuModel>() -> Vec<&'static str> {
     M::variables()
         .iter()
@@ -253,13 +262,7 @@ fn check_exchange_dependencies<M: FmuModel>(configure: fn(&mut M::Params), warm_
             }
         }
     }
-    let read = |m: &M| -> Vec<f64> {
-        let mut dx = vec![0.0; n];
-        m.derivatives(&mut dx);
-        let mut values = outputs_of(m);
-        values.extend(dx);
-        values
-    };
+    let read = |m: &M| outputs_and_derivatives(m, n);
     let mut params = M::Params::default();
     configure(&mut params);
     let mut m = M::exit_initialization(params, 0.0, None).expect("a valid model");
@@ -358,13 +361,7 @@ fn check_time_dependencies<M: FmuModel>(configs: &[fn(&mut M::Params)], warm_up:
         .into_iter()
         .filter(|&vr| vars[vr].causality == Causality::Output)
         .collect();
-    let read = |m: &M| -> Vec<f64> {
-        let mut dx = vec![0.0; n];
-        m.derivatives(&mut dx);
-        let mut values = outputs_of(m);
-        values.extend(dx);
-        values
-    };
+    let read = |m: &M| outputs_and_derivatives(m, n);
     let (mut step_seen, mut init_seen) = (BTreeSet::new(), BTreeSet::new());
     for configure in configs {
         let mut params = M::Params::default();

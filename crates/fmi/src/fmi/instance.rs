@@ -141,7 +141,7 @@ pub struct Words {
     pub set_state: &'static str,
     /// What tells the importer that retrying a discarded step cannot help.
     pub terminated: &'static str,
-    /// The continuous-state array argument, without brackets.
+    /// The continuous-state array argument, with its brackets.
     pub states: &'static str,
     /// The nominals array argument of `…GetNominalsOfContinuousStates`.
     pub nominals: &'static str,
@@ -162,7 +162,7 @@ impl Standard {
                 do_step: "fmi2DoStep",
                 set_state: "fmi2SetFMUstate",
                 terminated: "fmi2Terminated",
-                states: "x",
+                states: "x[]",
                 nominals: "x_nominal[]",
                 state_count: "numberOfContinuousStates: the <Derivatives> of the model description",
                 indicator_count: "numberOfEventIndicators",
@@ -174,7 +174,7 @@ impl Standard {
                 do_step: "fmi3DoStep",
                 set_state: "fmi3SetFMUState",
                 terminated: "terminateSimulation",
-                states: "continuousStates",
+                states: "continuousStates[]",
                 nominals: "nominals[]",
                 state_count: "the <ContinuousStateDerivative> elements of the model description",
                 indicator_count: "the <EventIndicator> elements of the model description",
@@ -860,14 +860,11 @@ impl<M: FmuModel> Instance<M> {
     /// `fmi2SetContinuousStates`: `x` must have the model's length and be finite.
     pub fn set_continuous_states(&mut self, x: &[f64]) -> FmiResult {
         let states = self.words.states;
-        self.check_length(
-            &format!("{states}[]"),
-            x.len(),
-            variables::state_count(M::variables()),
-        )?;
+        self.check_length(states, x.len(), variables::state_count(M::variables()))?;
         if let Some(i) = x.iter().position(|v| !v.is_finite()) {
             return Err(Failure::error(format!(
-                "{states}[{i}] = {} ({}) is not finite",
+                "{}[{i}] = {} ({}) is not finite",
+                states.trim_end_matches("[]"),
                 x[i],
                 state_name::<M>(i)
             )));
@@ -881,8 +878,8 @@ impl<M: FmuModel> Instance<M> {
 
     /// `fmi2GetContinuousStates`.
     pub fn continuous_states(&mut self, x: &mut [f64]) -> FmiResult {
-        let states = format!("{}[]", self.words.states);
-        self.exchange_states(&states, x.len())?.continuous_states(x);
+        self.exchange_states(self.words.states, x.len())?
+            .continuous_states(x);
         Ok(Status::Ok)
     }
 
