@@ -40,7 +40,9 @@ export BEVELOID_CLI="$target/release/beveloid"
 fmi_sim="$(scripts/fmi-sim.sh)"
 export BEVELOID_FMI_SIM="$fmi_sim"
 status=0
-"$py" -m pytest tests/python -q "$@" || status=$?
+# pytest keeps the temporary folders of its last three runs (several GB here: FMUs, sweeps,
+# run-up records); only a failed test's folder is kept, for looking into.
+"$py" -m pytest tests/python -q -o tmp_path_retention_policy=failed "$@" || status=$?
 case "$status" in
     0) ;;
     5) echo "test-fmu: pytest collected no tests" >&2; exit 1 ;;
