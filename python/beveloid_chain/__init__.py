@@ -31,7 +31,8 @@ path):
   in-process; ``run_libcosim_subprocess`` runs it in a child process (``python -m
   beveloid_chain libcosim-child``);
 - ``run_ecos(ssp, chain)``, ``run_ecos_subprocess`` (``ecos``): the archive on Ecos (ecospy),
-  the second SSP engine;
+  the second SSP engine; ``unpacked_ssp`` unpacks an archive for ``EcosSimulation`` and
+  removes it afterwards (Ecos leaves its own unpacked copies in the temporary folder);
 - ``run_fmpy(chain, order=...)`` (``fmpy_master``): a small fmpy master loop, Jacobi
   (libcosim's order) or Gauss-Seidel;
 - ``save_result``, ``load_result``, ``steady_means`` (``results``); ``speed`` (``speed``);
@@ -58,7 +59,7 @@ from .chain import (
 )
 from .cli import MAX_STEPS, main
 from .fmpy_master import Slave, run_fmpy
-from .ecos import run_ecos, run_ecos_subprocess
+from .ecos import run_ecos, run_ecos_subprocess, unpacked_ssp
 from .fmus import (COMPONENTS, FMU_DIR, OUT, ROOT, fmu_path, model_description, model_variables,
                    stem)
 from .libcosim import (EngineError, LibcosimError, initial_values, run_libcosim,
@@ -76,5 +77,5 @@ __all__ = [
     "CONNECTOR_UNIT", "UNITS", "system_structure", "write_ssp",
     "ArchiveError", "atomic_output", "check_fmu", "check_ssp", "GEAR_STAGE1", "GEAR_STAGE2",
     "TWO_STAGE_COMPONENTS", "TWO_STAGE_CONNECTIONS", "checked_quantities", "run_ecos",
-    "run_ecos_subprocess", "stem", "EngineError", "PARAMETER_SET",
+    "run_ecos_subprocess", "stem", "EngineError", "PARAMETER_SET", "unpacked_ssp",
 ]

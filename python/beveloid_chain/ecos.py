@@ -10,11 +10,19 @@ libcosim's (every FMU steps from t_k with the inputs exchanged at t_k), but it c
 sum of doubles (t_k+1 = t_k + h) where libcosim counts integer nanoseconds, and applies the
 parameters in initialization mode where libcosim sets them before it: the runs agree to
 rounding, not bit for bit (tests/python/test_chain_stages.py measures how far).
+
+Given an ``.ssp`` file, Ecos unpacks it into the system's temporary folder (``ecos_ssp_<uuid>``,
+the archive's FMUs: about 13 MB for the one-stage chain) and leaves it there after the run and
+after the process ends (ecospy 0.7.2); given a folder, it reads it in place. ``run_ecos``
+unpacks the archive itself (``unpacked_ssp``) and removes the folder after the run.
 """
 
 from __future__ import annotations
 
+import tempfile
 import time
+import zipfile
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -24,6 +32,16 @@ from .chain import Chain
 from .fmus import stem
 from .libcosim import run_child
 from .ssp import PARAMETER_SET
+
+
+@contextmanager
+def unpacked_ssp(ssp: Path):
+    """The archive ``ssp`` unpacked into a new temporary folder, for ``EcosSimulation``'s
+    ``ssp_path``; the folder is removed on leaving the context."""
+    with tempfile.TemporaryDirectory(prefix="beveloid_ecos_") as folder:
+        with zipfile.ZipFile(ssp) as archive:
+            archive.extractall(folder)
+        yield folder
 
 
 def run_ecos(ssp: Path, chain: Chain, record=None, parameter_set: str = PARAMETER_SET) -> dict:
@@ -40,21 +58,22 @@ def run_ecos(ssp: Path, chain: Chain, record=None, parameter_set: str = PARAMETE
     n = chain.steps
     data = np.empty((n, len(record)))
     times = np.empty(n)
-    sim = EcosSimulation(step_size=chain.step, ssp_path=str(ssp))
-    try:
-        if not sim.init(parameter_set=parameter_set):
-            raise RuntimeError(f"Ecos could not initialize {ssp}: {EcosLib.get_last_error()}")
-        t_setup = time.perf_counter() - t0
-        ids = [f"{c}::{name}" for c, name in record]
-        get, step = sim.get_real, sim.step
-        t1, c1 = time.perf_counter(), time.process_time()
-        for k in range(n):
-            times[k] = step(1)
-            data[k] = [get(i) for i in ids]
-        wall, cpu = time.perf_counter() - t1, time.process_time() - c1
-        sim.terminate()
-    finally:
-        sim.free()
+    with unpacked_ssp(ssp) as folder:
+        sim = EcosSimulation(step_size=chain.step, ssp_path=folder)
+        try:
+            if not sim.init(parameter_set=parameter_set):
+                raise RuntimeError(f"Ecos could not initialize {ssp}: {EcosLib.get_last_error()}")
+            t_setup = time.perf_counter() - t0
+            ids = [f"{c}::{name}" for c, name in record]
+            get, step = sim.get_real, sim.step
+            t1, c1 = time.perf_counter(), time.process_time()
+            for k in range(n):
+                times[k] = step(1)
+                data[k] = [get(i) for i in ids]
+            wall, cpu = time.perf_counter() - t1, time.process_time() - c1
+            sim.terminate()
+        finally:
+            sim.free()
     result = {f"{c}.{name}": data[:, i] for i, (c, name) in enumerate(record)}
     result["time"] = times
     result["timing"] = {"engine": "ecos", "wall_s": wall, "cpu_s": cpu, "setup_s": t_setup,

@@ -24,6 +24,7 @@ import math
 import os
 import subprocess
 import sys
+import tempfile
 import zipfile
 from pathlib import Path
 from xml.etree import ElementTree
@@ -283,7 +284,8 @@ def test_one_stage_archive_on_ecos_and_libcosim(tmp_path):
     from ecospy import EcosSimulation
 
     shared = ch.run_ecos(ch.write_ssp(slow, tmp_path / "slow.ssp"), slow)
-    with EcosSimulation(step_size=slow.step, ssp_path=str(old)) as sim:
+    with ch.unpacked_ssp(old) as folder, EcosSimulation(step_size=slow.step,
+                                                        ssp_path=folder) as sim:
         assert sim.init(parameter_set="gear")
         sim.step(slow.steps)
         old_pinion = sim.get_real("gear::pinion.speed")
@@ -292,6 +294,31 @@ def test_one_stage_archive_on_ecos_and_libcosim(tmp_path):
     assert abs(shared["gear.pinion.speed"][-1] / (500 * ch.RPM) - 1) < 0.01
     assert abs(old_setpoint / (2500 * ch.RPM) - 1) < 1e-12  # the motor FMU's default
     assert abs(old_pinion / (500 * ch.RPM) - 1) > 0.5
+
+
+def test_ecos_run_leaves_no_files_behind(tmp_path, monkeypatch):
+    """Ecos unpacks an .ssp given as a file into the temporary folder and leaves it there (13 MB
+    for this chain); run_ecos hands it an unpacked folder it removes itself. The temporary
+    folder of this process (TMPDIR, read by Ecos and by Python) is empty after a run, and the
+    run equals one from the archive file as Ecos unpacks it (the same bits)."""
+    from ecospy import EcosSimulation
+
+    c = ch.Chain(stop=0.01)
+    ssp = ch.write_ssp(c, tmp_path / "one.ssp")
+    temp = tmp_path / "temp"
+    temp.mkdir()
+    monkeypatch.setenv("TMPDIR", str(temp))
+    monkeypatch.setattr(tempfile, "tempdir", None)
+    r = ch.run_ecos(ssp, c)
+    assert list(temp.iterdir()) == []
+    with EcosSimulation(step_size=c.step, ssp_path=str(ssp)) as sim:
+        assert sim.init(parameter_set=ch.PARAMETER_SET)
+        sim.step(c.steps)
+        speed = sim.get_real("gear::pinion.speed")
+        sim.terminate()
+    left = [p.name for p in temp.iterdir()]
+    assert len(left) == 1 and left[0].startswith("ecos_ssp_"), left  # what run_ecos avoids
+    assert r["gear.pinion.speed"][-1] == speed
 
 
 def test_two_stage_friction_losses_by_hand(tmp_path):
