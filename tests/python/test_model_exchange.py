@@ -192,7 +192,7 @@ def test_drivetrain_fmus_in_model_exchange_agree_with_co_simulation():
 
 
 @pytest.mark.parametrize("stem", sorted(STATES))
-def test_directional_derivatives_through_fmpy_match_central_differences(stem):
+def test_directional_derivatives_through_fmpy_match_central_differences(stem, tmp_path):
     """An independent importer's view of the partial derivatives: fmpy's FMU2Model loads the
     packed binary, and fmi2GetDirectionalDerivative of every Real output and state derivative
     with respect to every state and Real input, at the initial point, equals central differences
@@ -209,7 +209,7 @@ def test_directional_derivatives_through_fmpy_match_central_differences(stem):
     inputs = [v.valueReference for v in md.modelVariables if v.causality == "input" and real(v)]
     states = [d.variable.derivative.valueReference for d in md.derivatives]
     derivatives = [d.variable.valueReference for d in md.derivatives]
-    unzipdir = extract(path(stem))
+    unzipdir = extract(path(stem), unzipdir=str(tmp_path / stem))
     fmu = FMU2Model(
         guid=md.guid,
         unzipDirectory=unzipdir,
