@@ -220,6 +220,58 @@ fn a_failed_step_carries_the_models_error_with_its_numbers() {
     assert_eq!((*h, *budget), (1.0, MAX_SUBSTEPS_PER_CALL));
 }
 
+/// The step function in a failed step's message is the caller's: the model's error names none
+/// of its own; the FMI layer gives each standard's (`StepError::message`), and the plain
+/// `Display` is FMI 2.0's.
+#[test]
+fn a_failed_steps_message_names_the_callers_step_function() {
+    use beveloid_fmi::fmi::instance::Instance;
+    use beveloid_fmi::fmi::logger::Logger;
+    use beveloid_fmi::fmi::mode::Interface;
+    use beveloid_fmi::fmi::status::Status;
+    use beveloid_fmi::fmi::Standard;
+    let mut p = MotorFmuParams::default();
+    p.motor.time_constant = 1e-300;
+    let e = MotorFmu::exit_initialization(p, 0.0, None)
+        .unwrap()
+        .do_step(1.0)
+        .unwrap_err();
+    let budget = "more than the work budget of one";
+    assert!(
+        e.to_string().contains(&format!("{budget} fmi2DoStep (")),
+        "{e}"
+    );
+    let fmi3 = e.message("fmi3DoStep").to_string();
+    assert!(fmi3.contains(&format!("{budget} fmi3DoStep (")), "{fmi3}");
+    assert!(!fmi3.contains("fmi2"), "{fmi3}");
+    for (standard, own, other) in [
+        (Standard::Fmi2, "fmi2DoStep", "fmi3"),
+        (Standard::Fmi3, "fmi3DoStep", "fmi2"),
+    ] {
+        let logger = Logger::new(None, std::ptr::null_mut(), "budget", false);
+        let mut inst = Instance::<MotorFmu>::new("budget", logger, Interface::CoSimulation);
+        inst.set_standard(standard);
+        let (vr, _) = beveloid::drivetrain::motor::variables::variables()
+            .iter()
+            .enumerate()
+            .find(|(_, v)| v.name == "motor.time_constant")
+            .unwrap();
+        let ty = beveloid::variables::VarType::Real;
+        inst.set(ty, &[vr as u32], &[1e-300]).unwrap();
+        inst.setup_experiment(None, 0.0, None).unwrap();
+        inst.enter_initialization_mode().unwrap();
+        inst.exit_initialization_mode().unwrap();
+        let f = inst.do_step(0.0, 1.0).unwrap_err();
+        assert_eq!(f.status, Status::Discard, "{standard:?}");
+        assert!(
+            f.message.contains(&format!("{budget} {own} (")),
+            "{standard:?}: {}",
+            f.message
+        );
+        assert!(!f.message.contains(other), "{standard:?}: {}", f.message);
+    }
+}
+
 #[test]
 fn the_experiments_tolerance_is_refused_as_a_value_error() {
     use beveloid_fmi::fmi::instance::check_tolerance;

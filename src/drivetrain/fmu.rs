@@ -3,6 +3,8 @@
 
 use crate::variables::ValueError;
 use beveloid_fmi::fmi::plain_state::PlainStateError;
+use beveloid_fmi::fmi::{StepFailure, StepMessage};
+use std::fmt;
 
 /// The [`FmuModel::Error`](beveloid_fmi::fmi::FmuModel::Error) of the motor, propeller and
 /// shaft FMUs; the FMI layer logs its message.
@@ -15,12 +17,9 @@ pub enum DrivetrainFmuError {
     #[error(transparent)]
     State(#[from] PlainStateError),
     /// A step that needs more sub-steps than one call may take (the drive motor's sub-steps of
-    /// `motor.time_constant`/20): a shorter one can get past it.
-    #[error(
-        "the step of {h} s needs {n:e} sub-steps of motor.time_constant/20 = {sub_step:e} s, \
-         more than the work budget of one fmi2DoStep ({budget} sub-steps); take shorter \
-         communication steps"
-    )]
+    /// `motor.time_constant`/20): a shorter one can get past it. The message names the step
+    /// function ([`StepFailure`]; FMI 2.0's in this `Display`).
+    #[error("{}", StepMessage::fmi2(self))]
     SubStepBudget {
         /// The communication step (s).
         h: f64,
@@ -37,4 +36,24 @@ pub enum DrivetrainFmuError {
         /// What is not finite ("shaft twist", "shaft state").
         what: &'static str,
     },
+}
+
+/// [`DrivetrainFmuError::SubStepBudget`] names the step function.
+impl StepFailure for DrivetrainFmuError {
+    fn fmt_in(&self, do_step: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::SubStepBudget {
+                h,
+                n,
+                sub_step,
+                budget,
+            } => write!(
+                f,
+                "the step of {h} s needs {n:e} sub-steps of motor.time_constant/20 = \
+                 {sub_step:e} s, more than the work budget of one {do_step} ({budget} \
+                 sub-steps); take shorter communication steps"
+            ),
+            e => fmt::Display::fmt(e, f),
+        }
+    }
 }

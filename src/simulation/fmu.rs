@@ -9,7 +9,9 @@ use crate::params::{DriveMode, Params, TOLERANCE_LENGTH};
 use crate::solver::SolverError;
 use crate::text::Number;
 use crate::variables::{DependencyKind, ValueError};
-use beveloid_fmi::fmi::{DefaultExperiment, FmuModel, ModelInfo, StepError};
+use beveloid_fmi::fmi::{DefaultExperiment, FmuModel, ModelInfo};
+use beveloid_fmi::fmi::{StepError, StepFailure, StepMessage};
+use std::fmt;
 
 /// Why the gear FMU refuses a parameter set, an input, a snapshot or states (its
 /// [`FmuModel::Error`]); the FMI layer logs its message.
@@ -25,11 +27,9 @@ pub enum GearFmuError {
     /// Bytes that are not a snapshot of the gear pair.
     #[error(transparent)]
     Snapshot(#[from] SnapshotError),
-    /// A step ran out of the work budget of one call: a shorter one can get past it.
-    #[error(
-        "the work budget of one fmi2DoStep ({evaluations} evaluations of the equations of \
-         motion, about 10 s of CPU) is not enough: {error}"
-    )]
+    /// A step ran out of the work budget of one call: a shorter one can get past it. The
+    /// message names the step function ([`StepFailure`]; FMI 2.0's in this `Display`).
+    #[error("{}", StepMessage::fmi2(self))]
     WorkBudget {
         /// The budget ([`GearFmu::set_evaluation_budget`]).
         evaluations: u64,
@@ -43,6 +43,20 @@ pub enum GearFmuError {
         /// The number given.
         len: usize,
     },
+}
+
+/// [`GearFmuError::WorkBudget`] names the step function.
+impl StepFailure for GearFmuError {
+    fn fmt_in(&self, do_step: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::WorkBudget { evaluations, error } => write!(
+                f,
+                "the work budget of one {do_step} ({evaluations} evaluations of the equations \
+                 of motion, about 10 s of CPU) is not enough: {error}"
+            ),
+            e => fmt::Display::fmt(e, f),
+        }
+    }
 }
 
 /// The crossed beveloid gear-pair FMU.

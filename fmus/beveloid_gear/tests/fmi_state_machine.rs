@@ -456,6 +456,7 @@ fn rows() -> Vec<Row> {
         // Steps that need more than the per-call budget: a shorter step would do.
         (StepComplete, |i| i.do_step(T, 1e6), StepDiscard { terminated: false }, Rollback, "fmi2DoStep", &["too many solver steps for one call, stopped at t = 0.00002 s; fmi2Terminated stays false"]),
         (StepComplete, |i| i.do_step(T, f64::MAX), StepDiscard { terminated: false }, Rollback, "fmi2DoStep", &["too many solver steps"]),
+        (StepComplete, |i| i.do_step(T, 1e6), StepDiscard { terminated: false }, Rollback, "fmi2DoStep", &["the work budget of one fmi2DoStep (", "roll back with fmi2SetFMUstate"]),
         // Numerical failures: final, fmi2Terminated becomes true.
         (StepComplete, |i| i.set_real("drive.torque", 1e7).max(i.do_step(T, 1e-2)), StepDiscard { terminated: true }, Rollback, "fmi2DoStep", &["state diverged after t = "]),
         (Instantiated, |i| { i.set_integer("solver.method", 2); i.set_real("solver.fixed_step", 1e-3); i.initialize(None); i.do_step(0.0, 1.0) }, StepDiscard { terminated: true }, Rollback, "fmi2DoStep", &["non-finite state or derivative"]),

@@ -645,13 +645,12 @@ impl<M: FmuModel> Instance<M> {
                         w.terminated, w.set_state
                     ),
                 };
-                // The model names the FMI 2.0 step function in its own messages.
-                let reason = e.to_string().replace("fmi2DoStep", w.do_step);
                 Err(Failure::discard(format!(
-                    "the step from {} s to {} s failed at t = {} s: {reason}; {next}",
+                    "the step from {} s to {} s failed at t = {} s: {}; {next}",
                     Number(t),
                     Number(t_end),
-                    Number(self.session.time)
+                    Number(self.session.time),
+                    e.message(w.do_step)
                 )))
             }
         }

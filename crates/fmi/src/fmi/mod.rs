@@ -128,8 +128,43 @@ pub struct ModelInfo {
     pub user_guide: &'static [(&'static str, &'static [&'static str])],
 }
 
-/// Why [`FmuModel::do_step`] failed: the model's typed error (its `Display` is the message the
-/// layer logs, after the step's context) and whether retrying can get past it.
+/// A model's error from [`FmuModel::do_step`]: its message may name the step function, whose
+/// name the caller supplies (the layer its standard's, [`Words::do_step`](instance::Words)),
+/// so that no message is rewritten.
+pub trait StepFailure: std::error::Error + Send + Sync + 'static {
+    /// Writes the message, naming the step function `do_step` where it names one.
+    fn fmt_in(&self, do_step: &str, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result;
+}
+
+/// A [`StepFailure`]'s message naming the step function `do_step` (its `Display`).
+#[derive(Debug, Clone, Copy)]
+pub struct StepMessage<'a, E: ?Sized> {
+    /// The error.
+    pub error: &'a E,
+    /// The step function's name.
+    pub do_step: &'a str,
+}
+
+impl<'a, E: StepFailure + ?Sized> StepMessage<'a, E> {
+    /// `error`'s message in FMI 2.0's words (`fmi2DoStep`): the `Display` of the errors whose
+    /// message names the step function, outside an importer.
+    pub fn fmi2(error: &'a E) -> Self {
+        Self {
+            error,
+            do_step: Standard::Fmi2.words().do_step,
+        }
+    }
+}
+
+impl<E: StepFailure + ?Sized> std::fmt::Display for StepMessage<'_, E> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        self.error.fmt_in(self.do_step, f)
+    }
+}
+
+/// Why [`FmuModel::do_step`] failed: the model's typed error (its message,
+/// [`StepError::message`], is what the layer logs after the step's context) and whether
+/// retrying can get past it.
 #[derive(Debug)]
 pub struct StepError {
     /// The model's error.
@@ -139,30 +174,64 @@ pub struct StepError {
     /// Otherwise the failure is final (divergence, non-finite values, step-size underflow) and
     /// `fmi2Terminated` becomes true.
     pub retryable: bool,
+    /// The [`StepFailure::fmt_in`] of `error`'s type.
+    fmt_in: FmtIn,
+}
+
+type FmtIn = fn(
+    &(dyn std::error::Error + Send + Sync + 'static),
+    &str,
+    &mut std::fmt::Formatter<'_>,
+) -> std::fmt::Result;
+
+/// `E`'s [`StepFailure::fmt_in`] of `error` (the `Display` of an error of another type: one put
+/// into the public field after construction).
+fn fmt_in<E: StepFailure>(
+    error: &(dyn std::error::Error + Send + Sync + 'static),
+    do_step: &str,
+    f: &mut std::fmt::Formatter<'_>,
+) -> std::fmt::Result {
+    match error.downcast_ref::<E>() {
+        Some(e) => e.fmt_in(do_step, f),
+        None => std::fmt::Display::fmt(error, f),
+    }
 }
 
 impl StepError {
     /// A failure that retrying cannot get past.
-    pub fn fatal(error: impl std::error::Error + Send + Sync + 'static) -> Self {
+    pub fn fatal<E: StepFailure>(error: E) -> Self {
         Self {
             error: Box::new(error),
             retryable: false,
+            fmt_in: fmt_in::<E>,
         }
     }
 
     /// A failure a shorter step can get past.
-    pub fn retryable(error: impl std::error::Error + Send + Sync + 'static) -> Self {
+    pub fn retryable<E: StepFailure>(error: E) -> Self {
         Self {
-            error: Box::new(error),
             retryable: true,
+            ..Self::fatal(error)
         }
+    }
+
+    /// The model's message, naming the step function `do_step`.
+    pub fn message<'a>(&'a self, do_step: &'a str) -> impl std::fmt::Display + 'a {
+        struct Message<'a>(&'a StepError, &'a str);
+        impl std::fmt::Display for Message<'_> {
+            fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                (self.0.fmt_in)(&*self.0.error, self.1, f)
+            }
+        }
+        Message(self, do_step)
     }
 }
 
-/// As the model's error: its message and its source.
+/// The model's message in FMI 2.0's words ([`StepError::message`] of `fmi2DoStep`): outside an
+/// importer, where the model runs the way the FMI 2.0 FMU runs it.
 impl std::fmt::Display for StepError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        self.error.fmt(f)
+        self.message(Standard::Fmi2.words().do_step).fmt(f)
     }
 }
 
