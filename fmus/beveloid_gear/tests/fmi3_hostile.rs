@@ -1124,6 +1124,16 @@ fn me_bad_rows() -> Vec<(MeState, Call, &'static [&'static str])> {
         ),
         (
             Event,
+            |i| unsafe {
+                (i.fmu.f.fmi3GetNominalsOfContinuousStates)(i.c, [0.0; 3].as_mut_ptr(), 3)
+            },
+            &[
+                "fmi3GetNominalsOfContinuousStates: nominals[] has length 3, this FMU has 16",
+                "(the <ContinuousStateDerivative> elements of the model description)",
+            ],
+        ),
+        (
+            Event,
             |i| unsafe { (i.fmu.f.fmi3GetEventIndicators)(i.c, [0.0; 3].as_mut_ptr(), 3) },
             &[
                 "fmi3GetEventIndicators: eventIndicators[] has length 3, this FMU has 2",

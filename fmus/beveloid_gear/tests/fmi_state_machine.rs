@@ -280,6 +280,9 @@ fn rows() -> Vec<Row> {
         (Continuous, |i| i.indicators(3).0, Error, Same, "fmi2GetEventIndicators", &["eventIndicators[] has length 3, this FMU has 2 (numberOfEventIndicators)"]),
         (Continuous, |i| i.states(0).0, Error, Same, "fmi2GetContinuousStates", &["x[] has length 0, this FMU has 16"]),
         (Continuous, |i| unsafe { (i.fmu.f.fmi2GetNominalsOfContinuousStates)(i.c, null_mut(), n_states()) }, Error, Same, "fmi2GetNominalsOfContinuousStates", &["x_nominal[] is NULL"]),
+        // SAFETY: the instance is a live instance of the loaded FMU; the array is a live local of
+        // the length passed, which the FMI layer must refuse (what the row tests).
+        (Continuous, |i| unsafe { (i.fmu.f.fmi2GetNominalsOfContinuousStates)(i.c, [0.0; 3].as_mut_ptr(), 3) }, Error, Same, "fmi2GetNominalsOfContinuousStates", &["x_nominal[] has length 3, this FMU has 16 (numberOfContinuousStates: the <Derivatives> of the model description)"]),
         (Continuous, |i| unsafe { (i.fmu.f.fmi2CompletedIntegratorStep)(i.c, fmi2True, null_mut(), &mut 0) }, Error, Same, "fmi2CompletedIntegratorStep", &["enterEventMode is NULL"]),
         (Event, |i| unsafe { (i.fmu.f.fmi2NewDiscreteStates)(i.c, null_mut()) }, Error, Same, "fmi2NewDiscreteStates", &["fmi2eventInfo is NULL"]),
         (Continuous, |i| i.set_time(f64::NAN), Error, Same, "fmi2SetTime", &["time = NaN must be finite"]),

@@ -23,7 +23,7 @@
 
 use super::args::{guarded, ArgError};
 use super::fpenv::FpGuard;
-use super::instance::{kind, report_other_standard, Instance};
+use super::instance::{kind, report_other_standard, Array, Instance};
 use super::logger::{Category, Logger};
 use super::mode::{self, Interface};
 use super::registry;
@@ -557,18 +557,14 @@ pub unsafe fn vector<M: FmuModel>(
     values: *mut f64,
     n: size_t,
 ) -> c_int {
-    let fmi2 = standard == Standard::Fmi2;
-    let states = if fmi2 { "x[]" } else { "continuousStates[]" };
-    let (allowed, what) = match which {
-        Vector::Derivatives => (mode::GET_DERIVATIVES, "derivatives[]"),
-        Vector::EventIndicators => (mode::GET_STATES, "eventIndicators[]"),
-        Vector::States => (mode::GET_STATES, states),
-        Vector::Nominals => (
-            mode::GET_NOMINALS,
-            if fmi2 { "x_nominal[]" } else { "nominals[]" },
-        ),
-        Vector::SetStates => (mode::CONTINUOUS, states),
+    let (allowed, array) = match which {
+        Vector::Derivatives => (mode::GET_DERIVATIVES, Array::Derivatives),
+        Vector::EventIndicators => (mode::GET_STATES, Array::EventIndicators),
+        Vector::States => (mode::GET_STATES, Array::States),
+        Vector::Nominals => (mode::GET_NOMINALS, Array::Nominals),
+        Vector::SetStates => (mode::CONTINUOUS, Array::States),
     };
+    let what = standard.words().array(array);
     call::<M>(standard, c, function, allowed, |i| {
         if which == Vector::SetStates {
             return i.set_continuous_states(slice(values, n, what)?);

@@ -143,8 +143,14 @@ pub struct Words {
     pub terminated: &'static str,
     /// The continuous-state array argument, with its brackets.
     pub states: &'static str,
+    /// An element of it, without them (the `x` of `x[0]`).
+    pub state: &'static str,
+    /// The state-derivative array argument, with its brackets.
+    pub derivatives: &'static str,
     /// The nominals array argument of `…GetNominalsOfContinuousStates`.
     pub nominals: &'static str,
+    /// The event-indicator array argument, with its brackets.
+    pub event_indicators: &'static str,
     /// Where the model description gives the number of continuous states.
     pub state_count: &'static str,
     /// Where the model description gives the number of event indicators.
@@ -163,7 +169,10 @@ impl Standard {
                 set_state: "fmi2SetFMUstate",
                 terminated: "fmi2Terminated",
                 states: "x[]",
+                state: "x",
+                derivatives: "derivatives[]",
                 nominals: "x_nominal[]",
+                event_indicators: "eventIndicators[]",
                 state_count: "numberOfContinuousStates: the <Derivatives> of the model description",
                 indicator_count: "numberOfEventIndicators",
             },
@@ -175,10 +184,57 @@ impl Standard {
                 set_state: "fmi3SetFMUState",
                 terminated: "terminateSimulation",
                 states: "continuousStates[]",
+                state: "continuousStates",
+                derivatives: "derivatives[]",
                 nominals: "nominals[]",
+                event_indicators: "eventIndicators[]",
                 state_count: "the <ContinuousStateDerivative> elements of the model description",
                 indicator_count: "the <EventIndicator> elements of the model description",
             },
+        }
+    }
+}
+
+/// A Model Exchange array whose length must be the model's; the standard's [`Words`] name it
+/// and where the model description gives its length.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Array {
+    /// The continuous states x.
+    States,
+    /// Their derivatives dx/dt.
+    Derivatives,
+    /// The states' nominal magnitudes.
+    Nominals,
+    /// The event indicators z.
+    EventIndicators,
+}
+
+impl Array {
+    /// The array's length for model `M`: one per continuous state or per event indicator.
+    pub fn length<M: FmuModel>(self) -> usize {
+        match self {
+            Array::EventIndicators => variables::event_indicator_count(M::variables()),
+            _ => variables::state_count(M::variables()),
+        }
+    }
+}
+
+impl Words {
+    /// The argument that passes `array`, with its brackets.
+    pub fn array(&self, array: Array) -> &'static str {
+        match array {
+            Array::States => self.states,
+            Array::Derivatives => self.derivatives,
+            Array::Nominals => self.nominals,
+            Array::EventIndicators => self.event_indicators,
+        }
+    }
+
+    /// Where the model description gives the length of `array`.
+    pub fn length_source(&self, array: Array) -> &'static str {
+        match array {
+            Array::EventIndicators => self.indicator_count,
+            _ => self.state_count,
         }
     }
 }
@@ -784,18 +840,16 @@ impl<M: FmuModel> Instance<M> {
         self.ensure_model()
     }
 
-    /// A state or event-indicator array's length must be the model's.
-    fn check_length(&self, what: &str, n: usize, expected: usize) -> FmiResult<()> {
+    /// The length `n` given for `array` must be the model's.
+    fn check_length(&self, array: Array, n: usize) -> FmiResult<()> {
+        let expected = array.length::<M>();
         if n == expected {
             return Ok(());
         }
-        let source = if what.starts_with("eventIndicators") {
-            self.words.indicator_count
-        } else {
-            self.words.state_count
-        };
         Err(Failure::error(format!(
-            "{what} has length {n}, this FMU has {expected} ({source})"
+            "{} has length {n}, this FMU has {expected} ({})",
+            self.words.array(array),
+            self.words.length_source(array)
         )))
     }
 
@@ -849,21 +903,19 @@ impl<M: FmuModel> Instance<M> {
         Ok(Status::Ok)
     }
 
-    /// The Model Exchange model, for the array `what` of `n` values, which must have one per
-    /// continuous state.
-    fn exchange_states(&mut self, what: &str, n: usize) -> FmiResult<&mut M> {
-        self.check_length(what, n, variables::state_count(M::variables()))?;
+    /// The Model Exchange model, for `array` of `n` values, which must be its length.
+    fn exchange_states(&mut self, array: Array, n: usize) -> FmiResult<&mut M> {
+        self.check_length(array, n)?;
         self.exchange_model()
     }
 
     /// `fmi2SetContinuousStates`: `x` must have the model's length and be finite.
     pub fn set_continuous_states(&mut self, x: &[f64]) -> FmiResult {
-        let states = self.words.states;
-        self.check_length(states, x.len(), variables::state_count(M::variables()))?;
+        self.check_length(Array::States, x.len())?;
         if let Some(i) = x.iter().position(|v| !v.is_finite()) {
             return Err(Failure::error(format!(
                 "{}[{i}] = {} ({}) is not finite",
-                states.trim_end_matches("[]"),
+                self.words.state,
                 x[i],
                 state_name::<M>(i)
             )));
@@ -877,14 +929,14 @@ impl<M: FmuModel> Instance<M> {
 
     /// `fmi2GetContinuousStates`.
     pub fn continuous_states(&mut self, x: &mut [f64]) -> FmiResult {
-        self.exchange_states(self.words.states, x.len())?
+        self.exchange_states(Array::States, x.len())?
             .continuous_states(x);
         Ok(Status::Ok)
     }
 
     /// `fmi2GetDerivatives`.
     pub fn derivatives(&mut self, dx: &mut [f64]) -> FmiResult {
-        self.exchange_states("derivatives[]", dx.len())?
+        self.exchange_states(Array::Derivatives, dx.len())?
             .derivatives(dx);
         if let Some(i) = dx.iter().position(|v| !v.is_finite()) {
             // The states are finite (checked when set): they overflow the model. Discard, as
@@ -902,8 +954,7 @@ impl<M: FmuModel> Instance<M> {
 
     /// `fmi2GetEventIndicators`.
     pub fn event_indicators(&mut self, z: &mut [f64]) -> FmiResult {
-        let n = variables::event_indicator_count(M::variables());
-        self.check_length("eventIndicators[]", z.len(), n)?;
+        self.check_length(Array::EventIndicators, z.len())?;
         self.exchange_model()?.event_indicators(z);
         Ok(Status::Ok)
     }
@@ -912,8 +963,8 @@ impl<M: FmuModel> Instance<M> {
     /// attributes of the model description), in initialization mode and after it.
     pub fn nominals(&mut self, nominals: &mut [f64]) -> FmiResult {
         self.require(Interface::ModelExchange)?;
+        self.check_length(Array::Nominals, nominals.len())?;
         let table = variables::state_nominals(M::variables());
-        self.check_length(self.words.nominals, nominals.len(), table.len())?;
         nominals.copy_from_slice(&table);
         Ok(Status::Ok)
     }
