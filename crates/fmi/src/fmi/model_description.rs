@@ -246,7 +246,7 @@ pub fn guid_of<M: FmuModel>() -> String {
 /// The units used by Real variables (dimensionless ones carry no unit), in [`Unit::ALL`] order;
 /// in FMI 3.0 also `s`, the unit of `time`.
 fn used_units<P, O>(standard: Standard, vars: &[Variable<P, O>]) -> Vec<Unit> {
-    let time = |u: Unit| standard == Standard::Fmi3 && u.name() == "s";
+    let time = |u: Unit| standard == Standard::Fmi3 && u == Unit::Second;
     Unit::ALL
         .into_iter()
         .filter(|&u| {
@@ -854,21 +854,28 @@ fn write_structure(
     let fmi2 = standard == Standard::Fmi2;
     let indicators: Vec<(usize, Vec<usize>)> =
         graph.indicators.iter().map(|&vr| (vr, vec![])).collect();
-    // (FMI 2.0 section, FMI 3.0 element, unknowns, with kinds): FMI 2.0 only counts the event
-    // indicators, FMI 3.0 lists them without dependencies.
+    // (FMI 2.0 section, FMI 3.0 element, unknowns, with dependencies, with kinds): FMI 2.0 only
+    // counts the event indicators (no section), FMI 3.0 lists them without dependencies.
     let sections = [
-        ("Outputs", "Output", &graph.outputs, true),
+        (Some("Outputs"), "Output", &graph.outputs, true, true),
         (
-            "Derivatives",
+            Some("Derivatives"),
             "ContinuousStateDerivative",
             &graph.derivatives,
             true,
+            true,
         ),
-        ("InitialUnknowns", "InitialUnknown", &graph.initial, false),
-        ("", "EventIndicator", &indicators, false),
+        (
+            Some("InitialUnknowns"),
+            "InitialUnknown",
+            &graph.initial,
+            true,
+            false,
+        ),
+        (None, "EventIndicator", &indicators, false, false),
     ];
     // One unknown; FMI 2.0 leaves out `time`, which is no ScalarVariable, and its kind.
-    let unknown = |w: &mut Writer<Vec<u8>>, element, vr: usize, knowns: &[usize], kinds| {
+    let unknown = |w: &mut Writer<Vec<u8>>, element, vr: usize, knowns: &[usize], deps, kinds| {
         let keep: Vec<bool> = knowns.iter().map(|&k| !fmi2 || k != graph.time).collect();
         let kept = |(x, &keep): (&usize, &bool)| keep.then(|| reference(standard, *x));
         let list: Vec<String> = knowns.iter().zip(&keep).filter_map(kept).collect();
@@ -879,7 +886,7 @@ fn write_structure(
         let mut el = w
             .create_element(element)
             .with_attribute((key, reference(standard, vr).as_str()));
-        if element != "EventIndicator" {
+        if deps {
             el = el.with_attribute(("dependencies", list.join(" ").as_str()));
         }
         if let (true, Some(k)) = (kinds, graph.kinds_of(vr)) {
@@ -895,19 +902,19 @@ fn write_structure(
     };
     w.create_element("ModelStructure")
         .write_inner_content(|w| {
-            for (section, element, unknowns, kinds) in sections {
+            for (section, element, unknowns, dependencies, kinds) in sections {
                 let all = |w: &mut Writer<Vec<u8>>| -> io::Result<()> {
                     for (vr, knowns) in unknowns {
-                        unknown(w, element, *vr, knowns, kinds)?;
+                        unknown(w, element, *vr, knowns, dependencies, kinds)?;
                     }
                     Ok(())
                 };
-                match fmi2 {
-                    false => all(w)?,
-                    true if section.is_empty() || unknowns.is_empty() => {}
-                    true => {
+                match (fmi2, section) {
+                    (false, _) => all(w)?,
+                    (true, Some(section)) if !unknowns.is_empty() => {
                         w.create_element(section).write_inner_content(all)?;
                     }
+                    (true, _) => {}
                 }
             }
             Ok(())
