@@ -313,16 +313,7 @@ impl<M: FmuModel> Instance<M> {
         }
         if let Some(tol) = tolerance {
             check_tolerance(tol).map_err(Failure::error)?;
-            let set = &self.explicitly_set;
-            let explicit = |name: &str| {
-                set.iter().any(|&vr| {
-                    M::variables()
-                        .get(vr as usize)
-                        .is_some_and(|v| v.name == name)
-                })
-            };
-            M::apply_tolerance(&mut self.params, tol, &explicit)
-                .map_err(|e| Failure::error(format!("tolerance = {tol} rejected: {e}")))?;
+            self.apply_tolerance(tol)?;
             self.keep_previous_model();
         }
         self.session.experiment = Experiment {
@@ -332,6 +323,21 @@ impl<M: FmuModel> Instance<M> {
         };
         self.session.time = start;
         Ok(Status::Ok)
+    }
+
+    /// Applies the experiment's tolerance to the parameters ([`FmuModel::apply_tolerance`]),
+    /// leaving those the importer set.
+    fn apply_tolerance(&mut self, tol: f64) -> FmiResult<()> {
+        let set = &self.explicitly_set;
+        let explicit = |name: &str| {
+            set.iter().any(|&vr| {
+                M::variables()
+                    .get(vr as usize)
+                    .is_some_and(|v| v.name == name)
+            })
+        };
+        M::apply_tolerance(&mut self.params, tol, &explicit)
+            .map_err(|e| Failure::error(format!("tolerance = {tol} rejected: {e}")))
     }
 
     /// `fmi2EnterInitializationMode`.
@@ -406,6 +412,11 @@ impl<M: FmuModel> Instance<M> {
 
     fn ensure_model(&mut self) -> FmiResult<&mut M> {
         if self.model.is_none() {
+            // Again on the final parameters: what the tolerance sets may depend on parameters
+            // set after it (in initialization mode).
+            if let Some(tol) = self.session.experiment.tolerance {
+                self.apply_tolerance(tol)?;
+            }
             let (params, start, stop) = (
                 self.params.clone(),
                 self.session.experiment.start,
@@ -551,6 +562,12 @@ impl<M: FmuModel> Instance<M> {
                 if !self.explicitly_set.contains(&vr) {
                     self.explicitly_set.push(vr);
                 }
+            }
+            // What the experiment's tolerance set follows the parameters it depends on, so
+            // that a get shows the value the model will use; a refusal is reported when the
+            // model is built (`ensure_model` applies it again), not by this set.
+            if let Some(tol) = self.session.experiment.tolerance {
+                let _ = self.apply_tolerance(tol);
             }
             self.keep_previous_model();
             return Ok(());

@@ -217,7 +217,10 @@ pub trait FmuModel: Sized + 'static {
     /// Applies the tolerance of `fmi2SetupExperiment` (FMI 3.0: `fmi3EnterInitializationMode`)
     /// to the parameters, leaving those the importer has set (`explicit(name)` is true for a
     /// variable set before initialization; in FMI 3.0 start values are set before the
-    /// tolerance arrives, and they win in either order). Default: ignored.
+    /// tolerance arrives, and they win in either order). Called when the tolerance arrives and
+    /// again on the final parameters when the model is built, so that what it sets may depend
+    /// on parameters set after it; it must give the same result when applied twice. Default:
+    /// ignored.
     fn apply_tolerance(
         _params: &mut Self::Params,
         _tolerance: f64,
