@@ -11,8 +11,9 @@
 //! The full model's case can be moved off the defaults for work-against-accuracy studies
 //! (docs/benchmarks.md): BENCH_RPM (pinion speed, rpm), BENCH_SEED (surface seed), BENCH_RA_SCALE
 //! (both flanks' Ra times this), BENCH_CUTOFF (surface cut-off wavelength, m), BENCH_RTOL (rel_tol,
-//! with abs_tol = rel_tol × 1e-4 m), BENCH_ROUGHNESS=0, BENCH_FRICTION=0, BENCH_DRIVETRAIN=1; and
-//! BENCH_REFERENCE_RTOL the reference's rel_tol (default 1e-10, its abs_tol × 1e-4 m).
+//! with abs_tol = rel_tol × L_tol, `Params::tolerance_length`, 1e-4 m for the default pair),
+//! BENCH_ROUGHNESS=0, BENCH_FRICTION=0, BENCH_DRIVETRAIN=1; and BENCH_REFERENCE_RTOL the
+//! reference's rel_tol (default 1e-10, its abs_tol × L_tol).
 
 use beveloid::params::Params;
 use beveloid::params::{SolverMethod, StiffnessModel};
@@ -118,7 +119,7 @@ fn accuracy(label: &str, params: Params, periods: f64) {
     let mut tight = params.clone();
     let reference_rtol = env_number("BENCH_REFERENCE_RTOL").unwrap_or(1e-10);
     tight.solver.rel_tol = reference_rtol;
-    tight.solver.abs_tol = reference_rtol * 1e-4;
+    tight.solver.abs_tol = reference_rtol * tight.tolerance_length();
     let (reference, ..) = dte_run(tight, periods);
     let (dte, accepted, rejected) = dte_run(params, periods);
     let (lo, hi) = reference
@@ -176,7 +177,7 @@ fn full_model() -> Params {
     }
     if let Some(rtol) = env_number("BENCH_RTOL") {
         p.solver.rel_tol = rtol;
-        p.solver.abs_tol = rtol * 1e-4;
+        p.solver.abs_tol = rtol * p.tolerance_length();
     }
     if env_number("BENCH_ROUGHNESS") == Some(0.0) {
         p.model.roughness = false;

@@ -170,11 +170,18 @@ pub struct SolverParams {
     pub fixed_step: f64,
 }
 
-/// L_tol (m): the length that turns the relative tolerance into the absolute one on the
-/// displacements, abs_tol = rel_tol · L_tol; the ratio of the defaults (1e-11 m / 1e-7), the
-/// scale of the half backlash. The tolerance of `fmi2SetupExperiment` (and of
-/// `fmi3EnterInitializationMode`) sets both with it.
-pub const TOLERANCE_LENGTH: f64 = 1e-4;
+/// c_γ (N/m²): the mean mesh stiffness per face width of solid steel gears along the normal,
+/// about 20 N/(mm·µm) (ISO 6336; this model's default pair has 18.9, `tests/mesh_physics.rs`),
+/// for E = [`ISO_STEEL_MODULUS`]; the estimate of [`Params::mesh_displacement_scale`].
+pub const ISO_MESH_STIFFNESS_PER_WIDTH: f64 = 20e9;
+
+/// E (Pa): the Young's modulus of steel that ISO 6336's [`ISO_MESH_STIFFNESS_PER_WIDTH`] is for.
+pub const ISO_STEEL_MODULUS: f64 = 206e9;
+
+/// How many mesh displacement scales ([`Params::mesh_displacement_scale`]) the tolerance
+/// length may reach at most ([`Params::tolerance_length`]): 10, so that the default pair's
+/// (24.6 µm × 10 = 246 µm) stays above its full backlash of 100 µm.
+pub const TOLERANCE_DISPLACEMENTS: f64 = 10.0;
 
 /// The complete parameter set of the gear-pair model.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -322,6 +329,56 @@ impl Default for Params {
 }
 
 impl Params {
+    /// D (m): an estimate, from the parameters alone, of how far the mesh moves in contact:
+    /// the static deflection F_n / k̄ under the larger of the two torques (F_n = T / (r cos α_n
+    /// cos β) at the pinion's reference radius r; k̄ = `mesh.k_mean` for the harmonic stiffness,
+    /// else [`ISO_MESH_STIFFNESS_PER_WIDTH`] × b × E/[`ISO_STEEL_MODULUS`], E the two moduli's
+    /// harmonic mean), plus the STE amplitude e_a and, with roughness on, Ra_p + Ra_g. The
+    /// default pair's: 22.2 µm + 2 µm + 0.4 µm = 24.6 µm (the run's mean force over its mean
+    /// stiffness is 23.4 µm).
+    pub fn mesh_displacement_scale(&self) -> f64 {
+        let (p, g, m, o) = (&self.pinion, &self.gear, &self.mesh, &self.operating);
+        let beta = p.helix_angle;
+        let radius = p.reference_radius(m.normal_module);
+        let ratio = p.teeth as f64 / g.teeth as f64;
+        let torque =
+            (o.drive_torque.abs() + o.torque_fluctuation.abs()).max(o.load_torque.abs() * ratio);
+        let force = torque / (radius * libm::cos(m.normal_pressure_angle) * libm::cos(beta));
+        let stiffness = match m.stiffness_model {
+            StiffnessModel::Harmonic => m.k_mean,
+            StiffnessModel::PotentialEnergy => {
+                let e =
+                    2.0 * p.young_modulus * g.young_modulus / (p.young_modulus + g.young_modulus);
+                ISO_MESH_STIFFNESS_PER_WIDTH * m.face_width * e / ISO_STEEL_MODULUS
+            }
+        };
+        let roughness = if self.model.roughness {
+            p.ra + g.ra
+        } else {
+            0.0
+        };
+        force / stiffness + m.ste_amplitude.abs() + roughness
+    }
+
+    /// L_tol (m): the length that turns a relative tolerance into the absolute one on the
+    /// displacements, abs_tol = rel_tol · L_tol, as the tolerance of `fmi2SetupExperiment` (and
+    /// of `fmi3EnterInitializationMode`) sets them: the full backlash 2·b₀ (the rattle's
+    /// travel), but at most [`TOLERANCE_DISPLACEMENTS`] × [`Params::mesh_displacement_scale`]
+    /// (the elastic response, which a wide backlash in contact does not widen), whichever of
+    /// the two is positive when one is 0; 0 when both are (a pair with nothing to move it).
+    /// Exactly 1e-4 m for the default pair (2 × 50 µm, 246 µm the bound), so that
+    /// abs_tol = 1e-11 m goes with rel_tol = 1e-7 there.
+    pub fn tolerance_length(&self) -> f64 {
+        let backlash = 2.0 * self.mesh.backlash0;
+        let elastic = TOLERANCE_DISPLACEMENTS * self.mesh_displacement_scale();
+        match (backlash > 0.0, elastic > 0.0) {
+            (true, true) => backlash.min(elastic),
+            (true, false) => backlash,
+            (false, true) => elastic,
+            (false, false) => 0.0,
+        }
+    }
+
     /// The default pair made a spur pair (β = δ = 0) with the harmonic stiffness and STE, no
     /// friction, no roughness and a constant driving torque: the setting of the single-DOF
     /// (Kahraman–Singh) and linear analytic limits, with the default's bodies (the masses and

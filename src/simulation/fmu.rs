@@ -5,7 +5,7 @@
 use super::variables::{self, Variable};
 use super::{SimError, Simulation, Snapshot, SnapshotError};
 use crate::dynamics::{Inputs, Outputs, State, NSTATE};
-use crate::params::{DriveMode, Params, TOLERANCE_LENGTH};
+use crate::params::{DriveMode, Params};
 use crate::solver::SolverError;
 use crate::text::Number;
 use crate::variables::{DependencyKind, ValueError};
@@ -37,6 +37,13 @@ pub enum GearFmuError {
         #[source]
         error: SimError,
     },
+    /// The tolerance cannot be made absolute: the pair has neither backlash nor anything that
+    /// moves its mesh ([`Params::tolerance_length`] is 0) and `solver.abs_tol` is not set.
+    #[error(
+        "mesh.backlash0 = 0 and nothing loads or excites the mesh (no torque, STE or \
+         roughness): the tolerance has no length to become solver.abs_tol; set solver.abs_tol"
+    )]
+    NoToleranceLength,
     /// Continuous states of another length than [`NSTATE`].
     #[error("the gear pair has {NSTATE} states")]
     StateCount {
@@ -168,19 +175,27 @@ impl FmuModel for GearFmu {
 
     beveloid_fmi::fmu_guid!(include_str!("modelDescription.xml"));
 
-    /// The tolerance of `fmi2SetupExperiment` becomes `solver.rel_tol` and, times
-    /// [`TOLERANCE_LENGTH`], `solver.abs_tol` (the angles and rates are held to the absolute
-    /// tolerance only, so a relative tolerance alone would not tighten them); either one the
-    /// importer sets itself, before or after, is kept.
+    /// The tolerance of `fmi2SetupExperiment` becomes `solver.rel_tol` and, times the pair's
+    /// [`Params::tolerance_length`] (2·`mesh.backlash0`, at most 10 mesh displacement scales),
+    /// `solver.abs_tol` (the angles and rates are held to the absolute tolerance only, so a
+    /// relative tolerance alone would not tighten them); either one the importer sets itself,
+    /// before or after, is kept. The FMI layer applies it again to the final parameters when
+    /// it builds the model, so `abs_tol` follows a backlash set after the tolerance.
     fn apply_tolerance(
         params: &mut Params,
         tolerance: f64,
         explicit: &dyn Fn(&str) -> bool,
     ) -> Result<(), GearFmuError> {
+        let length = params.tolerance_length();
+        if length <= 0.0 && !explicit("solver.abs_tol") {
+            return Err(GearFmuError::NoToleranceLength);
+        }
         // Both values are checked, also where an explicit one is kept.
         let mut applied = params.clone();
         variables::set_by_name(&mut applied, "solver.rel_tol", tolerance)?;
-        variables::set_by_name(&mut applied, "solver.abs_tol", tolerance * TOLERANCE_LENGTH)?;
+        if length > 0.0 {
+            variables::set_by_name(&mut applied, "solver.abs_tol", tolerance * length)?;
+        }
         if !explicit("solver.rel_tol") {
             params.solver.rel_tol = applied.solver.rel_tol;
         }

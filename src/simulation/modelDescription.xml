@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BeveloidGearPair" guid="{aee66987-ef90-2df6-8f3b-7a575408cc2c}" description="Crossed beveloid gear pair: 8-DOF nonlinear dynamics with time-varying mesh stiffness, backlash, fractal tooth roughness and EHL friction" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured" numberOfEventIndicators="2">
+<fmiModelDescription fmiVersion="2.0" modelName="BeveloidGearPair" guid="{dfe5d2e5-bb10-5843-0e44-0b9cec0625e5}" description="Crossed beveloid gear pair: 8-DOF nonlinear dynamics with time-varying mesh stiffness, backlash, fractal tooth roughness and EHL friction" author="the beveloid-gear-fmu developers" version="0.1.0" copyright="Copyright 2026 the beveloid-gear-fmu developers" license="MIT OR Apache-2.0" generationTool="beveloid-gear-fmu (Rust)" variableNamingConvention="structured" numberOfEventIndicators="2">
   <ModelExchange modelIdentifier="beveloid_gear" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="beveloid_gear" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -277,7 +277,7 @@
     <ScalarVariable name="solver.rel_tol" valueReference="68" description="Relative tolerance of the adaptive integrator" causality="parameter" variability="fixed" initial="exact">
       <Real start="1e-7" min="5e-324" max="0.9999999999999999"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.abs_tol" valueReference="69" description="Absolute tolerance on displacements (angles and rates scaled from it); the tolerance of fmi2SetupExperiment sets it to tolerance x 1e-4 m" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.abs_tol" valueReference="69" description="Absolute tolerance on displacements (angles and rates scaled from it); the tolerance of fmi2SetupExperiment sets it to tolerance x L_tol, L_tol = 2 x mesh.backlash0 but at most 10 x the mesh deflection under load plus STE and roughness (1e-4 m for the default pair)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1e-11" min="5e-324" max="1" unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="solver.max_step" valueReference="70" description="Largest step of the adaptive integrator" causality="parameter" variability="fixed" initial="exact">

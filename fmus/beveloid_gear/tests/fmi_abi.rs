@@ -4,7 +4,7 @@
 
 mod common;
 
-use beveloid::params::{Params, TOLERANCE_LENGTH};
+use beveloid::params::Params;
 use beveloid::simulation::Simulation;
 use beveloid_fmi::fmi::signatures::FUNCTIONS;
 use beveloid_fmi::fmi::types::*;
@@ -514,7 +514,10 @@ fn explicitly_set_tolerances_win_over_the_experiments() {
     assert_eq!(setup(&b, 1e-6), OK);
     assert_eq!(b.enter(), OK);
     assert_eq!(b.get_real("solver.rel_tol"), 1e-10);
-    assert_eq!(b.get_real("solver.abs_tol"), 1e-6 * TOLERANCE_LENGTH);
+    assert_eq!(
+        b.get_real("solver.abs_tol"),
+        1e-6 * Params::default().tolerance_length()
+    );
     assert_eq!(b.exit(), OK);
     assert!(b.logged(&["solver.abs_tol = 1e-10 m is looser than solver.rel_tol = 1e-10"]));
     // A tolerance out of range is refused although the explicit values are kept.
@@ -527,6 +530,57 @@ fn explicitly_set_tolerances_win_over_the_experiments() {
     assert_eq!(setup(&a, 1e-6), OK);
     assert_eq!(a.enter(), OK);
     assert_eq!(a.get_real("solver.rel_tol"), 1e-6);
+}
+
+/// The absolute tolerance the experiment's tolerance sets follows the pair's backlash,
+/// abs_tol = tolerance · 2·b₀, whether `mesh.backlash0` is set before `fmi2SetupExperiment` or
+/// after it, in initialization mode; an explicit `solver.abs_tol` still wins.
+#[test]
+fn the_experiments_absolute_tolerance_follows_the_backlash_set_before_or_after() {
+    let fmu = Fmu::load();
+    let setup = |i: &Inst, tol: f64| {
+        // SAFETY: symbols of the library loaded for this test, with the FMI 2.0 signatures
+        // (checked against fmi_headers/ at build time); the instance is live.
+        unsafe { (fmu.f.fmi2SetupExperiment)(i.c, fmi2True, tol, 0.0, 0, 0.0) }
+    };
+    let small = 5e-6; // 2·b₀ = 10 µm, below the default pair's bound of 246 µm
+    let before = fmu.instance("before", true);
+    assert_eq!(before.set_real("mesh.backlash0", small), OK);
+    assert_eq!(setup(&before, 1e-6), OK);
+    assert_eq!(before.enter(), OK);
+    assert_eq!(before.get_real("solver.abs_tol"), 1e-6 * 2.0 * small);
+    assert_eq!(before.exit(), OK);
+    assert_eq!(before.get_real("solver.abs_tol"), 1e-6 * 2.0 * small);
+    assert!(
+        !before.logged(&["solver.abs_tol"]),
+        "no warning on the derived value"
+    );
+
+    let after = fmu.instance("after", true);
+    assert_eq!(setup(&after, 1e-6), OK);
+    assert_eq!(after.enter(), OK);
+    assert_eq!(
+        after.get_real("solver.abs_tol"),
+        1e-6 * 1e-4,
+        "the default pair's"
+    );
+    assert_eq!(after.set_real("mesh.backlash0", small), OK);
+    assert_eq!(after.get_real("solver.abs_tol"), 1e-6 * 2.0 * small);
+    assert_eq!(after.exit(), OK);
+    assert_eq!(
+        after.get_real("solver.abs_tol"),
+        1e-6 * 2.0 * small,
+        "the model's"
+    );
+
+    let explicit = fmu.instance("explicit", true);
+    assert_eq!(explicit.set_real("solver.abs_tol", 3e-13), OK);
+    assert_eq!(setup(&explicit, 1e-6), OK);
+    assert_eq!(explicit.enter(), OK);
+    assert_eq!(explicit.set_real("mesh.backlash0", small), OK);
+    assert_eq!(explicit.exit(), OK);
+    assert_eq!(explicit.get_real("solver.abs_tol"), 3e-13);
+    assert_eq!(explicit.get_real("solver.rel_tol"), 1e-6);
 }
 
 #[test]
@@ -549,13 +603,13 @@ fn start_time_and_tolerance_of_setup_experiment_are_used() {
     );
     assert_eq!(
         a.get_real("solver.abs_tol"),
-        1e-9 * TOLERANCE_LENGTH,
+        1e-9 * Params::default().tolerance_length(),
         "and, times the tolerance length, solver.abs_tol"
     );
     assert_eq!(a.exit(), OK);
     let mut p = Params::default();
     p.solver.rel_tol = 1e-9;
-    p.solver.abs_tol = 1e-9 * TOLERANCE_LENGTH;
+    p.solver.abs_tol = 1e-9 * Params::default().tolerance_length();
     let mut sim = Simulation::with_start_time(p, t0).unwrap();
     sim.set_time_limit(stop);
     assert_eq!(

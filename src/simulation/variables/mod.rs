@@ -10,7 +10,7 @@ pub use dependencies::dependencies;
 pub use table::variables;
 
 use crate::dynamics::Outputs;
-use crate::params::{DriveMode, GearParams, MeshParams, Params, StiffnessModel, TOLERANCE_LENGTH};
+use crate::params::{DriveMode, GearParams, MeshParams, Params, StiffnessModel};
 use crate::text::Number;
 use crate::variables::{self as generic, Rejection, ValueError};
 
@@ -114,23 +114,33 @@ pub fn load_balance_warning(params: &Params) -> Option<String> {
 }
 
 /// A warning when `solver.abs_tol` is looser than `solver.rel_tol` asks for: more than 10 times
-/// rel_tol · [`TOLERANCE_LENGTH`]. The angles and rates are held to the absolute tolerance only
-/// (in the drivetrain mode they grow without bound), so there the absolute tolerance, not the
-/// relative one, bounds the accuracy: a tighter `rel_tol` alone buys no accuracy.
+/// rel_tol · L_tol, L_tol the pair's [`Params::tolerance_length`] (none when that is 0). The
+/// angles and rates are held to the absolute tolerance only (in the drivetrain mode they grow
+/// without bound), so there the absolute tolerance, not the relative one, bounds the accuracy:
+/// a tighter `rel_tol` alone buys no accuracy, and the default 1e-11 m fits the default pair's
+/// L_tol = 1e-4 m only.
 pub fn tolerance_warning(params: &Params) -> Option<String> {
     let (rel, abs) = (params.solver.rel_tol, params.solver.abs_tol);
-    let matching = rel * TOLERANCE_LENGTH;
-    if abs <= 10.0 * matching {
+    let length = params.tolerance_length();
+    let matching = rel * length;
+    if length <= 0.0 || abs <= 10.0 * matching {
         return None;
     }
     Some(format!(
-        "solver.abs_tol = {} m is looser than solver.rel_tol = {} asks for: the angles and \
-         rates are held to the absolute tolerance only, so it bounds the accuracy. Set \
-         solver.abs_tol = {} m (rel_tol x {} m, as the tolerance of fmi2SetupExperiment does)",
+        "solver.abs_tol = {} m is looser than solver.rel_tol = {} asks for on this pair: the \
+         angles and rates are held to the absolute tolerance only, so it bounds the accuracy. \
+         Set solver.abs_tol = {} m (rel_tol x {} m, the pair's tolerance length: the smaller \
+         positive one of 2 x mesh.backlash0 = {} m and 10 x its mesh displacement scale = {} m, \
+         as the tolerance of fmi2SetupExperiment does)",
         Number(abs),
         Number(rel),
         Number(three_digits(matching)),
-        format_args!("{TOLERANCE_LENGTH:e}")
+        format_args!("{:e}", three_digits(length)),
+        format_args!("{:e}", 2.0 * params.mesh.backlash0),
+        format_args!(
+            "{:e}",
+            three_digits(10.0 * params.mesh_displacement_scale())
+        ),
     ))
 }
 
