@@ -38,6 +38,7 @@ fn main() -> Result<(), String> {
     let (mut start, mut stop, mut interval, mut tolerance) = (0.0, f64::NAN, f64::NAN, None);
     let mut params = Params::default();
     let mut input: Option<(String, Vec<(f64, f64)>)> = None;
+    let mut explicit: Vec<String> = Vec::new();
     let num = |s: &str| s.parse::<f64>().map_err(|e| format!("{s}: {e}"));
     let mut it = args.iter();
     while let Some(flag) = it.next() {
@@ -53,6 +54,7 @@ fn main() -> Result<(), String> {
                     .ok_or(format!("{value}: name=value"))?;
                 if flag == "--set" {
                     set_by_name(&mut params, name, num(v)?).map_err(|e| e.to_string())?;
+                    explicit.push(name.to_string());
                 } else {
                     let mut table = Vec::new();
                     for pair in v.split(',') {
@@ -65,8 +67,15 @@ fn main() -> Result<(), String> {
             other => return Err(format!("unknown option {other}")),
         }
     }
+    // As the FMU applies the experiment's tolerance: to the final parameters, rel_tol = tol and
+    // abs_tol = tol · L_tol of the pair, either one set explicitly kept.
     if let Some(tol) = tolerance {
-        set_by_name(&mut params, "solver.rel_tol", tol).map_err(|e| e.to_string())?;
+        let abs_tol = tol * params.tolerance_length();
+        for (name, value) in [("solver.rel_tol", tol), ("solver.abs_tol", abs_tol)] {
+            if !explicit.iter().any(|e| e == name) {
+                set_by_name(&mut params, name, value).map_err(|e| e.to_string())?;
+            }
+        }
     }
     let apply = |params: &mut Params, time: f64| -> Result<(), String> {
         if let Some((name, table)) = &input {

@@ -117,13 +117,17 @@ fn the_mesh_displacement_scale_estimates_the_runs_static_deflection() {
         force += sim.outputs().mesh.force;
         stiffness += sim.outputs().mesh.stiffness;
     }
-    let run = force / stiffness + p.mesh.ste_amplitude + p.pinion.ra + p.gear.ra;
+    let deflection = force / stiffness;
+    let per_width = stiffness / 200.0 / p.mesh.face_width * 1e-9; // N/(mm·µm)
+    let run = deflection + p.mesh.ste_amplitude + p.pinion.ra + p.gear.ra;
     let estimate = p.mesh_displacement_scale();
-    // Measured: 24.6 µm estimated, 25.8 µm from the run.
-    assert!(
-        (estimate / run - 1.0).abs() < 0.1,
-        "{estimate:e} against {run:e}"
-    );
+    // Measured: 24.6 µm estimated (22.2 µm of it the deflection), 23.6 µm the run's deflection
+    // at 18.9 N/(mm·µm) (ISO's c_γ is 20), 25.8 µm with e_a + Ra_p + Ra_g.
+    let near = |x: f64, y: f64, rel: f64| (x / y - 1.0).abs() < rel;
+    assert!(near(estimate, 24.6e-6, 2e-3), "{estimate:e}");
+    assert!(near(deflection, 23.6e-6, 5e-3), "{deflection:e}");
+    assert!(near(per_width, 18.9, 5e-3), "{per_width}");
+    assert!(near(estimate, run, 0.1), "{estimate:e} against {run:e}");
     assert!(
         10.0 * estimate > 2.0 * p.mesh.backlash0,
         "the default stays on 2 b0"

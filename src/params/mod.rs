@@ -171,7 +171,7 @@ pub struct SolverParams {
 }
 
 /// c_γ (N/m²): the mean mesh stiffness per face width of solid steel gears along the normal,
-/// about 20 N/(mm·µm) (ISO 6336; this model's default pair has 18.9, `tests/mesh_physics.rs`),
+/// about 20 N/(mm·µm) (ISO 6336; this model's default pair has 18.9, `tests/tolerance.rs`),
 /// for E = [`ISO_STEEL_MODULUS`]; the estimate of [`Params::mesh_displacement_scale`].
 pub const ISO_MESH_STIFFNESS_PER_WIDTH: f64 = 20e9;
 
@@ -334,8 +334,8 @@ impl Params {
     /// cos β) at the pinion's reference radius r; k̄ = `mesh.k_mean` for the harmonic stiffness,
     /// else [`ISO_MESH_STIFFNESS_PER_WIDTH`] × b × E/[`ISO_STEEL_MODULUS`], E the two moduli's
     /// harmonic mean), plus the STE amplitude e_a and, with roughness on, Ra_p + Ra_g. The
-    /// default pair's: 22.2 µm + 2 µm + 0.4 µm = 24.6 µm (the run's mean force over its mean
-    /// stiffness is 23.4 µm).
+    /// default pair's: 22.2 µm + 2 µm + 0.4 µm = 24.6 µm (over the first 2 ms of its run the mean
+    /// force over the mean stiffness is 23.6 µm, `tests/tolerance.rs`).
     pub fn mesh_displacement_scale(&self) -> f64 {
         let (p, g, m, o) = (&self.pinion, &self.gear, &self.mesh, &self.operating);
         let beta = p.helix_angle;
