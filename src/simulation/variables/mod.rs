@@ -131,7 +131,7 @@ pub fn tolerance_warning(params: &Params) -> Option<String> {
          angles and rates are held to the absolute tolerance only, so it bounds the accuracy. \
          Set solver.abs_tol = {} m (rel_tol x {} m, the pair's tolerance length: the smaller \
          positive one of 2 x mesh.backlash0 = {} m and 10 x its mesh displacement scale = {} m, \
-         as the tolerance of fmi2SetupExperiment does)",
+         as the importer's tolerance does: fmi2SetupExperiment, fmi3EnterInitializationMode)",
         Number(abs),
         Number(rel),
         Number(three_digits(matching)),

@@ -335,7 +335,7 @@ fn model_params() -> Vec<Variable> {
         option!("model.drive_mode", "Drive mode: 1 nominal speed, 2 drivetrain (mesh phase from the pinion angle)", DriveMode, model.drive_mode),
         option!("solver.method", "Integrator: 1 adaptive Dormand-Prince 5(4), 2 fixed-step RK4", SolverMethod, solver.method),
         param!(Real, Parameter, "solver.rel_tol", One, None, b(ranges::REL_TOL), "Relative tolerance of the adaptive integrator", solver.rel_tol),
-        param!(Real, Parameter, "solver.abs_tol", Metre, None, b(ranges::ABS_TOL), "Absolute tolerance on displacements (angles and rates scaled from it); the tolerance of fmi2SetupExperiment sets it to tolerance x L_tol, L_tol = 2 x mesh.backlash0 but at most 10 x the mesh deflection under load plus STE and roughness (1e-4 m for the default pair)", solver.abs_tol),
+        param!(Real, Parameter, "solver.abs_tol", Metre, None, b(ranges::ABS_TOL), "Absolute tolerance on displacements (angles and rates scaled from it); the importer's tolerance (fmi2SetupExperiment, fmi3EnterInitializationMode) sets it to tolerance x L_tol, L_tol = 2 x mesh.backlash0 but at most 10 x the mesh deflection under load plus STE and roughness (1e-4 m for the default pair)", solver.abs_tol),
         param!(Real, Parameter, "solver.max_step", Second, None, b(ranges::STEP), "Largest step of the adaptive integrator", solver.max_step),
         param!(Real, Parameter, "solver.fixed_step", Second, None, b(ranges::STEP), "Step of the fixed-step RK4 integrator", solver.fixed_step),
     ]
