@@ -1,5 +1,6 @@
 //! What the three drivetrain FMU adapters (motor, propeller, shaft) share: why one refuses a
-//! parameter set or a saved state (the three small models fail the same ways).
+//! parameter set or a saved state (the three small models fail the same ways), and the items of
+//! their `FmuModel` impls that do not depend on the model (`drivetrain_fmu_items!`).
 
 use crate::variables::ValueError;
 use beveloid_fmi::fmi::plain_state::PlainStateError;
@@ -38,3 +39,44 @@ pub enum DrivetrainFmuError {
         what: &'static str,
     },
 }
+
+/// The items of an `impl FmuModel` that the three drivetrain adapters write alike, for a model
+/// whose FMU state is itself (`plain_state_snapshots!`) with fields `params` and `time`:
+/// `drivetrain_fmu_items!(Params, Outputs);` inside the impl gives the associated types
+/// (`Snapshot = Self`, `Error = DrivetrainFmuError`), `info` (the module's `INFO`),
+/// `variables` (the model's table, `variables::variables()`), the GUID of the
+/// `modelDescription.xml` beside the module (`fmu_guid!`), `params`, `time`, `set_time` and
+/// the snapshots of `plain_state_snapshots!(MAGIC, FORMAT_VERSION)`.
+macro_rules! drivetrain_fmu_items {
+    ($params:ty, $outputs:ty) => {
+        type Params = $params;
+        type Outputs = $outputs;
+        type Snapshot = Self;
+        type Error = $crate::drivetrain::DrivetrainFmuError;
+
+        fn info() -> &'static beveloid_fmi::fmi::ModelInfo {
+            &INFO
+        }
+
+        fn variables() -> &'static [$crate::variables::Variable<$params, $outputs>] {
+            variables::variables()
+        }
+
+        beveloid_fmi::fmu_guid!(include_str!("modelDescription.xml"));
+
+        fn params(&self) -> &$params {
+            &self.params
+        }
+
+        fn time(&self) -> f64 {
+            self.time
+        }
+
+        fn set_time(&mut self, t: f64) {
+            self.time = t;
+        }
+
+        beveloid_fmi::plain_state_snapshots!(MAGIC, FORMAT_VERSION);
+    };
+}
+pub(crate) use drivetrain_fmu_items;

@@ -9,9 +9,10 @@
 
 use super::physics::{MotorParams, MotorState};
 use super::variables;
+use crate::drivetrain::fmu::drivetrain_fmu_items;
 use crate::drivetrain::DrivetrainFmuError;
+use crate::variables::check_all;
 use crate::variables::DependencyKind::{self, Constant, Dependent, Discrete, Fixed};
-use crate::variables::{check_all, Variable};
 use beveloid_fmi::fmi::{DefaultExperiment, FmuModel, ModelInfo, StepError};
 use serde::{Deserialize, Serialize};
 
@@ -103,20 +104,7 @@ impl MotorFmu {
 pub const MAX_SUBSTEPS_PER_CALL: u64 = 20_000_000;
 
 impl FmuModel for MotorFmu {
-    type Params = MotorFmuParams;
-    type Outputs = MotorOutputs;
-    type Snapshot = MotorFmu;
-    type Error = DrivetrainFmuError;
-
-    fn info() -> &'static ModelInfo {
-        &INFO
-    }
-
-    fn variables() -> &'static [Variable<MotorFmuParams, MotorOutputs>] {
-        variables::variables()
-    }
-
-    beveloid_fmi::fmu_guid!(include_str!("modelDescription.xml"));
+    drivetrain_fmu_items!(MotorFmuParams, MotorOutputs);
 
     fn exit_initialization(
         params: MotorFmuParams,
@@ -134,10 +122,6 @@ impl FmuModel for MotorFmu {
         })
     }
 
-    fn params(&self) -> &MotorFmuParams {
-        &self.params
-    }
-
     fn set_inputs(&mut self, params: &MotorFmuParams) -> Result<(), DrivetrainFmuError> {
         self.params.shaft_speed = params.shaft_speed;
         self.params.motor.speed_setpoint = params.motor.speed_setpoint;
@@ -152,10 +136,6 @@ impl FmuModel for MotorFmu {
             speed_error: self.params.motor.speed_setpoint - omega,
             power: self.state.torque * omega,
         }
-    }
-
-    fn time(&self) -> f64 {
-        self.time
     }
 
     /// The only failure of a step is the work budget ([`MAX_SUBSTEPS_PER_CALL`]), which a
@@ -182,12 +162,6 @@ impl FmuModel for MotorFmu {
         }
         self.time = t_end;
         Ok(())
-    }
-
-    beveloid_fmi::plain_state_snapshots!(MAGIC, FORMAT_VERSION);
-
-    fn set_time(&mut self, t: f64) {
-        self.time = t;
     }
 
     /// [∫e (rad), T (N·m)].

@@ -9,9 +9,10 @@
 
 use super::physics::PropellerParams;
 use super::variables;
+use crate::drivetrain::fmu::drivetrain_fmu_items;
 use crate::drivetrain::DrivetrainFmuError;
+use crate::variables::check_all;
 use crate::variables::DependencyKind::{self, Dependent};
-use crate::variables::{check_all, Variable};
 use beveloid_fmi::fmi::{DefaultExperiment, FmuModel, ModelInfo, StepError};
 use serde::{Deserialize, Serialize};
 
@@ -83,20 +84,7 @@ const MAGIC: &[u8; 8] = b"BVPROPS\0";
 const FORMAT_VERSION: u32 = 2;
 
 impl FmuModel for PropellerFmu {
-    type Params = PropellerFmuParams;
-    type Outputs = PropellerOutputs;
-    type Snapshot = PropellerFmu;
-    type Error = DrivetrainFmuError;
-
-    fn info() -> &'static ModelInfo {
-        &INFO
-    }
-
-    fn variables() -> &'static [Variable<PropellerFmuParams, PropellerOutputs>] {
-        variables::variables()
-    }
-
-    beveloid_fmi::fmu_guid!(include_str!("modelDescription.xml"));
+    drivetrain_fmu_items!(PropellerFmuParams, PropellerOutputs);
 
     fn exit_initialization(
         params: PropellerFmuParams,
@@ -108,10 +96,6 @@ impl FmuModel for PropellerFmu {
             params,
             time: start_time,
         })
-    }
-
-    fn params(&self) -> &PropellerFmuParams {
-        &self.params
     }
 
     fn set_inputs(&mut self, params: &PropellerFmuParams) -> Result<(), DrivetrainFmuError> {
@@ -132,19 +116,9 @@ impl FmuModel for PropellerFmu {
         }
     }
 
-    fn time(&self) -> f64 {
-        self.time
-    }
-
     fn do_step(&mut self, t_end: f64) -> Result<(), StepError> {
         self.time = t_end;
         Ok(())
-    }
-
-    beveloid_fmi::plain_state_snapshots!(MAGIC, FORMAT_VERSION);
-
-    fn set_time(&mut self, t: f64) {
-        self.time = t;
     }
 
     /// The propeller has no continuous state.

@@ -3,9 +3,10 @@
 
 use super::physics::propagator;
 use super::variables;
+use crate::drivetrain::fmu::drivetrain_fmu_items;
 use crate::drivetrain::DrivetrainFmuError;
+use crate::variables::check_all;
 use crate::variables::DependencyKind::{self, Constant, Fixed};
-use crate::variables::{check_all, Variable};
 use beveloid_fmi::fmi::{DefaultExperiment, FmuModel, ModelInfo, StepError};
 use serde::{Deserialize, Serialize};
 
@@ -137,20 +138,7 @@ impl ShaftFmu {
 }
 
 impl FmuModel for ShaftFmu {
-    type Params = ShaftFmuParams;
-    type Outputs = ShaftOutputs;
-    type Snapshot = ShaftFmu;
-    type Error = DrivetrainFmuError;
-
-    fn info() -> &'static ModelInfo {
-        &INFO
-    }
-
-    fn variables() -> &'static [Variable<ShaftFmuParams, ShaftOutputs>] {
-        variables::variables()
-    }
-
-    beveloid_fmi::fmu_guid!(include_str!("modelDescription.xml"));
+    drivetrain_fmu_items!(ShaftFmuParams, ShaftOutputs);
 
     fn exit_initialization(
         params: ShaftFmuParams,
@@ -168,10 +156,6 @@ impl FmuModel for ShaftFmu {
             params,
             time: start_time,
         })
-    }
-
-    fn params(&self) -> &ShaftFmuParams {
-        &self.params
     }
 
     fn set_inputs(&mut self, params: &ShaftFmuParams) -> Result<(), DrivetrainFmuError> {
@@ -195,10 +179,6 @@ impl FmuModel for ShaftFmu {
             spring_torque: spring,
             drive_torque_b: torque,
         }
-    }
-
-    fn time(&self) -> f64 {
-        self.time
     }
 
     fn do_step(&mut self, t_end: f64) -> Result<(), StepError> {
@@ -226,12 +206,6 @@ impl FmuModel for ShaftFmu {
         }
         self.time = t_end;
         Ok(())
-    }
-
-    beveloid_fmi::plain_state_snapshots!(MAGIC, FORMAT_VERSION);
-
-    fn set_time(&mut self, t: f64) {
-        self.time = t;
     }
 
     /// [φ (rad), ω_b (rad/s)].
