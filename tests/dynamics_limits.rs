@@ -4,7 +4,7 @@
 
 use beveloid::dynamics::{State, NDOF, THETA_P};
 use beveloid::params::DriveMode;
-use beveloid::params::Params;
+use beveloid::params::{KahramanSingh, Params};
 use beveloid::simulation::Simulation;
 use nalgebra::{Complex, DMatrix, DVector};
 use std::f64::consts::{PI, TAU};
@@ -31,22 +31,16 @@ fn beveloid_linear() -> Params {
     p
 }
 
-/// Base radius of the pinion of a spur pair (m).
-fn base_radius(p: &Params, teeth: u32) -> f64 {
-    p.mesh.normal_module * teeth as f64 / 2.0 * p.mesh.normal_pressure_angle.cos()
-}
-
 /// The Kahraman–Singh equation x'' + 2ζx' + (1 − k₁cos Ωτ) g(x) = F_m + F_a Ω² cos Ωτ, solved
 /// with classical RK4 at a fixed small step, independently of the crate's solvers.
-struct KahramanSingh {
-    zeta: f64,
-    k1: f64,
-    omega: f64,
-    f_mean: f64,
-    f_alt: f64,
+trait Reference {
+    /// x''(τ) at x, x'.
+    fn accel(&self, tau: f64, x: f64, v: f64) -> f64;
+    /// x(τ) at the sample times, from x(0) = x0, x'(0) = 0.
+    fn solve(&self, x0: f64, samples: &[f64], dtau: f64) -> Vec<f64>;
 }
 
-impl KahramanSingh {
+impl Reference for KahramanSingh {
     fn accel(&self, tau: f64, x: f64, v: f64) -> f64 {
         let g = if x > 1.0 {
             x - 1.0
@@ -56,12 +50,11 @@ impl KahramanSingh {
             0.0
         };
         let w = self.omega;
-        self.f_mean + self.f_alt * w * w * (w * tau).cos()
+        self.mean_force + self.alt_force * w * w * (w * tau).cos()
             - 2.0 * self.zeta * v
             - (1.0 - self.k1 * (w * tau).cos()) * g
     }
 
-    /// x(τ) at the sample times, from x(0) = x0, x'(0) = 0.
     fn solve(&self, x0: f64, samples: &[f64], dtau: f64) -> Vec<f64> {
         let (mut tau, mut x, mut v) = (0.0, x0, 0.0);
         let mut out = Vec::with_capacity(samples.len());
@@ -90,27 +83,10 @@ impl KahramanSingh {
 /// nondimensional dte point by point over the last `compare` forcing periods. Returns the fraction
 /// of samples in which the teeth were separated.
 fn kahraman_singh_case(ks: KahramanSingh, periods: usize, compare: usize) -> f64 {
-    let mut p = spur_harmonic();
-    p.model.translational_dofs = false;
     let b = 50e-6;
-    p.mesh.backlash0 = b;
-    p.mesh.k_amp = [ks.k1, 0.0, 0.0];
-    p.mesh.damping_ratio = ks.zeta;
-    p.mesh.ste_amplitude = ks.f_alt * b;
-    // e = e_a sin(Ωt + π/2): −ë = e_a Ω² cos Ωt, the Kahraman–Singh forcing.
-    p.mesh.ste_phase = PI / 2.0;
-    let (rbp, rbg) = (
-        base_radius(&p, p.pinion.teeth),
-        base_radius(&p, p.gear.teeth),
-    );
-    let m_e = 1.0 / (rbp * rbp / p.pinion.inertia + rbg * rbg / p.gear.inertia);
-    let omega_n = (p.mesh.k_mean / m_e).sqrt();
-    let mesh_omega = ks.omega * omega_n;
-    p.operating.speed = mesh_omega / p.pinion.teeth as f64;
-    // F̄_m = F/(k_m b) with balanced torques: T_p = F r_bp, T_g = F r_bg.
-    let force = ks.f_mean * p.mesh.k_mean * b;
-    p.operating.drive_torque = force * rbp;
-    p.operating.load_torque = force * rbg;
+    let (mut p, omega_n) = Params::kahraman_singh(&ks, b);
+    // The tolerances of this file's spur pair.
+    p.solver = spur_harmonic().solver;
 
     let mut sim = Simulation::new(p).unwrap();
     let x0 = sim.outputs().mesh.dte / b;
@@ -145,8 +121,8 @@ fn kahraman_singh_limit_period_one_without_impacts() {
             zeta: 0.05,
             k1: 0.2,
             omega: 0.6,
-            f_mean: 0.5,
-            f_alt: 0.1,
+            mean_force: 0.5,
+            alt_force: 0.1,
         },
         150,
         20,
@@ -161,8 +137,8 @@ fn kahraman_singh_limit_with_tooth_separation() {
             zeta: 0.05,
             k1: 0.2,
             omega: 0.8,
-            f_mean: 0.1,
-            f_alt: 0.1,
+            mean_force: 0.1,
+            alt_force: 0.1,
         },
         150,
         20,

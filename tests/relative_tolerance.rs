@@ -6,41 +6,22 @@
 //! setting against that equation solved here by a fixed-step RK4, independently of the crate's
 //! solvers.
 
-use beveloid::params::Params;
+use beveloid::params::{KahramanSingh, Params};
 use beveloid::simulation::Simulation;
-use std::f64::consts::{PI, TAU};
+use std::f64::consts::TAU;
 
-const ZETA: f64 = 0.05;
-const K1: f64 = 0.2;
-const OMEGA: f64 = 1.0;
-const F_MEAN: f64 = 0.1;
-const F_ALT: f64 = 0.05;
+const KS: KahramanSingh = KahramanSingh::REDUCED_MODEL;
 const HALF_BACKLASH: f64 = 50e-6;
 const PERIODS: usize = 300;
 const PER_PERIOD: usize = 20;
 
-/// The torsional-only spur pair in the Kahraman–Singh setting (as `benches/reduced_models.rs`)
-/// and ω_n (rad/s), the time scale τ = ω_n t.
+/// The torsional-only spur pair in the Kahraman–Singh setting ([`Params::kahraman_singh`], as
+/// `benches/reduced_models.rs`) at the tolerances given, and ω_n (rad/s), the time scale
+/// τ = ω_n t.
 fn ks_params(rel_tol: f64, abs_tol: f64) -> (Params, f64) {
-    let mut p = Params::spur_harmonic();
-    p.model.translational_dofs = false;
-    p.mesh.backlash0 = HALF_BACKLASH;
-    p.mesh.k_amp = [K1, 0.0, 0.0];
-    p.mesh.damping_ratio = ZETA;
-    p.mesh.ste_amplitude = F_ALT * HALF_BACKLASH;
-    p.mesh.ste_phase = PI / 2.0;
+    let (mut p, omega_n) = Params::kahraman_singh(&KS, HALF_BACKLASH);
     p.solver.rel_tol = rel_tol;
     p.solver.abs_tol = abs_tol;
-    let rb = |teeth: u32| {
-        p.mesh.normal_module * teeth as f64 / 2.0 * libm::cos(p.mesh.normal_pressure_angle)
-    };
-    let (rbp, rbg) = (rb(p.pinion.teeth), rb(p.gear.teeth));
-    let m_e = 1.0 / (rbp * rbp / p.pinion.inertia + rbg * rbg / p.gear.inertia);
-    let omega_n = (p.mesh.k_mean / m_e).sqrt();
-    p.operating.speed = OMEGA * omega_n / p.pinion.teeth as f64;
-    let force = F_MEAN * p.mesh.k_mean * HALF_BACKLASH;
-    p.operating.drive_torque = force * rbp;
-    p.operating.load_torque = force * rbg;
     (p, omega_n)
 }
 
@@ -55,10 +36,12 @@ fn kahraman_singh(x0: f64, dtau: f64) -> Vec<f64> {
         } else {
             0.0
         };
-        let c = libm::cos(OMEGA * tau);
-        F_MEAN + F_ALT * OMEGA * OMEGA * c - 2.0 * ZETA * v - (1.0 - K1 * c) * g
+        let c = libm::cos(KS.omega * tau);
+        KS.mean_force + KS.alt_force * KS.omega * KS.omega * c
+            - 2.0 * KS.zeta * v
+            - (1.0 - KS.k1 * c) * g
     };
-    let period = TAU / OMEGA;
+    let period = TAU / KS.omega;
     let (mut tau, mut x, mut v) = (0.0, x0, 0.0);
     (1..=PERIODS * PER_PERIOD)
         .map(|k| {
@@ -88,7 +71,7 @@ fn kahraman_singh(x0: f64, dtau: f64) -> Vec<f64> {
 fn run(rel_tol: f64, abs_tol: f64, reference: &[f64]) -> (f64, u64) {
     let (p, omega_n) = ks_params(rel_tol, abs_tol);
     let mut sim = Simulation::new(p).unwrap();
-    let period = TAU / OMEGA / omega_n;
+    let period = TAU / KS.omega / omega_n;
     let mut worst = 0.0f64;
     for (k, x_ref) in (1..=PERIODS * PER_PERIOD).zip(reference) {
         sim.advance_to(k as f64 * period / PER_PERIOD as f64)
@@ -104,7 +87,7 @@ fn the_relative_tolerance_holds_the_mesh_deflection_below_a_tight_absolute_one()
     let x0 = Simulation::new(p).unwrap().outputs().mesh.dte / HALF_BACKLASH;
     // RK4 at 1/4000 of a period: its own error is far below the errors compared (it agrees
     // with the same RK4 at half the step to 4.9e-8 half backlashes).
-    let reference = kahraman_singh(x0, TAU / OMEGA / 4000.0);
+    let reference = kahraman_singh(x0, TAU / KS.omega / 4000.0);
     let b = HALF_BACKLASH;
     // abs_tol 10⁴ times below rel_tol·b₀: the relative tolerance is what holds δ.
     let (tight_7, evals_7) = run(1e-7, 1e-11 * b, &reference);

@@ -3,6 +3,9 @@
 //! Duffing oscillator, the logistic map and a two-frequency (quasi-periodic) signal.
 
 use super::poincare::{extent, PoincareSet};
+/// The Kahraman–Singh oscillator, whose numbers also set up the gear model in its limit
+/// ([`crate::params::Params::kahraman_singh`]).
+pub use crate::params::KahramanSingh;
 use std::f64::consts::PI;
 
 /// A periodically forced one-degree-of-freedom oscillator x'' = a(t, x, x').
@@ -57,23 +60,6 @@ pub fn strobe<S: ForcedOscillator>(
     }
     let scale = extent(orbit.iter().copied());
     (PoincareSet { points, scale }, orbit)
-}
-
-/// Kahraman–Singh spur-pair oscillator (J. Sound Vib. 142 (1990) 49–75), dimensionless:
-/// x'' + 2ζx' + (1 − k₁cos Ωτ)·g(x) = F_m + F_a Ω² cos Ωτ, g the unit backlash function
-/// (x − 1 for x > 1, 0 for |x| ≤ 1, x + 1 for x < −1).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct KahramanSingh {
-    /// Damping ratio ζ (-).
-    pub zeta: f64,
-    /// Stiffness modulation k₁ (-).
-    pub k1: f64,
-    /// Mean force F_m (-).
-    pub mean_force: f64,
-    /// Alternating (transmission-error) force amplitude F_a (-).
-    pub alt_force: f64,
-    /// Excitation frequency Ω (-).
-    pub omega: f64,
 }
 
 /// The unit backlash function g(x).

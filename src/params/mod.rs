@@ -4,10 +4,12 @@
 //! ...). Every default and the reason for it is listed in docs/physics.md (Default parameter set).
 
 mod body;
+mod kahraman_singh;
 mod options;
 pub mod range;
 
 pub use body::{disc, Body, STEEL_DENSITY};
+pub use kahraman_singh::KahramanSingh;
 pub use options::{
     code_serde, ContactModel, DriveMode, ModelOption, RootFillet, SolverMethod, StiffnessModel,
 };

@@ -31,19 +31,15 @@ mod common;
 #[path = "../../../benches/support/cpu_time.rs"]
 mod cpu_time;
 
-use beveloid::params::Params;
+use beveloid::params::{KahramanSingh, Params};
 use beveloid::simulation::{Method, Simulation};
 use cpu_time::cpu_seconds;
-use std::f64::consts::{PI, TAU};
+use std::f64::consts::TAU;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
 
-const ZETA: f64 = 0.05;
-const K1: f64 = 0.2;
-const OMEGA: f64 = 1.0;
-const F_MEAN: f64 = 0.1;
-const F_ALT: f64 = 0.05;
+const KS: KahramanSingh = KahramanSingh::REDUCED_MODEL;
 const RTOL: f64 = 1e-8;
 const HALF_BACKLASH: f64 = 50e-6;
 const PER_PERIOD: usize = 20;
@@ -54,28 +50,13 @@ const REFERENCE_ATOL_FACTOR: f64 = 1e-4;
 /// C solver's or better where the same tolerances leave it just short of it.
 const TIGHTER: f64 = 0.8;
 
-/// The Kahraman–Singh setting of the gear model (as in `tests/dynamics_limits.rs`) at rtol
-/// `rtol` and abs_tol `atol_factor` · rtol · b₀, and ω_n (rad/s), the time scale τ = ω_n t.
+/// The Kahraman–Singh setting of the gear model ([`Params::kahraman_singh`], as in
+/// `tests/dynamics_limits.rs`) at rtol `rtol` and abs_tol `atol_factor` · rtol · b₀, and ω_n
+/// (rad/s), the time scale τ = ω_n t.
 fn ks_params(rtol: f64, atol_factor: f64) -> (Params, f64) {
-    let mut p = Params::spur_harmonic();
-    p.model.translational_dofs = false;
-    p.mesh.backlash0 = HALF_BACKLASH;
-    p.mesh.k_amp = [K1, 0.0, 0.0];
-    p.mesh.damping_ratio = ZETA;
-    p.mesh.ste_amplitude = F_ALT * HALF_BACKLASH;
-    p.mesh.ste_phase = PI / 2.0;
+    let (mut p, omega_n) = Params::kahraman_singh(&KS, HALF_BACKLASH);
     p.solver.rel_tol = rtol;
     p.solver.abs_tol = atol_factor * rtol * HALF_BACKLASH;
-    let rb = |teeth: u32| {
-        p.mesh.normal_module * teeth as f64 / 2.0 * libm::cos(p.mesh.normal_pressure_angle)
-    };
-    let (rbp, rbg) = (rb(p.pinion.teeth), rb(p.gear.teeth));
-    let m_e = 1.0 / (rbp * rbp / p.pinion.inertia + rbg * rbg / p.gear.inertia);
-    let omega_n = (p.mesh.k_mean / m_e).sqrt();
-    p.operating.speed = OMEGA * omega_n / p.pinion.teeth as f64;
-    let force = F_MEAN * p.mesh.k_mean * HALF_BACKLASH;
-    p.operating.drive_torque = force * rbp;
-    p.operating.load_torque = force * rbg;
     (p, omega_n)
 }
 
@@ -94,7 +75,8 @@ struct CRun {
 /// communication point written to `out` if given.
 fn c_run(exe: &Path, x0: f64, periods: usize, rtol: f64, atol: f64, out: Option<&Path>) -> CRun {
     let mut cmd = Command::new(exe);
-    cmd.args([ZETA, K1, OMEGA, F_MEAN, F_ALT, x0].map(|v| format!("{v:e}")))
+    let setting = [KS.zeta, KS.k1, KS.omega, KS.mean_force, KS.alt_force];
+    cmd.args(setting.into_iter().chain([x0]).map(|v| format!("{v:e}")))
         .arg(periods.to_string())
         .args([rtol, atol].map(|v| format!("{v:e}")));
     if let Some(out) = out {
@@ -133,7 +115,7 @@ fn c_run(exe: &Path, x0: f64, periods: usize, rtol: f64, atol: f64, out: Option<
 /// the end).
 fn stepper(p: &Params, omega_n: f64, periods: usize) -> (f64, f64, f64, f64, f64) {
     let mut sim = Simulation::new(p.clone()).unwrap();
-    let period = TAU / OMEGA / omega_n;
+    let period = TAU / KS.omega / omega_n;
     let start = Instant::now();
     let c0 = cpu_seconds(start);
     for k in 1..=periods * PER_PERIOD {
@@ -165,10 +147,10 @@ fn fmu_instance<'a>(fmu: &'a common::Fmu, p: &Params) -> common::Inst<'a> {
         ("gear.helix_angle", 0.0),
         ("gear.cone_angle", 0.0),
         ("mesh.backlash0", p.mesh.backlash0),
-        ("mesh.k_amp1", K1),
+        ("mesh.k_amp1", KS.k1),
         ("mesh.k_amp2", 0.0),
         ("mesh.k_amp3", 0.0),
-        ("mesh.damping_ratio", ZETA),
+        ("mesh.damping_ratio", KS.zeta),
         ("mesh.ste_amplitude", p.mesh.ste_amplitude),
         ("mesh.ste_phase", p.mesh.ste_phase),
         ("solver.rel_tol", p.solver.rel_tol),
@@ -210,7 +192,7 @@ fn through_abi(
     let inst = fmu_instance(fmu, p);
     let ok = common::OK;
     let dte = [common::vr("mesh.dte")];
-    let h = TAU / OMEGA / omega_n / PER_PERIOD as f64;
+    let h = TAU / KS.omega / omega_n / PER_PERIOD as f64;
     let mut series = Vec::new();
     let start = Instant::now();
     let c0 = cpu_seconds(start);
@@ -234,7 +216,7 @@ fn through_abi(
 /// x at every communication point of the Rust stepper (untimed).
 fn stepper_series(p: &Params, omega_n: f64, periods: usize) -> Vec<f64> {
     let mut sim = Simulation::new(p.clone()).unwrap();
-    let period = TAU / OMEGA / omega_n;
+    let period = TAU / KS.omega / omega_n;
     (1..=periods * PER_PERIOD)
         .map(|k| {
             sim.advance_to(k as f64 * period / PER_PERIOD as f64)
@@ -311,9 +293,10 @@ fn main() {
     let rust_tight = stepper_series(&p_tight, omega_n, periods);
 
     println!(
-        "Kahraman-Singh setting (zeta {ZETA}, k1 {K1}, Omega {OMEGA}, F_m {F_MEAN}, F_a {F_ALT}), \
+        "Kahraman-Singh setting (zeta {}, k1 {}, Omega {}, F_m {}, F_a {}), \
          rtol {RTOL:e}, {periods} mesh periods, {PER_PERIOD} communication points per period, \
-         fastest of {repeats} alternating runs"
+         fastest of {repeats} alternating runs",
+        KS.zeta, KS.k1, KS.omega, KS.mean_force, KS.alt_force
     );
     println!(
         "reference: the C solver at rtol {REFERENCE_RTOL:e}, atol {:e} b0; it differs from the C \
