@@ -204,17 +204,15 @@ fn instantiate(log: &Log) -> fmi2Component {
     c
 }
 
-#[test]
-fn another_model_runs_through_the_same_layer() {
-    let log = Log::default();
-    let c = instantiate(&log);
-    // SAFETY: the mock model's own exported functions, called with a live instance and live local
-    // pointers.
+/// Sets up the experiment (from 0, no tolerance, no stop time) of `c` and takes it through
+/// initialization mode, each call answered `fmi2OK`.
+///
+/// # Safety
+///
+/// `c` is a live instance of [`instantiate`] that has not been initialized.
+unsafe fn initialize(c: fmi2Component) {
+    // SAFETY: the mock model's own exported functions, called with the caller's live instance.
     unsafe {
-        assert_eq!(
-            abi::set::<Mock, f64>(F2, c, "fmi2SetReal", VarType::Real, &0, 1, &3.0, 1, |v| v),
-            OK
-        );
         assert_eq!(
             abi::setup_experiment::<Mock>(F2, c, "fmi2SetupExperiment", false, None, 0.0, None),
             OK
@@ -237,6 +235,21 @@ fn another_model_runs_through_the_same_layer() {
             ),
             OK
         );
+    }
+}
+
+#[test]
+fn another_model_runs_through_the_same_layer() {
+    let log = Log::default();
+    let c = instantiate(&log);
+    // SAFETY: the mock model's own exported functions, called with a live instance and live local
+    // pointers.
+    unsafe {
+        assert_eq!(
+            abi::set::<Mock, f64>(F2, c, "fmi2SetReal", VarType::Real, &0, 1, &3.0, 1, |v| v),
+            OK
+        );
+        initialize(c);
         assert_eq!(abi2::do_step::<Mock>(c, 0.0, 0.5), OK);
         let mut y = 0.0;
         assert_eq!(
@@ -283,28 +296,7 @@ fn a_panic_inside_a_call_is_an_error_and_enters_state_error() {
     // SAFETY: the mock model's own exported functions, called with a live instance and live local
     // pointers.
     unsafe {
-        assert_eq!(
-            abi::setup_experiment::<Mock>(F2, c, "fmi2SetupExperiment", false, None, 0.0, None),
-            OK
-        );
-        assert_eq!(
-            abi::transition::<Mock>(
-                F2,
-                c,
-                "fmi2EnterInitializationMode",
-                Transition::EnterInitialization
-            ),
-            OK
-        );
-        assert_eq!(
-            abi::transition::<Mock>(
-                F2,
-                c,
-                "fmi2ExitInitializationMode",
-                Transition::ExitInitialization
-            ),
-            OK
-        );
+        initialize(c);
         let mut state: fmi2FMUstate = std::ptr::null_mut();
         assert_eq!(
             abi::fmu_state::<Mock>(F2, c, "fmi2GetFMUstate", StateCall::Get, &mut state),
