@@ -224,6 +224,20 @@ mod tests {
             .unwrap()
     }
 
+    /// Each (number, unit, exact SI value) converts to the double the exact value's text parses
+    /// to, bit for bit.
+    fn assert_nearest_doubles(cases: &[(&str, &str, &str)]) {
+        for &(num, u, exact) in cases {
+            let want: f64 = exact.parse().unwrap();
+            let got = to_si(num, &unit(u)).unwrap();
+            assert_eq!(
+                got.to_bits(),
+                want.to_bits(),
+                "{num}{u}: {got:e} ≠ {want:e}"
+            );
+        }
+    }
+
     /// Power-of-ten units give exactly the double of the decimal value, as parsing the shifted
     /// decimal text does (`0.2um` is `2e-7`, where 0.2 / 1e6 is 2.0000000000000002e-7).
     #[test]
@@ -243,15 +257,7 @@ mod tests {
             ("0.3", "kW", "300"),
             ("350", "N/um", "350e6"),
         ];
-        for (num, u, exact) in cases {
-            let want: f64 = exact.parse().unwrap();
-            let got = to_si(num, &unit(u)).unwrap();
-            assert_eq!(
-                got.to_bits(),
-                want.to_bits(),
-                "{num}{u}: {got:e} ≠ {want:e}"
-            );
-        }
+        assert_nearest_doubles(&cases);
         assert_ne!(0.2 / 1e6, 2e-7, "the case the decimal shift is there for");
     }
 
@@ -270,15 +276,7 @@ mod tests {
             ("1", "deg", "0.0174532925199432957692369076848861271344"),
             ("13.7", "deg", "0.2391101075232231520385456352829399417416"),
         ];
-        for (num, u, exact) in cases {
-            let want: f64 = exact.parse().unwrap();
-            let got = to_si(num, &unit(u)).unwrap();
-            assert_eq!(
-                got.to_bits(),
-                want.to_bits(),
-                "{num}{u}: {got:e} ≠ {want:e}"
-            );
-        }
+        assert_nearest_doubles(&cases);
     }
 
     #[test]
