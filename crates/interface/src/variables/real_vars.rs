@@ -25,10 +25,12 @@ macro_rules! real_param {
 
 /// A Real output: `real_output!(P, O, "name", Unit, display, "description", field.path)` for
 /// a function of the state alone, `real_output!(P, O, feeds [inputs...], "name", ...)` for one
-/// computed with those inputs ([`Feedthrough::on`](crate::variables::Feedthrough::on)).
+/// computed with those inputs ([`Feedthrough::on`](crate::variables::Feedthrough::on)),
+/// `real_output!(P, O, only [inputs...], "name", ...)` for one of those inputs alone
+/// ([`Feedthrough::inputs_only`](crate::variables::Feedthrough::inputs_only)).
 #[macro_export]
 macro_rules! real_output {
-    ($p:ty, $o:ty, feeds [$($input:literal),*], $name:expr, $unit:ident, $disp:expr, $desc:expr, $($f:tt)+) => {
+    (@feedthrough $feedthrough:expr, $p:ty, $o:ty, $name:expr, $unit:ident, $disp:expr, $desc:expr, $($f:tt)+) => {
         $crate::variables::Variable::<$p, $o> {
             name: $name,
             description: $desc,
@@ -38,23 +40,15 @@ macro_rules! real_output {
             display_unit: $disp,
             access: $crate::variables::Access::Output {
                 get: |o: &$o| o.$($f)+,
-                feedthrough: $crate::variables::Feedthrough::on(&[$($input),*]),
+                feedthrough: $feedthrough,
             },
         }
     };
-    ($p:ty, $o:ty, only [$($input:literal),*], $name:expr, $unit:ident, $disp:expr, $desc:expr, $($f:tt)+) => {
-        $crate::variables::Variable::<$p, $o> {
-            name: $name,
-            description: $desc,
-            ty: $crate::variables::VarType::Real,
-            causality: $crate::variables::Causality::Output,
-            unit: $crate::variables::Unit::$unit,
-            display_unit: $disp,
-            access: $crate::variables::Access::Output {
-                get: |o: &$o| o.$($f)+,
-                feedthrough: $crate::variables::Feedthrough::inputs_only(&[$($input),*]),
-            },
-        }
+    ($p:ty, $o:ty, feeds [$($input:literal),*], $($rest:tt)+) => {
+        real_output!(@feedthrough $crate::variables::Feedthrough::on(&[$($input),*]), $p, $o, $($rest)+)
+    };
+    ($p:ty, $o:ty, only [$($input:literal),*], $($rest:tt)+) => {
+        real_output!(@feedthrough $crate::variables::Feedthrough::inputs_only(&[$($input),*]), $p, $o, $($rest)+)
     };
     ($p:ty, $o:ty, $name:expr, $unit:ident, $disp:expr, $desc:expr, $($f:tt)+) => {
         real_output!($p, $o, feeds [], $name, $unit, $disp, $desc, $($f)+)
