@@ -48,23 +48,6 @@ fn legend(motion: &[Option<Motion>]) -> Vec<(String, RGBColor)> {
         .collect()
 }
 
-fn draw_legend<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    items: &[(String, RGBColor)],
-) -> DrawResult
-where
-    DB::ErrorType: 'static,
-{
-    for (i, (name, colour)) in items.iter().enumerate() {
-        let x = 10 + 190 * i as i32;
-        area.draw(&Rectangle::new([(x, 8), (x + 26, 30)], colour.filled()))
-            .map_err(err)?;
-        area.draw(&Text::new(name.clone(), (x + 34, 10), (FONT, 17)))
-            .map_err(err)?;
-    }
-    Ok(())
-}
-
 fn draw_bifurcation<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     b: &Bifurcation,
@@ -75,12 +58,9 @@ where
     root.fill(&WHITE).map_err(err)?;
     let root = title_block(root, &b.title, 24)?;
     let (legend_area, plot) = root.split_vertically(40);
-    draw_legend(&legend_area, &legend(&b.motion))?;
+    draw_legend(&legend_area, &legend(&b.motion), 190)?;
     let edges = cell_edges(&b.values);
-    let xr = match (edges.first(), edges.last()) {
-        (Some(a), Some(z)) => a.0..z.1,
-        _ => 0.0..1.0,
-    };
+    let xr = cells_span(&edges);
     let yr = range(b.samples.iter().flatten().copied());
     let mut c = ChartBuilder::on(&plot)
         .margin(15)
@@ -143,7 +123,7 @@ where
     root.fill(&WHITE).map_err(err)?;
     let root = title_block(root, &r.title, 24)?;
     let (legend_area, plot) = root.split_vertically(40);
-    draw_legend(&legend_area, &legend(&r.motion))?;
+    draw_legend(&legend_area, &legend(&r.motion), 190)?;
     heat_map(&plot, None, (&r.x, &r.y), (&r.x_label, &r.y_label), &|k| {
         motion_colour(r.motion[k].as_ref())
     })

@@ -39,6 +39,37 @@ pub fn four_panel(stem: &Path, f: &FourPanel) -> Result<Vec<PathBuf>, PlotError>
     render!(stem, (1400, 1000), |root| draw_four_panel(root, f))
 }
 
+/// A panel of the figure in `area`: the caption, a chart over the ranges with its axes drawn
+/// and described.
+fn panel<'a, DB: DrawingBackend>(
+    area: &'a DrawingArea<DB, Shift>,
+    caption: impl AsRef<str>,
+    (x_range, y_range): (std::ops::Range<f64>, std::ops::Range<f64>),
+    (x_desc, y_desc): (&str, &str),
+) -> Result<Chart<'a, DB>, PlotError>
+where
+    DB::ErrorType: 'static,
+{
+    let mut c = ChartBuilder::on(area)
+        .caption(caption, (FONT, 20))
+        .margin(12)
+        .x_label_area_size(48)
+        .y_label_area_size(78)
+        .build_cartesian_2d(x_range, y_range)
+        .map_err(err)?;
+    let (fx, fy) = axes_format(&c);
+    c.configure_mesh()
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .axis_desc_style((FONT, 18))
+        .label_style((FONT, 14))
+        .x_label_formatter(&fx)
+        .y_label_formatter(&fy)
+        .draw()
+        .map_err(err)?;
+    Ok(c)
+}
+
 fn draw_four_panel<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, f: &FourPanel) -> DrawResult
 where
     DB::ErrorType: 'static,
@@ -46,27 +77,14 @@ where
     root.fill(&WHITE).map_err(err)?;
     let root = title_block(root, &f.title, 24)?;
     let panels = root.split_evenly((2, 2));
-    let label = (FONT, 18);
-    let tick_style = (FONT, 14);
 
     // (a) phase plane
-    let mut c = ChartBuilder::on(&panels[0])
-        .caption("(a) Phase plane", (FONT, 20))
-        .margin(12)
-        .x_label_area_size(48)
-        .y_label_area_size(78)
-        .build_cartesian_2d(range(f.x.iter().copied()), range(f.v.iter().copied()))
-        .map_err(err)?;
-    let (fx, fy) = axes_format(&c);
-    c.configure_mesh()
-        .x_desc("dynamic transmission error δ (µm)")
-        .y_desc("dδ/dt (m/s)")
-        .axis_desc_style(label)
-        .label_style(tick_style)
-        .x_label_formatter(&fx)
-        .y_label_formatter(&fy)
-        .draw()
-        .map_err(err)?;
+    let mut c = panel(
+        &panels[0],
+        "(a) Phase plane",
+        (range(f.x.iter().copied()), range(f.v.iter().copied())),
+        ("dynamic transmission error δ (µm)", "dδ/dt (m/s)"),
+    )?;
     c.draw_series(LineSeries::new(
         f.x.iter().zip(&f.v).map(|(&a, &b)| (a, b)),
         BLUE.stroke_width(1),
@@ -85,26 +103,15 @@ where
         None => "(b) Poincaré map".into(),
     };
     let span = |v: &[f64]| 0.02 * (range(v.iter().copied()).end - range(v.iter().copied()).start);
-    let mut c = ChartBuilder::on(&panels[1])
-        .caption(what, (FONT, 20))
-        .margin(12)
-        .x_label_area_size(48)
-        .y_label_area_size(78)
-        .build_cartesian_2d(
+    let mut c = panel(
+        &panels[1],
+        what,
+        (
             range_at_least(f.poincare.iter().map(|p| p[0]), span(&f.x)),
             range_at_least(f.poincare.iter().map(|p| p[1]), span(&f.v)),
-        )
-        .map_err(err)?;
-    let (fx, fy) = axes_format(&c);
-    c.configure_mesh()
-        .x_desc("δ at t = k·T_m (µm)")
-        .y_desc("dδ/dt at t = k·T_m (m/s)")
-        .axis_desc_style(label)
-        .label_style(tick_style)
-        .x_label_formatter(&fx)
-        .y_label_formatter(&fy)
-        .draw()
-        .map_err(err)?;
+        ),
+        ("δ at t = k·T_m (µm)", "dδ/dt at t = k·T_m (m/s)"),
+    )?;
     c.draw_series(
         f.poincare
             .iter()
@@ -115,26 +122,12 @@ where
     // (c) time response: the last `periods_shown` mesh periods
     let n = (f.periods_shown * f.samples_per_period).min(f.time.len());
     let (t, x) = (&f.time[f.time.len() - n..], &f.x[f.x.len() - n..]);
-    let mut c = ChartBuilder::on(&panels[2])
-        .caption(
-            format!("(c) Time response (last {} mesh periods)", f.periods_shown),
-            (FONT, 20),
-        )
-        .margin(12)
-        .x_label_area_size(48)
-        .y_label_area_size(78)
-        .build_cartesian_2d(range(t.iter().copied()), range(x.iter().copied()))
-        .map_err(err)?;
-    let (fx, fy) = axes_format(&c);
-    c.configure_mesh()
-        .x_desc("time t (s)")
-        .y_desc("δ (µm)")
-        .axis_desc_style(label)
-        .label_style(tick_style)
-        .x_label_formatter(&fx)
-        .y_label_formatter(&fy)
-        .draw()
-        .map_err(err)?;
+    let mut c = panel(
+        &panels[2],
+        format!("(c) Time response (last {} mesh periods)", f.periods_shown),
+        (range(t.iter().copied()), range(x.iter().copied())),
+        ("time t (s)", "δ (µm)"),
+    )?;
     c.draw_series(LineSeries::new(
         t.iter().zip(x).map(|(&a, &b)| (a, b)),
         BLUE.stroke_width(1),
@@ -152,23 +145,12 @@ where
         .map(|(&a, &b)| (a, b))
         .collect();
     let amax = bins.iter().map(|b| b.1).fold(0.0, f64::max).max(1e-12) * 1.15;
-    let mut c = ChartBuilder::on(&panels[3])
-        .caption("(d) Amplitude spectrum of δ (Hann window)", (FONT, 20))
-        .margin(12)
-        .x_label_area_size(48)
-        .y_label_area_size(78)
-        .build_cartesian_2d(0.0..fmax, 0.0..amax)
-        .map_err(err)?;
-    let (fx, fy) = axes_format(&c);
-    c.configure_mesh()
-        .x_desc("frequency f (Hz)")
-        .y_desc("amplitude (µm)")
-        .axis_desc_style(label)
-        .label_style(tick_style)
-        .x_label_formatter(&fx)
-        .y_label_formatter(&fy)
-        .draw()
-        .map_err(err)?;
+    let mut c = panel(
+        &panels[3],
+        "(d) Amplitude spectrum of δ (Hann window)",
+        (0.0..fmax, 0.0..amax),
+        ("frequency f (Hz)", "amplitude (µm)"),
+    )?;
     let mark = RGBColor(200, 60, 60);
     for j in 1..=f.harmonics {
         let fj = j as f64 * f.mesh_frequency;

@@ -177,6 +177,35 @@ fn cell_edges(values: &[f64]) -> Vec<(f64, f64)> {
         .collect()
 }
 
+/// The range the cells of [`cell_edges`] cover, from the first one's lower edge to the last
+/// one's upper edge; 0..1 for no cell.
+fn cells_span(edges: &[(f64, f64)]) -> std::ops::Range<f64> {
+    match (edges.first(), edges.last()) {
+        (Some(a), Some(z)) => a.0..z.1,
+        _ => 0.0..1.0,
+    }
+}
+
+/// A legend row in `area`: a swatch of each item's colour with its name after it, the items
+/// `spacing` pixels apart.
+fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    items: &[(String, RGBColor)],
+    spacing: i32,
+) -> DrawResult
+where
+    DB::ErrorType: 'static,
+{
+    for (i, (name, colour)) in items.iter().enumerate() {
+        let x = 10 + spacing * i as i32;
+        area.draw(&Rectangle::new([(x, 8), (x + 26, 30)], colour.filled()))
+            .map_err(err)?;
+        area.draw(&Text::new(name.clone(), (x + 34, 10), (FONT, 17)))
+            .map_err(err)?;
+    }
+    Ok(())
+}
+
 /// A map of cells over the grid `x` × `y` (display units, increasing) in `area`: the cell at
 /// (x_i, y_j) filled with `colour(j * x.len() + i)`, the axes labelled, an optional caption.
 fn heat_map<DB: DrawingBackend>(
@@ -190,10 +219,6 @@ where
     DB::ErrorType: 'static,
 {
     let (ex, ey) = (cell_edges(x), cell_edges(y));
-    let span = |e: &[(f64, f64)]| match (e.first(), e.last()) {
-        (Some(a), Some(z)) => a.0..z.1,
-        _ => 0.0..1.0,
-    };
     let mut builder = ChartBuilder::on(area);
     if let Some(caption) = caption {
         builder.caption(caption, (FONT, 20));
@@ -202,7 +227,7 @@ where
         .margin(15)
         .x_label_area_size(55)
         .y_label_area_size(90)
-        .build_cartesian_2d(span(&ex), span(&ey))
+        .build_cartesian_2d(cells_span(&ex), cells_span(&ey))
         .map_err(err)?;
     let (fx, fy) = axes_format(&c);
     let nx = ex.len();

@@ -64,20 +64,9 @@ where
         .iter()
         .map(|&c| (c.label().to_string(), class_colour(c)))
         .collect();
-    for (i, (name, colour)) in items.iter().enumerate() {
-        let x = 10 + 200 * i as i32;
-        legend_area
-            .draw(&Rectangle::new([(x, 8), (x + 26, 30)], colour.filled()))
-            .map_err(err)?;
-        legend_area
-            .draw(&Text::new(name.clone(), (x + 34, 10), (FONT, 17)))
-            .map_err(err)?;
-    }
+    draw_legend(&legend_area, &items, 200)?;
     let edges = cell_edges(&p.values);
-    let xr = match (edges.first(), edges.last()) {
-        (Some(a), Some(z)) => a.0..z.1,
-        _ => 0.0..1.0,
-    };
+    let xr = cells_span(&edges);
     let mut c = ChartBuilder::on(&plot)
         .margin(15)
         .x_label_area_size(55)
