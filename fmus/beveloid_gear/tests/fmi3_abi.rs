@@ -286,3 +286,49 @@ fn a_model_exchange_run_through_fmi3_equals_the_one_through_fmi2_bit_for_bit() {
     assert_eq!(c.derivatives().0, ERROR);
     assert!(c.logged(&["fmi3GetContinuousStateDerivatives: "]));
 }
+
+/// The tolerance of fmi3EnterInitializationMode sets `solver.rel_tol` and `solver.abs_tol` =
+/// tolerance · L_tol, L_tol the pair's tolerance length (`Params::tolerance_length`: 2·b₀ for
+/// this small backlash), as fmi2SetupExperiment does: with `mesh.backlash0` set before it and
+/// after it (in Initialization Mode, where FMI 3.0 lets an importer still set it); a
+/// `solver.abs_tol` the importer set itself wins.
+#[test]
+fn the_tolerance_of_enter_initialization_mode_follows_the_pair() {
+    let fmu = Fmu3::load();
+    // SAFETY: the instance is live; fmi3EnterInitializationMode takes its arguments by value.
+    let enter = |i: &Inst3, tol: f64| unsafe {
+        (i.fmu.f.fmi3EnterInitializationMode)(i.c, fmi3True, tol, 0.0, fmi3False, 0.0)
+    };
+    let get = |i: &Inst3, name: &str| {
+        let (status, v) = i.get_float64s(&[common::vr(name)]);
+        assert_eq!(status, OK, "{name}");
+        v[0]
+    };
+    let small = 5e-6; // 2·b₀ = 10 µm, below the default pair's bound of 246 µm
+    let default = fmu.instance("default");
+    assert_eq!(enter(&default, 1e-6), OK);
+    assert_eq!(get(&default, "solver.rel_tol"), 1e-6);
+    assert_eq!(get(&default, "solver.abs_tol"), 1e-6 * 1e-4);
+
+    let before = fmu.instance("before");
+    assert_eq!(before.set_float64("mesh.backlash0", small), OK);
+    assert_eq!(enter(&before, 1e-6), OK);
+    assert_eq!(get(&before, "solver.abs_tol"), 1e-6 * 2.0 * small);
+    assert_eq!(before.exit(), OK);
+    assert_eq!(get(&before, "solver.abs_tol"), 1e-6 * 2.0 * small);
+
+    let after = fmu.instance("after");
+    assert_eq!(enter(&after, 1e-6), OK);
+    assert_eq!(after.set_float64("mesh.backlash0", small), OK);
+    assert_eq!(get(&after, "solver.abs_tol"), 1e-6 * 2.0 * small);
+    assert_eq!(after.exit(), OK);
+    assert_eq!(get(&after, "solver.abs_tol"), 1e-6 * 2.0 * small);
+
+    let explicit = fmu.instance("explicit");
+    assert_eq!(explicit.set_float64("solver.abs_tol", 1e-15), OK);
+    assert_eq!(explicit.set_float64("mesh.backlash0", small), OK);
+    assert_eq!(enter(&explicit, 1e-6), OK);
+    assert_eq!(explicit.exit(), OK);
+    assert_eq!(get(&explicit, "solver.rel_tol"), 1e-6);
+    assert_eq!(get(&explicit, "solver.abs_tol"), 1e-15);
+}
