@@ -3,7 +3,8 @@
 //! without friction (which splits the full model's ratio into the roughness's evaluations and the
 //! friction's cost per evaluation). Set BENCH_PERIODS
 //! to change the run length (mesh periods), BENCH_CASE to run only the cases whose label
-//! contains it (e.g. `BENCH_CASE=full` for a profile of the full model). The full model's
+//! contains it (e.g. `BENCH_CASE=full` for a profile of the full model), BENCH_REPEATS the runs
+//! of each case (default 3, the cases in turn; the fastest is printed). The full model's
 //! accuracy is measured against the same run at rtol 1e-10, atol 1e-14 over BENCH_ACCURACY_PERIODS
 //! mesh periods (default 200; 0 skips it): the largest DTE difference at the communication points
 //! and the rejected share of the solver's steps.
@@ -33,13 +34,13 @@ struct Rate {
     cost: f64,
 }
 
-/// One case's rate (None when BENCH_CASE leaves it out).
-fn bench(label: &str, params: Params, periods: f64) -> Option<Rate> {
-    if let Ok(case) = std::env::var("BENCH_CASE") {
-        if !label.contains(case.as_str()) {
-            return None;
-        }
-    }
+/// Whether BENCH_CASE leaves the case `label` in.
+fn selected(label: &str) -> bool {
+    std::env::var("BENCH_CASE").map_or(true, |case| label.contains(case.as_str()))
+}
+
+/// One run of a case: its rate and the model and table build time (s).
+fn run(params: Params, periods: f64) -> (Rate, f64) {
     let mesh_period = std::f64::consts::TAU / (params.operating.speed * params.pinion.teeth as f64);
     let start = Instant::now();
     let mut sim = Simulation::new(params).expect("valid parameters");
@@ -53,18 +54,42 @@ fn bench(label: &str, params: Params, periods: f64) -> Option<Rate> {
     }
     let c2 = cpu_seconds(start);
     let cpu = (c2 - c1).max(1e-9);
-    println!(
-        "{label:<28} model and table build {:>7.1} ms | {:>8.4} simulated s per CPU s | {:>10.0} RHS evaluations per simulated s | {:>7.0} ns per RHS",
-        setup * 1e3,
-        t_end / cpu,
-        sim.evaluations() as f64 / t_end,
-        cpu * 1e9 / sim.evaluations() as f64
-    );
-    Some(Rate {
+    let rate = Rate {
         per_cpu: t_end / cpu,
         evaluations: sim.evaluations() as f64 / t_end,
         cost: cpu / sim.evaluations() as f64,
-    })
+    };
+    (rate, setup)
+}
+
+/// Every case's fastest of `repeats` runs, the cases run in turn within each repeat (so that a
+/// change of the machine's speed during the bench reaches every case alike), printed one line a
+/// case; None for a case BENCH_CASE leaves out.
+fn bench_all(cases: &[(&str, Params)], periods: f64, repeats: usize) -> Vec<Option<Rate>> {
+    let mut best: Vec<Option<(Rate, f64)>> = vec![None; cases.len()];
+    for _ in 0..repeats {
+        for ((label, params), slot) in cases.iter().zip(best.iter_mut()) {
+            if !selected(label) {
+                continue;
+            }
+            let (rate, setup) = run(params.clone(), periods);
+            if slot.map_or(true, |(b, _)| rate.per_cpu > b.per_cpu) {
+                *slot = Some((rate, setup));
+            }
+        }
+    }
+    for ((label, _), slot) in cases.iter().zip(&best) {
+        if let Some((rate, setup)) = slot {
+            println!(
+                "{label:<28} model and table build {:>7.1} ms | {:>8.4} simulated s per CPU s | {:>10.0} RHS evaluations per simulated s | {:>7.0} ns per RHS",
+                setup * 1e3,
+                rate.per_cpu,
+                rate.evaluations,
+                rate.cost * 1e9
+            );
+        }
+    }
+    best.into_iter().map(|b| b.map(|(rate, _)| rate)).collect()
 }
 
 /// The machine the absolute figures are of: processor, cores and load.
@@ -111,10 +136,8 @@ fn accuracy(label: &str, params: Params, periods: f64) {
     if periods <= 0.0 {
         return;
     }
-    if let Ok(case) = std::env::var("BENCH_CASE") {
-        if !label.contains(case.as_str()) {
-            return;
-        }
+    if !selected(label) {
+        return;
     }
     let mut tight = params.clone();
     let reference_rtol = env_number("BENCH_REFERENCE_RTOL").unwrap_or(1e-10);
@@ -205,24 +228,31 @@ fn main() {
     if !overrides.is_empty() {
         println!("full model moved off the defaults: {}", overrides.join(" "));
     }
+    let repeats = env_number("BENCH_REPEATS").map_or(3, |r| r.max(1.0) as usize);
+    println!("each case the fastest of {repeats} runs, the cases in turn (BENCH_REPEATS)");
     let mut harmonic = Params::default();
     harmonic.mesh.stiffness_model = StiffnessModel::Harmonic;
     harmonic.model.roughness = false;
     harmonic.model.friction = false;
-    let cheap = bench("harmonic stiffness (core)", harmonic.clone(), periods);
     let mut rk4 = harmonic.clone();
     rk4.solver.method = SolverMethod::Rk4;
-    bench("harmonic stiffness, RK4", rk4, periods);
     let mut pe = Params::default();
     pe.model.roughness = false;
     pe.model.friction = false;
-    let smooth = bench("potential-energy stiffness", pe.clone(), periods);
-    pe.model.friction = true;
-    let friction = bench("PE stiffness + friction", pe, periods);
-    let full = bench("full model (PE+rough+fric)", full_model(), periods);
+    let mut pe_friction = pe.clone();
+    pe_friction.model.friction = true;
     let mut rough = full_model();
     rough.model.friction = false;
-    let rough = bench("PE + roughness, no friction", rough, periods);
+    let cases = [
+        ("harmonic stiffness (core)", harmonic),
+        ("harmonic stiffness, RK4", rk4),
+        ("potential-energy stiffness", pe),
+        ("PE stiffness + friction", pe_friction),
+        ("full model (PE+rough+fric)", full_model()),
+        ("PE + roughness, no friction", rough),
+    ];
+    let rates = bench_all(&cases, periods, repeats);
+    let (cheap, smooth, friction, full, rough) = (rates[0], rates[2], rates[3], rates[4], rates[5]);
     // Ratios of simulated s per CPU s within this run: they carry over between machines, the
     // absolute rates above do not.
     let ratio = |label: &str, a: Option<Rate>, b: Option<Rate>| {
