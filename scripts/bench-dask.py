@@ -3,7 +3,9 @@
 in this process on one thread, then on a LocalCluster of one worker and of two workers (one
 thread each; the clusters are started before the clock starts). Prints the speed-up of two
 workers over one and Dask's overhead per point (one worker's time less the in-process time,
-per point), and, with near-empty points sent one per task, the cost of a task itself.
+per point), and, with near-empty points sent one per task, the cost of a task itself. The
+workers are threads of this process, as in the cluster `beveloid.sweep` makes when given no
+client; `--processes` makes them worker processes (with nannies), as `processes=True` does.
 
     .venv/bin/python scripts/bench-dask.py                    # 24 points of 100 + 128 mesh periods
     .venv/bin/python scripts/bench-dask.py --points 48 --transient 200 --periods 256 --chunk-size 4
@@ -24,6 +26,7 @@ def main() -> None:
     ap.add_argument("--periods", type=int, default=128)
     ap.add_argument("--chunk-size", type=int, default=None)
     ap.add_argument("--set", action="append", default=["mesh.stiffness_model=2"])
+    ap.add_argument("--processes", action="store_true", help="worker processes, not threads")
     args = ap.parse_args()
     from distributed import Client, LocalCluster
 
@@ -39,9 +42,11 @@ def main() -> None:
     tiny_ref = beveloid.sweep("pinion.Ra,gear.Ra", client="serial", threads=1, **tiny)
     tiny_serial = time.perf_counter() - t
     times, tiny_times = {}, {}
+    print(f"workers: {'processes' if args.processes else 'threads of this process'}")
     for workers in (1, 2):
         t = time.perf_counter()
-        with LocalCluster(n_workers=workers, threads_per_worker=1, dashboard_address=":0") as cluster, \
+        with LocalCluster(n_workers=workers, threads_per_worker=1,
+                          processes=args.processes, dashboard_address=":0") as cluster, \
                 Client(cluster) as client:
             startup = time.perf_counter() - t
             client.submit(sum, [1]).result()  # warm
