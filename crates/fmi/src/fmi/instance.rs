@@ -209,16 +209,6 @@ pub enum Array {
     EventIndicators,
 }
 
-impl Array {
-    /// The array's length for model `M`: one per continuous state or per event indicator.
-    pub fn length<M: FmuModel>(self) -> usize {
-        match self {
-            Array::EventIndicators => variables::event_indicator_count(M::variables()),
-            _ => variables::state_count(M::variables()),
-        }
-    }
-}
-
 impl Words {
     /// The argument that passes `array`, with its brackets.
     pub fn array(&self, array: Array) -> &'static str {
@@ -263,6 +253,9 @@ pub struct Instance<M: FmuModel> {
     /// The value references the importer set before initialization (since instantiation or
     /// reset): the experiment's tolerance does not override them ([`FmuModel::apply_tolerance`]).
     explicitly_set: Vec<u32>,
+    /// The model's number of continuous states and of event indicators, counted once from its
+    /// variable table (the Model Exchange calls check every array's length against them).
+    counts: (usize, usize),
 }
 
 type Var<M> = Variable<<M as FmuModel>::Params, <M as FmuModel>::Outputs>;
@@ -283,6 +276,18 @@ impl<M: FmuModel> Instance<M> {
             words: Standard::Fmi2.words(),
             partials: None,
             explicitly_set: Vec::new(),
+            counts: (
+                variables::state_count(M::variables()),
+                variables::event_indicator_count(M::variables()),
+            ),
+        }
+    }
+
+    /// The length of `array` for this model: one per continuous state or per event indicator.
+    pub fn length(&self, array: Array) -> usize {
+        match array {
+            Array::EventIndicators => self.counts.1,
+            _ => self.counts.0,
         }
     }
 
@@ -549,21 +554,20 @@ impl<M: FmuModel> Instance<M> {
         if self.outputs.is_none() && any(|a| matches!(a, Access::Output { .. })) {
             self.outputs = model.map(|m| m.outputs());
         }
-        let table = M::variables();
         let mut states = Vec::new();
         let mut derivatives = Vec::new();
         let mut indicators = Vec::new();
         if let Some(m) = model {
             if any(|a| matches!(a, Access::State { .. })) {
-                states = vec![0.0; variables::state_count(table)];
+                states = vec![0.0; self.length(Array::States)];
                 m.continuous_states(&mut states);
             }
             if any(|a| matches!(a, Access::Derivative { .. })) {
-                derivatives = vec![0.0; variables::state_count(table)];
+                derivatives = vec![0.0; self.length(Array::Derivatives)];
                 m.derivatives(&mut derivatives);
             }
             if any(|a| matches!(a, Access::EventIndicator { .. })) {
-                indicators = vec![0.0; variables::event_indicator_count(table)];
+                indicators = vec![0.0; self.length(Array::EventIndicators)];
                 m.event_indicators(&mut indicators);
             }
         }
@@ -859,7 +863,7 @@ impl<M: FmuModel> Instance<M> {
 
     /// The length `n` given for `array` must be the model's.
     fn check_length(&self, array: Array, n: usize) -> FmiResult<()> {
-        let expected = array.length::<M>();
+        let expected = self.length(array);
         if n == expected {
             return Ok(());
         }

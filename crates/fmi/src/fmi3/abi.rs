@@ -19,11 +19,10 @@ use super::types::*;
 pub use crate::fmi::abi::time_vr;
 use crate::fmi::abi::{self, check_token, InstantiateError};
 use crate::fmi::args::{out, string};
-use crate::fmi::instance::Instance;
+use crate::fmi::instance::{Array, Instance};
 use crate::fmi::logger::Logger;
 use crate::fmi::mode::{self, Interface as Kind};
 use crate::fmi::status::{Failure, FmiResult, Status};
-use crate::fmi::variables;
 use crate::fmi::{FmuModel, Standard};
 use std::ffi::c_char;
 
@@ -224,10 +223,10 @@ pub unsafe fn get_number<M: FmuModel>(c: fmi3Instance, states: bool, n: *mut siz
     abi::call::<M>(STANDARD, c, function, mode::SET_DEBUG_LOGGING, |inst| {
         inst.require(Kind::ModelExchange)?;
         let n = out(n, "the count")?;
-        *n = match states {
-            true => variables::state_count(M::variables()),
-            false => variables::event_indicator_count(M::variables()),
-        };
+        *n = inst.length(match states {
+            true => Array::States,
+            false => Array::EventIndicators,
+        });
         Ok(Status::Ok)
     })
 }
