@@ -1156,11 +1156,10 @@ impl<M: FmuModel> Instance<M> {
     fn partial_index(&self) -> PartialIndex<M::Outputs> {
         let vars = M::variables();
         let n = vars.len() as u32;
-        let n_states = variables::state_count(vars);
         PartialIndex {
             unknowns: (0..n).map(|vr| self.unknown(vr).ok()).collect(),
             knowns: (0..n).map(|vr| self.known(vr).ok()).collect(),
-            n_states,
+            n_states: self.length(Array::States),
             n_inputs: vars
                 .iter()
                 .filter(|v| v.causality == Causality::Input && v.ty == VarType::Real)
